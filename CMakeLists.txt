@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.20)
+project(sumodrive VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG")
+
+option(SUMODRIVE_TESTS "Build the GoogleTest suite" ON)
+option(SUMODRIVE_BENCH "Build the Google Benchmark targets" ON)
+
+# Dependencies (Debian packages; scripts/bootstrap installs them). See ../shared/DEPENDENCIES.md.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(SUMO REQUIRED CONFIG)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PROJ REQUIRED IMPORTED_TARGET proj)
+
+# The repository root is the include root: #include "core/geometry.hpp".
+set(SD_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+add_subdirectory(core)
+add_subdirectory(sumo_bridge)
+add_subdirectory(render)
+add_subdirectory(rl)
+add_subdirectory(experiments)
+
+if(SUMODRIVE_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,53 @@
+// TrafficSim: what the co-simulation needs from a traffic simulator (SUMO via libsumo or
+// libtraci, implemented in sumo_bridge/). The ego is our own dynamics; the simulator moves
+// everything else and is told where the ego is every tick so its traffic reacts to it.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/road_map.hpp"
+#include "core/route.hpp"
+#include "core/world_state.hpp"
+
+namespace sd {
+
+struct TrafficConfig {
+  int vehicles = 50;            // background vehicles kept alive (re-spawned to hold density)
+  int pedestrians = 50;         // walking pedestrians kept alive
+  double sense_radius = 60.0;   // m, actors within this distance of the ego are read
+  double vehicle_min_trip = 200.0;  // m, shortest background trip
+  std::string signal_mode = "sumo";  // sumo | scaled | actuated | off
+  double cycle_scale = 1.0;     // green/red phase durations x this (signal_mode scaled)
+  double yellow_scale = 1.0;    // yellow phase durations x this (signal_mode scaled)
+  double ego_min_gap = 2.0;     // m, minGap of the ego's SUMO type
+  std::string backend = "libsumo";  // libsumo | libtraci
+  bool sumo_warnings = false;   // pass SUMO's warnings through
+};
+
+class TrafficSim {
+ public:
+  virtual ~TrafficSim() = default;
+
+  virtual const RoadMap& map() const = 0;
+  virtual const char* backend_name() const = 0;
+
+  // (Re)starts the traffic for one episode: background traffic from `seed`, the ego as a
+  // SUMO vehicle on `route` at its first waypoint. Deterministic in (config, seed, route).
+  virtual void Reset(std::uint64_t seed, const Route& route, const EgoState& ego) = 0;
+  // Pushes the ego's pose and speed into the simulator (before Step).
+  virtual void SetEgo(const EgoState& ego, double route_s) = 0;
+  // Advances the traffic by one tick (dt s).
+  virtual void Step() = 0;
+  // Reads actors near the ego and every stop line's signal state into `world`.
+  virtual void Read(WorldState& world) = 0;
+
+  // Shortest drivable edge sequence from `from_edge` to `to_edge` (SUMO's router);
+  // empty when unreachable.
+  virtual std::vector<std::string> FindRoute(const std::string& from_edge,
+                                             const std::string& to_edge) = 0;
+};
+
+}  // namespace sd

@@ -1,0 +1,8 @@
+# experiments: config assembly, batch runner, bench, the sumodrive program.
+file(GLOB SD_EXP_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM SD_EXP_SRC ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(sd_experiments STATIC ${SD_EXP_SRC})
+target_link_libraries(sd_experiments PUBLIC sd_rl yaml-cpp nlohmann_json::nlohmann_json PRIVATE opencv_imgcodecs opencv_videoio)
+add_executable(sumodrive ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+target_link_libraries(sumodrive PRIVATE sd_experiments CLI11::CLI11)
+set_target_properties(sumodrive PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,17 @@
+# One test program per folder (tests mirror the source tree); CTest runs each GoogleTest
+# case on its own via gtest_discover_tests.
+include(GoogleTest)
+function(sd_test name)
+  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*_test.cpp)
+  if(_src)
+    add_executable(test_${name} ${_src})
+    target_link_libraries(test_${name} PRIVATE ${ARGN} GTest::gtest_main)
+    target_compile_definitions(test_${name} PRIVATE SD_SOURCE_DIR="${SD_ROOT}" SD_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    gtest_discover_tests(test_${name} WORKING_DIRECTORY ${SD_ROOT} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  endif()
+endfunction()
+sd_test(core sd_core)
+sd_test(sumo_bridge sd_sumo_bridge)
+sd_test(render sd_render)
+sd_test(rl sd_rl)
+sd_test(experiments sd_experiments)
