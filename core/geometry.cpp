@@ -10,6 +10,7 @@ namespace sd {
 
 double WrapAngle(double a) {
   if (!std::isfinite(a)) return a;
+  if (a > -kPi && a <= kPi) return a;        // already wrapped: keep it bit-exact
   double r = std::fmod(a + kPi, 2.0 * kPi);  // (-2pi, 2pi)
   if (r <= 0) r += 2.0 * kPi;                // (0, 2pi]
   return r - kPi;                            // (-pi, pi]

@@ -1,0 +1,61 @@
+// StaticTileCache: the road and lane-marking BEV planes, rasterised once per world-aligned
+// square tile (BevSpec::tile_size metres at BevSpec::pixels_per_meter) and kept in a small LRU
+// cache. The ego view is composed by warping the few tiles under the BEV footprint. A per-tile
+// index (TileGrid) of lanes and markings, built once, keeps the per-tick cost and memory
+// independent of the network size (no raster of the whole map is ever allocated).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <opencv2/core/mat.hpp>
+
+#include "core/road_map.hpp"
+#include "render/bev/bev_spec.hpp"
+#include "render/bev/tile_grid.hpp"
+
+namespace sd {
+
+class StaticTileCache {
+ public:
+  StaticTileCache(const RoadMap& map, const BevSpec& spec);
+
+  // Writes the road and lane-marking planes (height x width, uint8, row-major) of the view
+  // around `ego`. Either pointer may be null to skip that plane.
+  void Render(const Pose2& ego, std::uint8_t* road, std::uint8_t* lane);
+
+  // Drops all cached tiles (the next Render rasterises afresh).
+  void Clear();
+  int num_cached() const { return static_cast<int>(tiles_.size()); }
+  int capacity() const { return capacity_; }
+  long long tiles_rasterised() const { return rasterised_; }
+  const TileGrid& lane_grid() const { return lanes_; }
+  // Side of a tile raster in pixels, including the overlap margin on each side.
+  int tile_pixels() const { return tile_px_ + 2 * kMargin; }
+
+  // Rasterises tile (i, j) into two CV_8UC1 images (exposed for tests).
+  void RasteriseTile(int i, int j, cv::Mat& road, cv::Mat& lane) const;
+
+ private:
+  struct Tile {
+    int id = -1;
+    long long last_used = 0;
+    cv::Mat road, lane;  // tile_pixels() square, CV_8UC1
+  };
+  static constexpr int kMargin = 2;  // px of overlap so seams never leave gaps
+  static constexpr int kShift = 3;   // fractional bits for OpenCV drawing
+
+  const Tile& GetTile(int i, int j);
+
+  const RoadMap& map_;
+  BevSpec spec_;
+  int tile_px_ = 0;        // pixels per tile side, without margin
+  double tile_m_ = 0;      // metres per tile side (tile_px_ / ppm)
+  int capacity_ = 16;
+  TileGrid lanes_;         // drivable lanes per tile
+  TileGrid markings_;      // markings per tile (same cells as lanes_)
+  std::vector<Tile> tiles_;
+  long long clock_ = 0, rasterised_ = 0;
+};
+
+}  // namespace sd

@@ -1,0 +1,32 @@
+// The sumo command line every backend starts with (options measured in DEPENDENCIES.md),
+// and the converters between SUMO's conventions and ours. Only sumo_bridge includes this.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/road_map.hpp"
+#include "core/traffic_sim.hpp"
+
+namespace sd {
+
+// SUMO heading (degrees clockwise from north) -> ours (radians counter-clockwise from +x).
+inline double SumoAngleToYaw(double deg) { return WrapAngle(kPi / 2 - deg * kPi / 180.0); }
+inline double YawToSumoAngle(double yaw) {
+  double deg = 90.0 - yaw * 180.0 / kPi;
+  deg = std::fmod(deg, 360.0);
+  return deg < 0 ? deg + 360.0 : deg;
+}
+
+SignalState SumoSignalChar(char c);
+
+std::vector<std::string> SumoArgs(const std::string& net_file, const TrafficConfig& config,
+                                  std::uint64_t seed, const std::string& additional_file);
+
+// Writes a SUMO additional file with the signal programmes changed per config.signal_mode
+// (scaled / actuated); returns its path, or "" when the net's programmes are used as is.
+std::string WriteSignalProgrammes(const RoadMap& map, const TrafficConfig& config);
+
+}  // namespace sd

@@ -1,0 +1,281 @@
+// SumoBackend<Api>: the one implementation of TrafficSim over SUMO's C++ API, shared by
+// libsumo (in process) and libtraci (TCP): `Api` names the namespace's classes and how to
+// start and stop a simulation. Included only by libsumo_sim.cpp and traci_sim.cpp, which
+// each include one of SUMO's two headers (they cannot share a translation unit).
+//
+// Tick phases (called by the env in this order): SetEgo (moveToXY + setSpeed), Step
+// (SUMO's simulationStep, background respawn), Read (context subscription around the ego,
+// signal states by subscription).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "core/config_error.hpp"
+#include "sumo_bridge/net_reader.hpp"
+#include "sumo_bridge/sumo_args.hpp"
+
+namespace sd {
+
+template <class Api>
+class SumoBackend final : public TrafficSim {
+ public:
+  SumoBackend(const std::string& net_file, const TrafficConfig& config)
+      : net_file_(net_file), config_(config), map_(ReadSumoNet(net_file)) {
+    for (std::size_t e = 0; e < map_.edges.size(); ++e) {
+      const Edge& edge = map_.edges[e];
+      if (edge.kind != EdgeKind::Normal) continue;
+      bool car = false, walk = false;
+      for (int l : edge.lanes) {
+        car = car || map_.lanes[l].drivable;
+        walk = walk || (map_.lanes[l].pedestrian && !map_.lanes[l].drivable);
+      }
+      if (car && edge.length > 10) car_edges_.push_back(static_cast<int>(e));
+      if (walk && edge.length > 10) walk_edges_.push_back(static_cast<int>(e));
+    }
+    additional_ = WriteSignalProgrammes(map_, config_);
+  }
+
+  ~SumoBackend() override { Api::Stop(running_); }
+
+  const RoadMap& map() const override { return map_; }
+  const char* backend_name() const override { return Api::kName; }
+
+  void Reset(std::uint64_t seed, const Route& route, const EgoState& ego) override {
+    rng_.seed(seed);
+    uid_.clear();
+    sizes_.clear();
+    next_uid_ = 0;
+    spawned_ = 0;
+    route_ = &route;
+    const std::vector<std::string> args = SumoArgs(net_file_, config_, seed, additional_);
+    if (!running_) {
+      Api::Start(args);
+      running_ = true;
+    } else {
+      Api::Simulation::load(std::vector<std::string>(args.begin() + 1, args.end()));
+    }
+    if (config_.signal_mode == "off")
+      for (const TrafficLight& tl : map_.traffic_lights) Api::TrafficLight::setProgram(tl.id, "off");
+
+    // The ego: a real vehicle with the planned route, moved by us every tick.
+    Api::Route::add("sd_ego_route", route.edges);
+    Api::VehicleType::copy("DEFAULT_VEHTYPE", "sd_ego_type");
+    Api::VehicleType::setLength("sd_ego_type", ego.length);
+    Api::VehicleType::setWidth("sd_ego_type", ego.width);
+    Api::VehicleType::setMinGap("sd_ego_type", config_.ego_min_gap);
+    const Lane& first = map_.lanes[route.waypoints.front().lane];
+    Api::Vehicle::add(kEgo, "sd_ego_route", "sd_ego_type", "now",
+                      std::to_string(first.index_in_edge), "0", "0", "current", "max");
+    Api::Vehicle::setSpeedMode(kEgo, 0);
+    Api::Vehicle::setLaneChangeMode(kEgo, 0);
+
+    for (int i = 0; i < config_.vehicles; ++i) SpawnVehicle(true);
+    for (int i = 0; i < config_.pedestrians; ++i) SpawnPedestrian();
+    SetEgo(ego, 0.0);
+    Api::Simulation::step();
+
+    const std::vector<int> veh_vars = {libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_LENGTH,
+                                       libsumo::VAR_WIDTH, libsumo::VAR_SPEED, libsumo::VAR_SIGNALS};
+    const std::vector<int> ped_vars = {libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_LENGTH,
+                                       libsumo::VAR_WIDTH, libsumo::VAR_SPEED};
+    Api::Vehicle::subscribeContext(kEgo, libsumo::CMD_GET_VEHICLE_VARIABLE, config_.sense_radius, veh_vars);
+    Api::Vehicle::subscribeContext(kEgo, libsumo::CMD_GET_PERSON_VARIABLE, config_.sense_radius, ped_vars);
+    for (const TrafficLight& tl : map_.traffic_lights)
+      Api::TrafficLight::subscribe(tl.id, {libsumo::TL_RED_YELLOW_GREEN_STATE});
+    tick_ = 0;
+  }
+
+  void SetEgo(const EgoState& ego, double route_s) override {
+    const Vec2 front = ego.pose.position() + ego.pose.forward() * (0.5 * ego.length);
+    std::string edge;
+    int lane = -1;
+    if (route_ && !route_->waypoints.empty()) {
+      const auto& wps = route_->waypoints;
+      const std::size_t k = std::min(wps.size() - 1, static_cast<std::size_t>(std::max(0.0, route_s + 0.5 * ego.length)));
+      const Lane& l = map_.lanes[wps[k].lane];
+      if (!l.internal) {
+        edge = map_.edges[l.edge].id;
+        lane = l.index_in_edge;
+      }
+    }
+    try {
+      Api::Vehicle::moveToXY(kEgo, edge, lane, front.x(), front.y(), YawToSumoAngle(ego.pose.yaw), 1);
+      Api::Vehicle::setSpeed(kEgo, std::max(0.0, ego.vx));
+    } catch (const libsumo::TraCIException&) {
+      // The ego left SUMO (arrived at its route end); the episode is about to end.
+    }
+  }
+
+  void Step() override {
+    Api::Simulation::step();
+    ++tick_;
+    if (tick_ % 10 == 0) {  // hold the densities once a second
+      const int vehicles = Api::Vehicle::getIDCount() - 1;
+      for (int i = vehicles; i < config_.vehicles; ++i) SpawnVehicle(false);
+      const int persons = Api::Person::getIDCount();
+      for (int i = persons; i < config_.pedestrians; ++i) SpawnPedestrian();
+    }
+  }
+
+  void Read(WorldState& world) override {
+    world.actors.clear();
+    ReadContext(Api::Vehicle::getContextSubscriptionResults(kEgo), world);
+    world.stop_lines.assign(map_.stop_lines.size(), SignalState::None);
+    const libsumo::SubscriptionResults tls = Api::TrafficLight::getAllSubscriptionResults();
+    tls_state_.resize(map_.traffic_lights.size());
+    for (std::size_t t = 0; t < map_.traffic_lights.size(); ++t) {
+      auto it = tls.find(map_.traffic_lights[t].id);
+      if (it == tls.end()) continue;
+      auto v = it->second.find(libsumo::TL_RED_YELLOW_GREEN_STATE);
+      if (v != it->second.end()) tls_state_[t] = v->second->getString();
+    }
+    for (std::size_t i = 0; i < map_.stop_lines.size(); ++i) {
+      const StopLine& sl = map_.stop_lines[i];
+      if (sl.tls < 0) continue;
+      const std::string& s = tls_state_[sl.tls];
+      if (sl.link_index >= 0 && sl.link_index < static_cast<int>(s.size()))
+        world.stop_lines[i] = SumoSignalChar(s[sl.link_index]);
+    }
+  }
+
+  std::vector<std::string> FindRoute(const std::string& from, const std::string& to) override {
+    EnsureRunning();
+    try {
+      return Api::Simulation::findRoute(from, to, "DEFAULT_VEHTYPE").edges;
+    } catch (const libsumo::TraCIException&) {
+      return {};
+    }
+  }
+
+ private:
+  static constexpr const char* kEgo = "ego";
+  static constexpr int kBrakeLightBit = 1 << 3;  // SUMO VEH_SIGNAL_BRAKELIGHT
+
+  void EnsureRunning() {
+    if (running_) return;
+    Api::Start(SumoArgs(net_file_, config_, 0, additional_));
+    running_ = true;
+  }
+
+  int Uid(const std::string& id) {
+    auto [it, inserted] = uid_.try_emplace(id, next_uid_);
+    if (inserted) ++next_uid_;
+    return it->second;
+  }
+
+  void ReadContext(const libsumo::SubscriptionResults& results, WorldState& world) {
+    for (const auto& [id, vars] : results) {
+      if (id == kEgo) continue;
+      Actor a;
+      // Persons and vehicles share one result map; persons carry the 'p' id prefix we give them.
+      a.kind = id.rfind("sd_p", 0) == 0 ? ActorKind::Pedestrian : ActorKind::Vehicle;
+      auto get = [&](int var) -> const libsumo::TraCIResult* {
+        auto it = vars.find(var);
+        return it == vars.end() ? nullptr : it->second.get();
+      };
+      const auto* pos = dynamic_cast<const libsumo::TraCIPosition*>(get(libsumo::VAR_POSITION));
+      const auto* ang = dynamic_cast<const libsumo::TraCIDouble*>(get(libsumo::VAR_ANGLE));
+      if (!pos || !ang) continue;
+      a.uid = Uid(id);
+      // Sizes never change: ask once per actor (libsumo's person subscriptions omit them).
+      if (static_cast<int>(sizes_.size()) <= a.uid) sizes_.resize(a.uid + 1, {-1.0, -1.0});
+      auto& size = sizes_[a.uid];
+      if (size.first < 0) {
+        const auto* len = dynamic_cast<const libsumo::TraCIDouble*>(get(libsumo::VAR_LENGTH));
+        const auto* wid = dynamic_cast<const libsumo::TraCIDouble*>(get(libsumo::VAR_WIDTH));
+        const bool person = a.kind == ActorKind::Pedestrian;
+        size.first = len ? len->value : person ? Api::Person::getLength(id) : Api::Vehicle::getLength(id);
+        size.second = wid ? wid->value : person ? Api::Person::getWidth(id) : Api::Vehicle::getWidth(id);
+      }
+      a.length = size.first;
+      a.width = size.second;
+      if (const auto* spd = dynamic_cast<const libsumo::TraCIDouble*>(get(libsumo::VAR_SPEED))) a.speed = spd->value;
+      if (const auto* sig = dynamic_cast<const libsumo::TraCIInt*>(get(libsumo::VAR_SIGNALS)))
+        a.braking = (sig->value & kBrakeLightBit) != 0;
+      a.yaw = SumoAngleToYaw(ang->value);
+      const Vec2 front(pos->x, pos->y);
+      // SUMO positions are the front bumper's (vehicles and persons alike).
+      a.center = front - Vec2(std::cos(a.yaw), std::sin(a.yaw)) * (0.5 * a.length);
+      world.actors.push_back(a);
+    }
+  }
+
+  int PickEdge(const std::vector<int>& pool) {
+    std::uniform_int_distribution<std::size_t> pick(0, pool.size() - 1);
+    return pool[pick(rng_)];
+  }
+
+  void SpawnVehicle(bool initial) {
+    if (car_edges_.size() < 2) return;
+    for (int attempt = 0; attempt < 10; ++attempt) {
+      const int from = PickEdge(car_edges_), to = PickEdge(car_edges_);
+      if (from == to) continue;
+      if (route_ && !initial && !route_->edge_indices.empty() && from == route_->edge_indices.front()) continue;
+      std::vector<std::string> edges;
+      try {
+        edges = Api::Simulation::findRoute(map_.edges[from].id, map_.edges[to].id, "DEFAULT_VEHTYPE").edges;
+      } catch (const libsumo::TraCIException&) {
+        continue;
+      }
+      double length = 0;
+      for (const std::string& e : edges) length += map_.edges[map_.FindEdge(e)].length;
+      if (edges.empty() || length < config_.vehicle_min_trip) continue;
+      const std::string id = "sd_v" + std::to_string(spawned_++);
+      try {
+        Api::Route::add(id + "_r", edges);
+        Api::Vehicle::add(id, id + "_r", "DEFAULT_VEHTYPE", "now", "best", initial ? "random_free" : "base", "max");
+      } catch (const libsumo::TraCIException&) {
+        continue;
+      }
+      return;
+    }
+  }
+
+  void SpawnPedestrian() {
+    if (walk_edges_.size() < 2) return;
+    for (int attempt = 0; attempt < 10; ++attempt) {
+      const int from = PickEdge(walk_edges_), to = PickEdge(walk_edges_);
+      if (from == to) continue;
+      std::vector<libsumo::TraCIStage> stages;
+      try {
+        stages = Api::Simulation::findIntermodalRoute(map_.edges[from].id, map_.edges[to].id, "", -1.0, 0, -1.0, -1.0, 0.0,
+                                                      libsumo::INVALID_DOUBLE_VALUE, 0.0, "DEFAULT_PEDTYPE");
+      } catch (const libsumo::TraCIException&) {
+        continue;
+      }
+      if (stages.empty() || stages.front().edges.empty()) continue;
+      std::uniform_real_distribution<double> u(0.0, 1.0);
+      const std::string id = "sd_p" + std::to_string(spawned_++);
+      try {
+        Api::Person::add(id, map_.edges[from].id, u(rng_) * map_.edges[from].length * 0.9);
+        for (const auto& st : stages) Api::Person::appendStage(id, st);
+      } catch (const libsumo::TraCIException&) {
+        try { Api::Person::remove(id); } catch (const libsumo::TraCIException&) {}
+        continue;
+      }
+      return;
+    }
+  }
+
+  std::string net_file_;
+  TrafficConfig config_;
+  RoadMap map_;
+  std::string additional_;
+  std::vector<int> car_edges_, walk_edges_;
+  std::mt19937_64 rng_;
+  std::unordered_map<std::string, int> uid_;
+  int next_uid_ = 0;
+  long spawned_ = 0;
+  std::int64_t tick_ = 0;
+  bool running_ = false;
+  const Route* route_ = nullptr;
+  std::vector<std::string> tls_state_;
+  std::vector<std::pair<double, double>> sizes_;  // length, width per uid
+};
+
+}  // namespace sd

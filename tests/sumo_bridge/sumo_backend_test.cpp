@@ -1,0 +1,126 @@
+// Integration tests of the SUMO backends on the bundled town01 (real SUMO).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "core/config_error.hpp"
+#include "core/route_builder.hpp"
+#include "sumo_bridge/sumo_sim.hpp"
+
+namespace sd {
+namespace {
+
+const std::string kTown01 = std::string(SD_SOURCE_DIR) + "/networks/town01/town01.net.xml";
+const std::vector<std::string> kRouteEdges = {"A0B0", "B0B1", "B1B2", "B2A2", "A2A1"};
+
+// Drives the ego along the route's waypoints at `speed` (no dynamics: a kinematic
+// replay) and hashes what SUMO reports back.
+struct EpisodeTrace {
+  std::size_t hash = 0;
+  int max_vehicles = 0, max_pedestrians = 0;
+  int red = 0, green = 0, yellow = 0;
+  std::vector<std::string> log;
+};
+
+EpisodeTrace RunEpisode(TrafficSim& sim, std::uint64_t seed, int ticks, double speed) {
+  Route route = BuildRoute(sim.map(), kRouteEdges, "t");
+  EgoState ego;
+  auto place = [&](double s) {
+    const auto& w = route.waypoints[std::min<std::size_t>(route.waypoints.size() - 1, static_cast<std::size_t>(s))];
+    ego.pose = {w.position.x(), w.position.y(), w.yaw};
+    ego.vx = speed;
+  };
+  place(5);
+  sim.Reset(seed, route, ego);
+  WorldState world;
+  EpisodeTrace trace;
+  std::hash<double> h;
+  double s = 5;
+  for (int t = 0; t < ticks; ++t) {
+    s += speed * 0.1;
+    place(s);
+    sim.SetEgo(ego, s);
+    sim.Step();
+    sim.Read(world);
+    int v = 0, p = 0;
+    for (const Actor& a : world.actors) {
+      (a.kind == ActorKind::Vehicle ? v : p)++;
+      trace.log.push_back(std::to_string(t) + " " + std::to_string(a.uid) + " " + std::to_string(a.center.x()) + " " + std::to_string(a.center.y()) + " " + std::to_string(a.length));
+      trace.hash = trace.hash * 31 + h(a.center.x()) + 7 * h(a.center.y()) + a.uid;
+    }
+    trace.max_vehicles = std::max(trace.max_vehicles, v);
+    trace.max_pedestrians = std::max(trace.max_pedestrians, p);
+    for (SignalState st : world.stop_lines) {
+      trace.red += st == SignalState::Red;
+      trace.green += st == SignalState::Green;
+      trace.yellow += st == SignalState::Yellow;
+    }
+  }
+  return trace;
+}
+
+TrafficConfig Busy(const std::string& backend) {
+  TrafficConfig c;
+  c.backend = backend;
+  c.vehicles = 40;
+  c.pedestrians = 40;
+  return c;
+}
+
+TEST(SumoBackend, LibsumoAndLibtraciGiveTheSameEpisode) {
+  EpisodeTrace a, b;
+  {
+    auto sim = MakeTrafficSim(kTown01, Busy("libsumo"));
+    a = RunEpisode(*sim, 3, 300, 5.0);
+  }
+  {
+    auto sim = MakeTrafficSim(kTown01, Busy("libtraci"));
+    EXPECT_STREQ(sim->backend_name(), "libtraci");
+    b = RunEpisode(*sim, 3, 300, 5.0);
+  }
+  EXPECT_GT(a.max_vehicles, 0);
+  EXPECT_GT(a.max_pedestrians, 0);
+  EXPECT_GT(a.red, 0);
+  EXPECT_GT(a.green, 0);
+  EXPECT_GT(a.yellow, 0);
+  for (std::size_t i = 0; i < std::min(a.log.size(), b.log.size()); ++i)
+    if (a.log[i] != b.log[i]) { ADD_FAILURE() << a.log[i] << " vs " << b.log[i]; break; }
+  EXPECT_EQ(a.hash, b.hash);
+  EXPECT_EQ(a.max_pedestrians, b.max_pedestrians);
+  EXPECT_EQ(a.red, b.red);
+  EXPECT_EQ(a.max_vehicles, b.max_vehicles);
+}
+
+TEST(SumoBackend, SameSeedSameEpisodeDifferentSeedDifferent) {
+  auto sim = MakeTrafficSim(kTown01, Busy("libsumo"));
+  const EpisodeTrace a = RunEpisode(*sim, 11, 150, 4.0);
+  const EpisodeTrace b = RunEpisode(*sim, 11, 150, 4.0);
+  const EpisodeTrace c = RunEpisode(*sim, 12, 150, 4.0);
+  EXPECT_EQ(a.hash, b.hash);
+  EXPECT_NE(a.hash, c.hash);
+}
+
+TEST(SumoBackend, SecondLibsumoSimulationIsRefused) {
+  auto first = MakeTrafficSim(kTown01, Busy("libsumo"));
+  try {
+    auto second = MakeTrafficSim(kTown01, Busy("libsumo"));
+    FAIL() << "a second libsumo simulation was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("only one"), std::string::npos) << e.what();
+  }
+  first.reset();
+  EXPECT_NO_THROW(MakeTrafficSim(kTown01, Busy("libsumo")));
+}
+
+TEST(SumoBackend, RouterFindsAConnectedRoute) {
+  auto sim = MakeTrafficSim(kTown01, Busy("libsumo"));
+  const auto edges = sim->FindRoute("A0B0", "A2A1");
+  ASSERT_FALSE(edges.empty());
+  EXPECT_EQ(edges.front(), "A0B0");
+  EXPECT_EQ(edges.back(), "A2A1");
+  EXPECT_NO_THROW(BuildRoute(sim->map(), edges, "found"));
+}
+
+}  // namespace
+}  // namespace sd
