@@ -69,7 +69,9 @@ double PolylineLength(const Polyline& line) {
 
 std::vector<double> CumulativeLength(const Polyline& line) {
   std::vector<double> cum(line.size(), 0.0);
-  for (std::size_t i = 1; i < line.size(); ++i) cum[i] = cum[i - 1] + (line[i] - line[i - 1]).norm();
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    cum[i] = cum[i - 1] + (line[i] - line[i - 1]).norm();
+  }
   return cum;
 }
 

@@ -39,7 +39,8 @@ RouteScore ScoreRoute(const EventList& events, double route_completion, double o
     is *= Factor(e.type, factors);
     if (e.type != EventType::RouteCompleted) ++score.infractions[EventName(e.type)];
   }
-  const double outside = std::isfinite(outside_fraction) ? std::clamp(outside_fraction, 0.0, 1.0) : 0.0;
+  const double outside =
+      std::isfinite(outside_fraction) ? std::clamp(outside_fraction, 0.0, 1.0) : 0.0;
   is *= std::max(0.0, 1.0 - outside);
   score.route_completion =
       std::isfinite(route_completion) ? std::clamp(route_completion, 0.0, 1.0) : 0.0;

@@ -1,1 +1,87 @@
-int main() { return 0; }
+// The sumodrive program: `batch`, `bench`, `render-bev`. Configuration and input errors
+// print one message naming the file and key and exit with status 2; a missed `expect:`
+// bound in `batch` exits 1.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <sstream>
+
+#include "core/config_error.hpp"
+#include "experiments/batch_runner.hpp"
+#include "experiments/bench_runner.hpp"
+#include "experiments/render_bev.hpp"
+
+namespace {
+
+std::vector<int> ParseSeeds(const std::string& s) {
+  std::vector<int> seeds;
+  std::stringstream ss(s);
+  std::string tok;
+  while (std::getline(ss, tok, ',')) {
+    try {
+      std::size_t used = 0;
+      seeds.push_back(std::stoi(tok, &used));
+      if (used != tok.size()) throw std::invalid_argument(tok);
+    } catch (const std::exception&) {
+      throw sd::ConfigError("", "--seeds", "expected comma-separated integers, got '" + s + "'", "e.g. --seeds 0,1,2");
+    }
+  }
+  return seeds;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"sumodrive: sensorimotor RL for urban driving on SUMO"};
+  app.require_subcommand(1);
+
+  sd::BatchOptions batch;
+  std::string seeds;
+  auto* b = app.add_subcommand("batch", "evaluate an agent on every route x seed of a config (leaderboard scoring)");
+  b->add_option("--config", batch.config_file, "experiment YAML")->required()->check(CLI::ExistingFile);
+  b->add_option("--out", batch.out_dir, "output folder (default runs/<config name>)");
+  b->add_option("--seeds", seeds, "comma-separated seeds (default: the config's)");
+  b->add_option("--agent", batch.agent, "autopilot | ppo:CHECKPOINT")->default_val("autopilot");
+  b->add_flag("--resume", batch.resume, "skip episodes already in OUT/summary.json");
+  b->add_flag("--quiet", batch.quiet, "no per-episode progress");
+
+  sd::BenchOptions bench;
+  auto* be = app.add_subcommand("bench", "steps per second of each stage, as JSON");
+  be->add_option("--config", bench.config_file, "experiment YAML")->required()->check(CLI::ExistingFile);
+  be->add_option("--steps", bench.steps, "steps per stage")->default_val(2000)->check(CLI::PositiveNumber);
+  be->add_flag("--json", bench.json, "print one JSON object");
+
+  sd::RenderBevOptions render;
+  auto* rb = app.add_subcommand("render-bev", "PNG frames and a video of one episode's colour BEV");
+  rb->add_option("--config", render.config_file, "experiment YAML")->required()->check(CLI::ExistingFile);
+  rb->add_option("--out", render.out_dir, "output folder")->required();
+  rb->add_option("--seed", render.seed, "episode seed")->default_val(0);
+  rb->add_option("--route", render.route, "route index in the config")->default_val(0);
+  rb->add_option("--max-frames", render.max_frames, "frame limit")->default_val(3000);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+  try {
+    if (*b) {
+      if (!seeds.empty()) batch.seeds = ParseSeeds(seeds);
+      return sd::RunBatch(batch);
+    }
+    if (*be) return sd::RunBench(bench);
+    if (*rb) return sd::RunRenderBev(render);
+  } catch (const sd::ConfigError& e) {
+    std::fprintf(stderr, "sumodrive: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sumodrive: error: %s\n", e.what());
+    return 3;
+  }
+  return 0;
+}

@@ -1,1 +1,137 @@
-// placeholder
+#include "rl/driving_env.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+#include "core/config_error.hpp"
+#include "core/lane_locator.hpp"
+#include "render/bev/gt_channel_source.hpp"
+#include "sumo_bridge/sumo_sim.hpp"
+
+namespace sd {
+
+EgoControl ActionToControl(const std::array<double, 2>& action) {
+  EgoControl c;
+  const double acc = std::clamp(action[0], -1.0, 1.0);
+  c.throttle = acc >= 0 ? acc : 0.0;
+  c.brake = acc < 0 ? -acc : 0.0;
+  c.steer = std::clamp(action[1], -1.0, 1.0);
+  return c;
+}
+
+DrivingEnv::DrivingEnv(EnvConfig config, std::unique_ptr<TrafficSim> sim)
+    : config_(std::move(config)), sim_(std::move(sim)) {
+  if (!sim_) sim_ = MakeTrafficSim(config_.net_file, config_.traffic);
+  monitor_ = std::make_unique<EpisodeMonitor>(sim_->map(), config_.monitors);
+  roads_ = std::make_unique<LaneLocator>(sim_->map());
+  bev_ = std::make_shared<BevRasterizer>(sim_->map(), config_.bev);
+  for (const auto& [key, source] : config_.observation.sources)
+    if (std::find(ChannelKeyOrder().begin(), ChannelKeyOrder().end(), key) == ChannelKeyOrder().end())
+      throw ConfigError("", "observation." + key, "unknown channel key",
+                        "use road, lane, route, vehicles, pedestrians, stop_zone");
+  for (const std::string& key : ChannelKeyOrder()) {
+    auto it = config_.observation.sources.find(key);
+    const std::string source = it == config_.observation.sources.end() ? "gt" : it->second;
+    if (source == "off") continue;
+    sources_.push_back(MakeGtChannelSource(key, source, bev_));
+  }
+  obs_.height = config_.bev.height;
+  obs_.width = config_.bev.width;
+  obs_.channels = 0;
+  for (const auto& s : sources_) obs_.channels += s->num_planes();
+  obs_.bev.assign(static_cast<std::size_t>(obs_.channels) * obs_.height * obs_.width, 0);
+  world_.dt = config_.dt;
+}
+
+DrivingEnv::~DrivingEnv() = default;
+
+TickContext DrivingEnv::Context() const {
+  TickContext ctx;
+  ctx.map = &sim_->map();
+  ctx.route = &route_;
+  ctx.world = &world_;
+  ctx.route_index = monitor_->progress().index;
+  ctx.next_stop_sign = monitor_->next_stop_sign();
+  return ctx;
+}
+
+const Observation& DrivingEnv::Reset(std::uint64_t seed, const Route& route) {
+  route_ = route;
+  world_ = WorldState{};
+  world_.dt = config_.dt;
+  EgoState& ego = world_.ego;
+  ego.length = config_.vehicle.length;
+  ego.width = config_.vehicle.width;
+  const double s0 = std::min(route_.length, config_.start_offset + 0.5 * ego.length);
+  const Pose2 start = PoseAtArcLength([&] {
+    Polyline p;
+    p.reserve(route_.waypoints.size());
+    for (const auto& w : route_.waypoints) p.push_back(w.position);
+    return p;
+  }(), s0);
+  ego.pose = start;
+  sensor_rng_.seed(seed ^ 0x5eed5eedULL);
+  prev_steer_ = 0;
+  sim_->Reset(seed, route_, ego);
+  sim_->Read(world_);
+  monitor_->Reset(route_, world_);
+  for (auto& s : sources_) s->Reset();
+  BuildObservation();
+  return obs_;
+}
+
+StepResult DrivingEnv::Step(const std::array<double, 2>& action) { return StepControl(ActionToControl(action)); }
+
+StepResult DrivingEnv::StepControl(const EgoControl& control) {
+  StepResult result;
+  if (monitor_->done()) {
+    result.terminated = true;
+    result.info.end = monitor_->end();
+    return result;
+  }
+  // 1-2: apply control, integrate the ego.
+  if (!StepVehicle(config_.vehicle, control, config_.dt, world_.ego)) {
+    monitor_->ReportNumericalError(world_);
+  } else {
+    // 3-5: push the ego into SUMO, step SUMO, read actors and signals.
+    sim_->SetEgo(world_.ego, monitor_->progress().s);
+    sim_->Step();
+    sim_->Read(world_);
+  }
+  ++world_.tick;
+  // 6: monitors.
+  const EventList& events = monitor_->Update(world_);
+  result.info.events = events;
+  // 7-8: sensors and the observation.
+  BuildObservation();
+  // 9: reward and termination.
+  result.info.reward = RoachReward(config_.reward, world_, *monitor_, events, prev_steer_, roads_.get());
+  prev_steer_ = world_.ego.control.steer;
+  result.reward = result.info.reward.total();
+  result.info.end = monitor_->end();
+  result.info.route_completion = monitor_->route_completion();
+  result.info.affected_by_red_light = monitor_->affected_by_red_light(world_);
+  result.truncated = monitor_->end() == EpisodeEnd::Timeout;
+  result.terminated = monitor_->done() && !result.truncated;
+  return result;
+}
+
+void DrivingEnv::BuildObservation() {
+  const TickContext ctx = Context();
+  std::uint8_t* out = obs_.bev.data();
+  const int plane = obs_.height * obs_.width;
+  for (auto& s : sources_) s->Observe(ctx);
+  for (auto& s : sources_) {
+    s->Fill(ctx, out, obs_.height, obs_.width);
+    out += static_cast<std::ptrdiff_t>(s->num_planes()) * plane;
+  }
+  const EgoState& ego = world_.ego;
+  obs_.measurements = {static_cast<float>(ego.control.throttle), static_cast<float>(ego.control.steer),
+                       static_cast<float>(ego.control.brake), static_cast<float>(ego.gear / 5.0),
+                       static_cast<float>(ego.vx), static_cast<float>(ego.vy)};
+  if (sim_->map().geo.valid()) obs_.gnss = ReadGnss(sim_->map().geo, ego, config_.noise, sensor_rng_);
+  obs_.imu = ReadImu(ego, config_.noise, sensor_rng_);
+  obs_.speed = ReadSpeedometer(ego, config_.noise, sensor_rng_);
+}
+
+}  // namespace sd

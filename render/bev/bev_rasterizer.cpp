@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <unordered_map>
 
-#include <opencv2/imgproc.hpp>
+#include "render/bev/convex_fill.hpp"
 
 namespace sd {
 namespace {
@@ -15,10 +16,14 @@ constexpr int kShift = 3;  // fractional bits for OpenCV drawing
 
 int Restrictiveness(SignalState s) {
   switch (s) {
-    case SignalState::Red: return 3;
-    case SignalState::Yellow: return 2;
-    case SignalState::Green: return 1;
-    default: return 0;
+    case SignalState::Red:
+      return 3;
+    case SignalState::Yellow:
+      return 2;
+    case SignalState::Green:
+      return 1;
+    default:
+      return 0;
   }
 }
 
@@ -121,8 +126,7 @@ void BevRasterizer::ComputeLights(const TickContext& ctx, Snapshot& snap) {
   q.max = ego + Vec2(d, d);
   signal_grid_.Query(q, scratch_);
   auto state_of = [&](int k) {
-    return k < static_cast<int>(world.stop_lines.size()) ? world.stop_lines[k]
-                                                          : SignalState::None;
+    return k < static_cast<int>(world.stop_lines.size()) ? world.stop_lines[k] : SignalState::None;
   };
   auto on_route = [&](int k) {
     if (!ctx.route) return false;
@@ -149,10 +153,17 @@ void BevRasterizer::ComputeLights(const TickContext& ctx, Snapshot& snap) {
     }
     std::uint8_t value = 0;
     switch (state_of(chosen)) {
-      case SignalState::Green: value = spec_.light_green; break;
-      case SignalState::Yellow: value = spec_.light_yellow; break;
-      case SignalState::Red: value = spec_.light_red; break;
-      default: continue;  // None: not drawn
+      case SignalState::Green:
+        value = spec_.light_green;
+        break;
+      case SignalState::Yellow:
+        value = spec_.light_yellow;
+        break;
+      case SignalState::Red:
+        value = spec_.light_red;
+        break;
+      default:
+        continue;  // None: not drawn
     }
     const StopLine& sl = map_.stop_lines[chosen];
     snap.lights.push_back({sl.left, sl.right, value});
@@ -199,7 +210,6 @@ void BevRasterizer::Render(const TickContext& ctx, std::uint8_t* out) {
   const std::size_t P = static_cast<std::size_t>(w) * h;
   const Pose2& ego = ctx.world->ego.pose;
   const BevFrame frame(spec_, ego);
-  auto plane = [&](int k) { return cv::Mat(h, w, CV_8UC1, out + k * P); };
 
   // Static planes (also clear them).
   tiles_.Render(ego, out + bev::kRoad * P, out + bev::kLane * P);
@@ -212,47 +222,55 @@ void BevRasterizer::Render(const TickContext& ctx, std::uint8_t* out) {
     const int n = static_cast<int>(wps.size());
     const int first = std::clamp(ctx.route_index, 0, n - 1);
     const int last = std::min(n, first + spec_.route_points);
+    route_px_.clear();
+    for (int k = first; k < last; ++k) route_px_.push_back(frame.ToPixel(wps[k].position));
+    // Straight runs need 2 points, not one per metre: simplify to within 0.25 px first.
+    if (route_px_.size() >= 3)
+      cv::approxPolyDP(route_px_, route_simple_, 0.25, false);
+    else
+      route_simple_ = route_px_;
     pts_.clear();
-    for (int k = first; k < last; ++k) pts_.push_back(frame.ToFixed(wps[k].position, kShift));
+    const float kf = static_cast<float>(1 << kShift);
+    for (const cv::Point2f& q : route_simple_)
+      pts_.emplace_back(cvRound(q.x * kf), cvRound(q.y * kf));
     if (pts_.size() >= 2) {
-      cv::Mat m = plane(bev::kRoute);
+      cv::Mat m(h, w, CV_8UC1, out + bev::kRoute * P);
       const cv::Point* data = pts_.data();
       const int count = static_cast<int>(pts_.size());
-      cv::polylines(m, &data, &count, 1, false, cv::Scalar(255), spec_.route_width_px,
-                    cv::LINE_8, kShift);
+      cv::polylines(m, &data, &count, 1, false, cv::Scalar(255), spec_.route_width_px, cv::LINE_8,
+                    kShift);
     }
   }
 
   // Dynamic planes, past snapshots drawn in the current ego frame.
   const float margin = 4.0f * static_cast<float>(spec_.pixels_per_meter);  // px, culling slack
-  auto draw_boxes = [&](cv::Mat& m, const std::vector<Box>& boxes) {
-    cv::Point p[4];
+  auto draw_boxes = [&](std::uint8_t* m, const std::vector<Box>& boxes) {
+    cv::Point2f p[4];
     for (const Box& b : boxes) {
       const cv::Point2f c = frame.ToPixel(b.center);
       const float r = margin + static_cast<float>((b.hl + b.hw) * spec_.pixels_per_meter);
       if (c.x < -r || c.y < -r || c.x > w + r || c.y > h + r) continue;
       const Vec2 f(b.c * b.hl, b.s * b.hl), l(-b.s * b.hw, b.c * b.hw);
-      p[0] = frame.ToFixed(b.center + f + l, kShift);
-      p[1] = frame.ToFixed(b.center - f + l, kShift);
-      p[2] = frame.ToFixed(b.center - f - l, kShift);
-      p[3] = frame.ToFixed(b.center + f - l, kShift);
-      cv::fillConvexPoly(m, p, 4, cv::Scalar(255), cv::LINE_8, kShift);
+      p[0] = frame.ToPixel(b.center + f + l);
+      p[1] = frame.ToPixel(b.center - f + l);
+      p[2] = frame.ToPixel(b.center - f - l);
+      p[3] = frame.ToPixel(b.center + f - l);
+      FillConvex(m, w, h, p, 4, 255);
     }
   };
+  const float line_px = static_cast<float>(spec_.stop_line_width_px);
   for (int k = 0; k < bev::kHistory; ++k) {
     const Snapshot* s = SlotSnapshot(k);
     if (!s) continue;
-    cv::Mat veh = plane(bev::kVehicles + k), ped = plane(bev::kPedestrians + k),
-            stop = plane(bev::kStopLines + k);
-    draw_boxes(veh, s->vehicles);
-    draw_boxes(ped, s->pedestrians);
+    draw_boxes(out + (bev::kVehicles + k) * P, s->vehicles);
+    draw_boxes(out + (bev::kPedestrians + k) * P, s->pedestrians);
+    std::uint8_t* stop = out + (bev::kStopLines + k) * P;
     for (const Line& ln : s->lights)
-      cv::line(stop, frame.ToFixed(ln.left, kShift), frame.ToFixed(ln.right, kShift),
-               cv::Scalar(ln.value), spec_.stop_line_width_px, cv::LINE_8, kShift);
+      FillBand(stop, w, h, frame.ToPixel(ln.left), frame.ToPixel(ln.right), line_px, ln.value);
     if (s->has_zone) {
-      cv::Point p[4];
-      for (int c = 0; c < 4; ++c) p[c] = frame.ToFixed(s->zone[c], kShift);
-      cv::fillConvexPoly(stop, p, 4, cv::Scalar(spec_.stop_zone_value), cv::LINE_8, kShift);
+      cv::Point2f p[4];
+      for (int c = 0; c < 4; ++c) p[c] = frame.ToPixel(s->zone[c]);
+      FillConvex(stop, w, h, p, 4, spec_.stop_zone_value);
     }
   }
 }

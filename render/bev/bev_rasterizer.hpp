@@ -71,14 +71,15 @@ class BevRasterizer {
   const RoadMap& map_;
   BevSpec spec_;
   StaticTileCache tiles_;
-  TileGrid signal_grid_;                      // signal stop-line groups per cell
-  std::vector<std::vector<int>> groups_;      // signal stop lines sharing one from_lane
+  TileGrid signal_grid_;                  // signal stop-line groups per cell
+  std::vector<std::vector<int>> groups_;  // signal stop lines sharing one from_lane
   std::vector<Snapshot> ring_;
-  int head_ = -1;   // ring index of the newest snapshot
-  int count_ = 0;   // snapshots held
+  int head_ = -1;                // ring index of the newest snapshot
+  int count_ = 0;                // snapshots held
   std::int64_t generation_ = 0;  // bumped on every history change
   std::vector<int> scratch_;
   std::vector<cv::Point> pts_;
+  std::vector<cv::Point2f> route_px_, route_simple_;
 
   // Planes() cache.
   std::vector<std::uint8_t> buffer_;

@@ -8,7 +8,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-
 #include <opencv2/core/types.hpp>
 
 #include "core/geometry.hpp"
@@ -28,27 +27,27 @@ constexpr int kNumPlanes = 15;
 }  // namespace bev
 
 struct BevSpec {
-  int width = 192, height = 192;       // px
-  double pixels_per_meter = 5.0;       // px/m
-  int ego_col = 96;                    // px, column of the ego box centre
-  int ego_from_bottom = 40;            // px, ego centre above the bottom edge (row 152)
+  int width = 192, height = 192;  // px
+  double pixels_per_meter = 5.0;  // px/m
+  int ego_col = 96;               // px, column of the ego box centre
+  int ego_from_bottom = 40;       // px, ego centre above the bottom edge (row 152)
   // Per-tick history buffer indices of the 4 history planes (-1 = current tick), oldest first.
   std::array<int, bev::kHistory> history = {-16, -11, -6, -1};
-  int route_points = 80;               // dense route waypoints drawn (1 m apart)
-  int route_width_px = 16;             // px, route polyline thickness
-  int stop_line_width_px = 6;          // px, stop line thickness
-  int marking_width_px = 2;            // px, lane marking thickness
-  double light_distance = 50.0;        // m, signal stop lines drawn within this of the ego
-  double object_range = 39.0;          // m, actors drawn within this of the ego (at that time)
-  double pedestrian_scale = 2.0;       // pedestrian boxes drawn this many times larger
+  int route_points = 80;                    // dense route waypoints drawn (1 m apart)
+  int route_width_px = 16;                  // px, route polyline thickness
+  int stop_line_width_px = 6;               // px, stop line thickness
+  int marking_width_px = 2;                 // px, lane marking thickness
+  double light_distance = 50.0;             // m, signal stop lines drawn within this of the ego
+  double object_range = 39.0;               // m, actors drawn within this of the ego (at that time)
+  double pedestrian_scale = 2.0;            // pedestrian boxes drawn this many times larger
   double pedestrian_min_half_extent = 0.8;  // m, after scaling
-  double stop_zone_length = 4.0;       // m of lane before a stop-sign stop line
-  double red_light_distance = 18.0;    // m, gt_binary: "affected by a red light" range
+  double stop_zone_length = 4.0;            // m of lane before a stop-sign stop line
+  double red_light_distance = 18.0;         // m, gt_binary: "affected by a red light" range
   std::uint8_t marking_solid = 255, marking_broken = 120;
   std::uint8_t light_green = 80, light_yellow = 170, light_red = 255;
   std::uint8_t stop_zone_value = 255;
-  double tile_size = 64.0;             // m, side of a cached static tile (world-aligned)
-  int max_cached_tiles = 16;           // LRU capacity of the static tile cache
+  double tile_size = 64.0;    // m, side of a cached static tile (world-aligned)
+  int max_cached_tiles = 16;  // LRU capacity of the static tile cache
 
   int ego_row() const { return height - ego_from_bottom; }
   int plane_size() const { return width * height; }
@@ -63,14 +62,19 @@ inline BevSpec DefaultBevSpec() { return {}; }
 class BevFrame {
  public:
   BevFrame(const BevSpec& spec, const Pose2& ego)
-      : ex_(ego.x), ey_(ego.y), c_(std::cos(ego.yaw)), s_(std::sin(ego.yaw)),
-        ppm_(spec.pixels_per_meter), col0_(spec.ego_col), row0_(spec.ego_row()) {}
+      : ex_(ego.x),
+        ey_(ego.y),
+        c_(std::cos(ego.yaw)),
+        s_(std::sin(ego.yaw)),
+        ppm_(spec.pixels_per_meter),
+        col0_(spec.ego_col),
+        row0_(spec.ego_row()) {}
 
   // Float pixel (x = col, y = row) of a map-frame point.
   cv::Point2f ToPixel(const Vec2& p) const {
     const double dx = p.x() - ex_, dy = p.y() - ey_;
-    const double fwd = dx * c_ + dy * s_;     // m ahead
-    const double right = dx * s_ - dy * c_;   // m to the right
+    const double fwd = dx * c_ + dy * s_;    // m ahead
+    const double right = dx * s_ - dy * c_;  // m to the right
     return {static_cast<float>(col0_ + ppm_ * right), static_cast<float>(row0_ - ppm_ * fwd)};
   }
   // Fixed-point pixel with `shift` fractional bits (for cv::fillPoly & co).

@@ -23,8 +23,7 @@ constexpr KeyPlanes kKeys[] = {
 
 class GtSource final : public ChannelSource {
  public:
-  GtSource(std::string key, int first, int count, bool binary,
-           std::shared_ptr<BevRasterizer> r)
+  GtSource(std::string key, int first, int count, bool binary, std::shared_ptr<BevRasterizer> r)
       : key_(std::move(key)), first_(first), count_(count), binary_(binary), r_(std::move(r)) {}
 
   const std::string& key() const override { return key_; }
@@ -35,9 +34,8 @@ class GtSource final : public ChannelSource {
   void Fill(const TickContext& ctx, std::uint8_t* planes, int height, int width) override {
     const BevSpec& spec = r_->spec();
     if (height != spec.height || width != spec.width)
-      throw std::invalid_argument("GtSource(" + key_ + "): plane size " +
-                                  std::to_string(height) + "x" + std::to_string(width) +
-                                  " does not match the BEV spec");
+      throw std::invalid_argument("GtSource(" + key_ + "): plane size " + std::to_string(height) +
+                                  "x" + std::to_string(width) + " does not match the BEV spec");
     const std::size_t P = static_cast<std::size_t>(spec.plane_size());
     if (binary_) {
       for (int k = 0; k < count_; ++k)

@@ -1,14 +1,14 @@
 // StaticTileCache: the road and lane-marking BEV planes, rasterised once per world-aligned
 // square tile (BevSpec::tile_size metres at BevSpec::pixels_per_meter) and kept in a small LRU
-// cache. The ego view is composed by warping the few tiles under the BEV footprint. A per-tile
+// cache. The ego view is composed by nearest-neighbour affine sampling of the few tiles under
+// the BEV footprint (an own loop: cv::warpAffine cost 73 us per plane here). A per-tile
 // index (TileGrid) of lanes and markings, built once, keeps the per-tick cost and memory
 // independent of the network size (no raster of the whole map is ever allocated).
 #pragma once
 
 #include <cstdint>
-#include <vector>
-
 #include <opencv2/core/mat.hpp>
+#include <vector>
 
 #include "core/road_map.hpp"
 #include "render/bev/bev_spec.hpp"
@@ -40,21 +40,26 @@ class StaticTileCache {
   struct Tile {
     int id = -1;
     long long last_used = 0;
-    cv::Mat road, lane;  // tile_pixels() square, CV_8UC1
+    cv::Mat both;  // tile_pixels() square, CV_8UC2: (road, lane) interleaved
   };
   static constexpr int kMargin = 2;  // px of overlap so seams never leave gaps
   static constexpr int kShift = 3;   // fractional bits for OpenCV drawing
 
   const Tile& GetTile(int i, int j);
+  // Copies the tile's pixels into the BEV rectangle [x0, x1) x [y0, y1); M maps tile pixels
+  // to BEV pixels.
+  void SampleTile(const Tile& t, const double M[2][3], int x0, int y0, int x1, int y1,
+                  std::uint8_t* road, std::uint8_t* lane) const;
 
   const RoadMap& map_;
   BevSpec spec_;
-  int tile_px_ = 0;        // pixels per tile side, without margin
-  double tile_m_ = 0;      // metres per tile side (tile_px_ / ppm)
+  int tile_px_ = 0;    // pixels per tile side, without margin
+  double tile_m_ = 0;  // metres per tile side (tile_px_ / ppm)
   int capacity_ = 16;
-  TileGrid lanes_;         // drivable lanes per tile
-  TileGrid markings_;      // markings per tile (same cells as lanes_)
+  TileGrid lanes_;     // drivable lanes per tile
+  TileGrid markings_;  // markings per tile (same cells as lanes_)
   std::vector<Tile> tiles_;
+  cv::Mat scratch_road_, scratch_lane_;  // rasterisation scratch
   long long clock_ = 0, rasterised_ = 0;
 };
 

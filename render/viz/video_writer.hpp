@@ -5,9 +5,8 @@
 #pragma once
 
 #include <memory>
-#include <string>
-
 #include <opencv2/core/mat.hpp>
+#include <string>
 
 namespace cv {
 class VideoWriter;
@@ -16,10 +15,10 @@ class VideoWriter;
 namespace sd {
 
 struct VideoWriterOptions {
-  double fps = 10.0;            // frames per second of the video
-  bool write_png = true;        // frame_%05d.png per frame
-  bool write_video = true;      // <name>.mp4 (or .avi)
-  std::string name = "video";   // video file stem
+  double fps = 10.0;           // frames per second of the video
+  bool write_png = true;       // frame_%05d.png per frame
+  bool write_video = true;     // <name>.mp4 (or .avi)
+  std::string name = "video";  // video file stem
 };
 
 class VideoWriter {

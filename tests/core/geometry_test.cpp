@@ -120,7 +120,7 @@ TEST(Geometry, ResampleKeepsEndsAndSpacing) {
 
 TEST(Geometry, OffsetPolylineMitred) {
   const Polyline l{{0, 0}, {10, 0}, {10, 10}};
-  const Polyline o = OffsetPolyline(l, 1.0);  // left of a left... right turn: inner side
+  const Polyline o = OffsetPolyline(l, 1.0);  // left = inner side of this left turn
   ASSERT_EQ(o.size(), 3u);
   EXPECT_NEAR(o[0].y(), 1, 1e-12);
   EXPECT_NEAR(o[1].x(), 9, 1e-12);  // mitre corner of the inner side

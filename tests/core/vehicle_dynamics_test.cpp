@@ -21,7 +21,7 @@ EgoState AtSpeed(double v) {
   return e;
 }
 
-// Holds `speed` with a proportional throttle/brake while steering `steer`; returns the ego.
+// Holds `speed` with a gentle proportional throttle (no brake) while steering `steer`.
 EgoState HoldSpeed(const VehicleParams& p, double speed, double steer, double seconds) {
   EgoState e = AtSpeed(speed);
   const int ticks = static_cast<int>(seconds / kDt);
@@ -29,8 +29,7 @@ EgoState HoldSpeed(const VehicleParams& p, double speed, double steer, double se
     const double err = speed - e.vx;
     EgoControl c;
     c.steer = steer;
-    c.throttle = std::clamp(0.15 + 2.0 * err, 0.0, 1.0);
-    c.brake = std::clamp(-2.0 * err, 0.0, 1.0);
+    c.throttle = std::clamp(0.05 + 0.3 * err, 0.0, 1.0);
     EXPECT_TRUE(StepVehicle(p, c, kDt, e));
   }
   return e;
@@ -111,7 +110,7 @@ TEST(VehicleDynamics, LowSpeedRadiusIsKinematic) {
   // Radius of the rear-axle path: L / tan(delta) for a kinematic bicycle.
   const double r_rear = std::hypot(e.vx, e.vy - lr * e.yaw_rate) / std::abs(e.yaw_rate);
   const double expected = p.wheelbase / std::tan(delta);
-  EXPECT_NEAR(r_rear, expected, 0.03 * expected);
+  EXPECT_NEAR(r_rear, expected, 0.01 * expected);
   EXPECT_NEAR(e.vx, 2.0, 0.1);
   EXPECT_GT(e.yaw_rate, 0.0);  // + steer turns left
 }
@@ -122,7 +121,8 @@ TEST(VehicleDynamics, HighSpeedRadiusFollowsUndersteerGradient) {
   const EgoState e = HoldSpeed(p, v, steer, 30.0);
   const double L = p.wheelbase, lf = p.cg_to_front, lr = L - lf;
   // delta = L/R + K a_y with K = (m/L)(lr/Cf - lf/Cr)  =>  R = (L + K v^2) / delta.
-  const double K = p.mass / L * (lr / p.cornering_stiffness_front - lf / p.cornering_stiffness_rear);
+  const double K =
+      p.mass / L * (lr / p.cornering_stiffness_front - lf / p.cornering_stiffness_rear);
   const double speed = e.speed();
   const double r = speed / std::abs(e.yaw_rate);
   const double delta = e.steer_angle;
@@ -148,7 +148,8 @@ TEST(VehicleDynamics, ThrottleAcceleratesAndTopSpeedBounded) {
   double lo = 1, hi = 200;
   for (int i = 0; i < 100; ++i) {
     const double m = 0.5 * (lo + hi);
-    const double resist = 0.5 * p.air_density * p.drag_area * m * m + p.rolling_resistance * p.mass * kG;
+    const double resist =
+        0.5 * p.air_density * p.drag_area * m * m + p.rolling_resistance * p.mass * kG;
     (p.max_power / m > resist ? lo : hi) = m;
   }
   double prev = e.vx;

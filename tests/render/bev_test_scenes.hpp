@@ -88,8 +88,7 @@ inline RoadMap GridNetwork(double width, double height, double spacing) {
   return map;
 }
 
-inline Actor MakeActor(int uid, ActorKind kind, Vec2 c, double yaw, double length,
-                       double width) {
+inline Actor MakeActor(int uid, ActorKind kind, Vec2 c, double yaw, double length, double width) {
   Actor a;
   a.uid = uid;
   a.kind = kind;

@@ -1,0 +1,202 @@
+#include "core/episode_monitor.hpp"
+
+#include <cmath>
+
+namespace sd {
+
+MonitorConfig DefaultLeaderboardMonitors() { return MonitorConfig{}; }
+
+MonitorConfig DefaultTrainingMonitors() {
+  MonitorConfig c;
+  c.mode = "training";
+  c.deviation_limit = 3.5;
+  c.blocked_time = 90.0;
+  c.end_on_collision = true;
+  c.end_on_red_light = true;
+  c.end_on_stop_sign = false;
+  return c;
+}
+
+const char* EpisodeEndName(EpisodeEnd end) {
+  switch (end) {
+    case EpisodeEnd::None: return "running";
+    case EpisodeEnd::Completed: return "completed";
+    case EpisodeEnd::Timeout: return "timeout";
+    case EpisodeEnd::Blocked: return "blocked";
+    case EpisodeEnd::Deviation: return "deviation";
+    case EpisodeEnd::Collision: return "collision";
+    case EpisodeEnd::RedLight: return "red_light";
+    case EpisodeEnd::StopSign: return "stop_sign";
+    case EpisodeEnd::NumericalError: return "numerical_error";
+  }
+  return "unknown";
+}
+
+EpisodeMonitor::EpisodeMonitor(const RoadMap& map, MonitorConfig config)
+    : map_(map), config_(std::move(config)), lanes_(map) {}
+
+void EpisodeMonitor::Reset(const Route& route, const WorldState& world) {
+  route_ = &route;
+  tracker_.Reset(route, world.ego.pose);
+  tick_events_.clear();
+  all_.clear();
+  end_ = EpisodeEnd::None;
+  touching_.clear();
+  const double half = 0.5 * world.ego.length;
+  prev_front_s_ = tracker_.progress().s + half;
+  prev_rear_s_ = tracker_.progress().s - half;
+  next_stop_ = 0;
+  while (next_stop_ < route.stops.size() && route.stops[next_stop_].s < prev_rear_s_) ++next_stop_;
+  stop_min_speed_ = 1e9;
+  still_time_ = 0;
+  outside_m_ = 0;
+  outside_ = false;
+  prev_lateral_ = std::abs(tracker_.progress().lateral);
+  prev_pos_ = world.ego.pose.position();
+  completed_ = false;
+}
+
+void EpisodeMonitor::Emit(EventType type, const WorldState& world, int actor, double value) {
+  Event e{type, world.time(), world.ego.pose.x, world.ego.pose.y, actor, value};
+  tick_events_.push_back(e);
+  all_.push_back(e);
+}
+
+void EpisodeMonitor::ReportNumericalError(const WorldState& world) {
+  tick_events_.clear();
+  Emit(EventType::NumericalError, world);
+  end_ = EpisodeEnd::NumericalError;
+}
+
+const EventList& EpisodeMonitor::Update(const WorldState& world) {
+  tick_events_.clear();
+  if (done()) return tick_events_;
+  const EgoState& ego = world.ego;
+  const RouteProgress& p = tracker_.Update(ego.pose);
+  const double half = 0.5 * ego.length;
+
+  // Collisions (rising edge per actor).
+  const OrientedBox ego_box = ego.Box();
+  std::set<int> touching;
+  for (const Actor& a : world.actors) {
+    if ((a.center - ego_box.center).squaredNorm() > 100.0) continue;
+    if (!BoxesOverlap(ego_box, a.Box())) continue;
+    touching.insert(a.uid);
+    if (touching_.count(a.uid)) continue;
+    Emit(a.kind == ActorKind::Vehicle ? EventType::CollisionVehicle : EventType::CollisionPedestrian, world, a.uid);
+    if (config_.end_on_collision) end_ = EpisodeEnd::Collision;
+  }
+  touching_.swap(touching);
+
+  // Stop lines along the route: red lights (rear crosses) and stop signs (front crosses).
+  const bool near_route = p.distance() < 4.0;
+  const double front_s = p.s + half, rear_s = p.s - half;
+  while (near_route && next_stop_ < route_->stops.size()) {
+    const RouteStop& stop = route_->stops[next_stop_];
+    const StopLine& line = map_.stop_lines[stop.stop_line];
+    if (line.control == LinkControl::Signal) {
+      if (rear_s < stop.s) break;
+      if (prev_rear_s_ < stop.s && world.stop_lines[stop.stop_line] == SignalState::Red) {
+        Emit(EventType::RedLight, world);
+        if (config_.end_on_red_light) end_ = EpisodeEnd::RedLight;
+      }
+    } else {
+      if (front_s < stop.s) {
+        if (front_s > stop.s - config_.stop_zone_length) stop_min_speed_ = std::min(stop_min_speed_, ego.speed());
+        break;
+      }
+      if (stop_min_speed_ >= config_.stop_speed) {
+        Emit(EventType::StopSign, world);
+        if (config_.end_on_stop_sign) end_ = EpisodeEnd::StopSign;
+      }
+      stop_min_speed_ = 1e9;
+    }
+    ++next_stop_;
+  }
+  if (near_route) {
+    prev_rear_s_ = rear_s;
+    prev_front_s_ = front_s;
+  }
+
+  // Outside lanes (distance-weighted, CARLA's OutsideRouteLanesTest).
+  const double moved = (ego.pose.position() - prev_pos_).norm();
+  prev_pos_ = ego.pose.position();
+  const bool on_lane = lanes_.OnDrivableLane(ego.pose.position(), ego.pose.yaw);
+  if (!on_lane) {
+    outside_m_ += moved;
+    if (!outside_) Emit(EventType::OutsideLanes, world);
+  }
+  outside_ = !on_lane;
+
+  // Route completion.
+  if (p.completion > config_.completion_fraction && p.distance_to_goal < config_.completion_distance) {
+    completed_ = true;
+    Emit(EventType::RouteCompleted, world);
+    if (!done()) end_ = EpisodeEnd::Completed;
+    return tick_events_;
+  }
+
+  // Deviation: leaderboard > limit; training > limit and growing.
+  const double lat = p.distance();
+  const bool growing = lat > prev_lateral_;
+  prev_lateral_ = lat;
+  if (lat > config_.deviation_limit && (config_.mode != "training" || growing) && !done()) {
+    Emit(EventType::RouteDeviation, world, -1, lat);
+    end_ = EpisodeEnd::Deviation;
+  }
+
+  // Blocked.
+  still_time_ = ego.speed() < config_.blocked_speed ? still_time_ + world.dt : 0.0;
+  if (still_time_ >= config_.blocked_time && !done()) {
+    Emit(EventType::Blocked, world);
+    end_ = EpisodeEnd::Blocked;
+  }
+
+  // Timeout.
+  if (world.time() > config_.timeout_per_metre * route_->length + config_.timeout_base && !done()) {
+    Emit(EventType::Timeout, world);
+    end_ = EpisodeEnd::Timeout;
+  }
+  return tick_events_;
+}
+
+double EpisodeMonitor::route_completion() const {
+  return completed_ ? 1.0 : tracker_.progress().completion;
+}
+
+double EpisodeMonitor::outside_fraction() const {
+  return route_ && route_->length > 0 ? std::min(1.0, outside_m_ / route_->length) : 0.0;
+}
+
+int EpisodeMonitor::next_stop_sign(double* distance) const {
+  for (std::size_t i = next_stop_; i < route_->stops.size(); ++i) {
+    const StopLine& line = map_.stop_lines[route_->stops[i].stop_line];
+    if (line.control == LinkControl::Signal) continue;
+    // Satisfied once the ego has stopped inside this sign's zone.
+    if (i == next_stop_ && stop_min_speed_ < config_.stop_speed) return -1;
+    if (distance) *distance = route_->stops[i].s - prev_front_s_;
+    return route_->stops[i].stop_line;
+  }
+  return -1;
+}
+
+int EpisodeMonitor::next_signal(double* distance) const {
+  const double front_s = prev_front_s_;  // the ego's front bumper along the route, last update
+  for (std::size_t i = next_stop_; i < route_->stops.size(); ++i) {
+    const RouteStop& stop = route_->stops[i];
+    if (map_.stop_lines[stop.stop_line].control != LinkControl::Signal) continue;
+    if (distance) *distance = stop.s - front_s;
+    return stop.stop_line;
+  }
+  return -1;
+}
+
+bool EpisodeMonitor::affected_by_red_light(const WorldState& world) const {
+  double d = 0;
+  const int line = next_signal(&d);
+  if (line < 0 || d > config_.light_distance || d < -0.5 * world.ego.length) return false;
+  const SignalState st = world.stop_lines[line];
+  return st == SignalState::Red || st == SignalState::Yellow;
+}
+
+}  // namespace sd

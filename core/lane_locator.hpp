@@ -1,0 +1,33 @@
+// LaneLocator: "is this point on a drivable lane, driving the right way?" in O(1) per
+// query, from a uniform grid over the map's drivable lane segments (built once per map).
+// Internal (junction) lanes accept any heading.
+#pragma once
+
+#include <vector>
+
+#include "core/road_map.hpp"
+
+namespace sd {
+
+class LaneLocator {
+ public:
+  explicit LaneLocator(const RoadMap& map, double cell = 10.0);
+  // True when `p` lies on a drivable lane whose direction is within 90 deg of `yaw`
+  // (any direction inside junctions).
+  bool OnDrivableLane(const Vec2& p, double yaw) const;
+
+ private:
+  struct Quad {
+    Vec2 a, dir;      // segment start and unit direction
+    double length, half_width;
+    bool internal;
+  };
+  long Key(int cx, int cy) const { return static_cast<long>(cy) * nx_ + cx; }
+  std::vector<Quad> quads_;
+  std::vector<std::vector<int>> cells_;
+  Vec2 origin_{0, 0};
+  double cell_ = 10.0;
+  int nx_ = 1, ny_ = 1;
+};
+
+}  // namespace sd

@@ -1,0 +1,68 @@
+#include "experiments/episode_runner.hpp"
+
+#include <chrono>
+
+namespace sd {
+
+EpisodeResult RunAutopilotEpisode(DrivingEnv& env, const AutopilotConfig& autopilot_config, const Route& route,
+                                  int seed, const std::function<void(const DrivingEnv&)>& on_tick) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Autopilot autopilot(autopilot_config);
+  autopilot.Reset(static_cast<std::uint64_t>(seed));
+  env.Reset(static_cast<std::uint64_t>(seed), route);
+  if (on_tick) on_tick(env);
+  EpisodeResult r;
+  r.route = route.name;
+  r.seed = seed;
+  while (true) {
+    const StepResult step = env.Step(autopilot.Act(env));
+    ++r.steps;
+    if (on_tick) on_tick(env);
+    if (step.terminated || step.truncated) break;
+  }
+  const EpisodeMonitor& m = env.monitor();
+  r.events = m.all_events();
+  r.score = ScoreRoute(r.events, m.route_completion(), m.outside_fraction());
+  r.end = EpisodeEndName(m.end());
+  r.sim_seconds = env.world().time();
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+nlohmann::json EpisodeToJson(const EpisodeResult& r) {
+  nlohmann::json events = r.raw_events.is_null() ? nlohmann::json::array() : r.raw_events;
+  if (r.raw_events.is_null())
+    for (const Event& e : r.events) {
+    if (e.type == EventType::RouteCompleted) continue;
+    events.push_back({{"type", EventName(e.type)}, {"t", e.t}, {"x", e.x}, {"y", e.y}, {"actor", e.actor}});
+  }
+  return {{"route", r.route},
+          {"seed", r.seed},
+          {"driving_score", r.score.driving_score},
+          {"route_completion", r.score.route_completion},
+          {"infraction_score", r.score.infraction_score},
+          {"infractions", r.score.infractions},
+          {"events", events},
+          {"end", r.end},
+          {"sim_seconds", r.sim_seconds},
+          {"steps", r.steps},
+          {"wall_seconds", r.wall_seconds}};
+}
+
+EpisodeResult EpisodeFromJson(const nlohmann::json& j) {
+  EpisodeResult r;
+  r.route = j.at("route").get<std::string>();
+  r.seed = j.at("seed").get<int>();
+  r.score.driving_score = j.at("driving_score").get<double>();
+  r.score.route_completion = j.at("route_completion").get<double>();
+  r.score.infraction_score = j.at("infraction_score").get<double>();
+  r.score.infractions = j.at("infractions").get<std::map<std::string, int>>();
+  r.end = j.at("end").get<std::string>();
+  r.sim_seconds = j.at("sim_seconds").get<double>();
+  r.steps = j.at("steps").get<long>();
+  r.wall_seconds = j.value("wall_seconds", 0.0);
+  r.raw_events = j.at("events");
+  return r;
+}
+
+}  // namespace sd

@@ -1,0 +1,161 @@
+#include "experiments/experiment_config.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "core/config_error.hpp"
+#include "experiments/yaml_reader.hpp"
+
+#ifndef SD_NETWORKS_DIR
+#define SD_NETWORKS_DIR "networks"
+#endif
+
+namespace sd {
+namespace fs = std::filesystem;
+
+std::string NetworksDir() {
+  if (const char* env = std::getenv("SUMODRIVE_NETWORKS")) return env;
+  return SD_NETWORKS_DIR;
+}
+
+std::string ResolveNetwork(const std::string& value, const std::string& base_dir, const std::string& config_file) {
+  const bool is_path = value.find('/') != std::string::npos || (value.size() > 8 && value.ends_with(".net.xml"));
+  fs::path p;
+  if (is_path) {
+    p = fs::path(value);
+    if (p.is_relative()) p = fs::path(base_dir) / p;
+  } else {
+    p = fs::path(NetworksDir()) / value / (value + ".net.xml");
+  }
+  if (!fs::exists(p))
+    throw ConfigError(config_file, "network", "network '" + value + "' not found (looked for " + p.string() + ")",
+                      "name a bundled town (town01, town02, town03) or a path to a .net.xml");
+  return fs::weakly_canonical(p).string();
+}
+
+namespace {
+
+void ReadVehicle(YamlReader& y, VehicleParams& v) {
+  const std::pair<const char*, double*> keys[] = {
+      {"mass", &v.mass}, {"yaw_inertia", &v.yaw_inertia}, {"wheelbase", &v.wheelbase},
+      {"cg_to_front", &v.cg_to_front}, {"length", &v.length}, {"width", &v.width},
+      {"cornering_stiffness_front", &v.cornering_stiffness_front},
+      {"cornering_stiffness_rear", &v.cornering_stiffness_rear}, {"friction", &v.friction},
+      {"max_engine_force", &v.max_engine_force}, {"max_power", &v.max_power},
+      {"max_brake_force", &v.max_brake_force}, {"drag_area", &v.drag_area},
+      {"rolling_resistance", &v.rolling_resistance}, {"max_steer", &v.max_steer},
+      {"max_steer_rate", &v.max_steer_rate}, {"blend_speed_low", &v.blend_speed_low},
+      {"blend_speed_high", &v.blend_speed_high}};
+  for (const auto& [k, p] : keys) y.Read(std::string("ego.") + k, *p);
+  double deg = 0;
+  if (y.Read("ego.max_steer_deg", deg)) v.max_steer = deg * kPi / 180.0;
+  y.Read("ego.substeps", v.substeps);
+  if (v.mass <= 0 || v.wheelbase <= 0 || v.substeps < 1)
+    throw ConfigError(y.file(), "ego", "mass, wheelbase and substeps must be positive");
+}
+
+void ReadTraffic(YamlReader& y, TrafficConfig& t) {
+  y.Read("traffic.vehicles", t.vehicles);
+  y.Read("traffic.pedestrians", t.pedestrians);
+  y.Read("traffic.backend", t.backend);
+  y.Read("traffic.signal_mode", t.signal_mode);
+  y.Read("traffic.cycle_scale", t.cycle_scale);
+  y.Read("traffic.yellow_scale", t.yellow_scale);
+  y.Read("traffic.sense_radius", t.sense_radius);
+  y.Read("traffic.sumo_warnings", t.sumo_warnings);
+  if (t.vehicles < 0 || t.pedestrians < 0)
+    throw ConfigError(y.file(), "traffic", "vehicles and pedestrians must be >= 0");
+  if (t.backend != "libsumo" && t.backend != "libtraci")
+    throw ConfigError(y.file(), "traffic.backend", "unknown backend '" + t.backend + "'", "use libsumo or libtraci");
+  if (t.signal_mode != "sumo" && t.signal_mode != "scaled" && t.signal_mode != "actuated" && t.signal_mode != "off")
+    throw ConfigError(y.file(), "traffic.signal_mode", "unknown value '" + t.signal_mode + "'",
+                      "use sumo, scaled, actuated or off");
+  if (t.cycle_scale <= 0 || t.yellow_scale <= 0)
+    throw ConfigError(y.file(), "traffic.cycle_scale", "scales must be positive");
+}
+
+void ReadSensors(YamlReader& y, SensorNoise& n) {
+  y.Read("sensors.gnss_position_std", n.gnss_position_std);
+  y.Read("sensors.gnss_altitude_std", n.gnss_altitude_std);
+  y.Read("sensors.accel_std", n.accel_std);
+  y.Read("sensors.gyro_std", n.gyro_std);
+  y.Read("sensors.compass_std", n.compass_std);
+  y.Read("sensors.speed_std", n.speed_std);
+}
+
+void ReadAutopilot(YamlReader& y, AutopilotConfig& a) {
+  const std::pair<const char*, double*> keys[] = {
+      {"time_gap", &a.time_gap}, {"min_gap", &a.min_gap}, {"comfort_decel", &a.comfort_decel},
+      {"max_lateral_accel", &a.max_lateral_accel}, {"speed_factor", &a.speed_factor},
+      {"max_speed", &a.max_speed}, {"perturb_probability", &a.perturb_probability},
+      {"perturb_steer", &a.perturb_steer}, {"perturb_acc", &a.perturb_acc},
+      {"perturb_duration", &a.perturb_duration}};
+  for (const auto& [k, p] : keys) y.Read(std::string("autopilot.") + k, *p);
+  y.Read("autopilot.perturb", a.perturb);
+}
+
+void ReadRoutes(YamlReader& y, RouteSource& r, const std::string& section) {
+  const std::string base = section.empty() ? "routes" : section + ".routes";
+  if (y.Has(base)) {
+    std::vector<std::string> v;
+    y.Read(base, v);
+    if (v.size() == 1 && (v[0] == "train" || v[0] == "test" || v[0] == "all")) r.split = v[0];
+    else r.ids = v;
+  }
+  const std::string pre = section.empty() ? "" : section + ".";
+  if (y.Read(pre + "routes_file", r.file) && fs::path(r.file).is_relative()) r.file = (fs::path(y.dir()) / r.file).string();
+  y.Read(pre + "route_limit", r.limit);
+  y.Read(pre + "random_routes.count", r.random_count);
+  y.Read(pre + "random_routes.min_length", r.random_min_length);
+  y.Read(pre + "random_routes.max_length", r.random_max_length);
+  y.Read(pre + "random_routes.seed", r.random_seed);
+  if (r.random_count < 0 || r.random_min_length <= 0 || r.random_max_length < r.random_min_length)
+    throw ConfigError(y.file(), pre + "random_routes", "need count >= 0 and 0 < min_length <= max_length");
+}
+
+}  // namespace
+
+ExperimentConfig LoadExperimentConfig(const std::string& file) {
+  YamlReader y(file);
+  ExperimentConfig c;
+  c.file = file;
+  c.name = fs::path(file).stem().string();
+  y.Read("name", c.name);
+  std::string network = "town01";
+  std::string section;
+  if (!y.Read("network", network) && y.Read("scenario.network", network)) section = "scenario";
+  if (y.Has("scenario")) section = "scenario";
+  c.network = ResolveNetwork(network, y.dir(), file);
+  c.env.net_file = c.network;
+  ReadRoutes(y, c.routes, section);
+  if (section.empty()) ReadRoutes(y, c.routes, "");
+  ReadTraffic(y, c.env.traffic);
+  ReadVehicle(y, c.env.vehicle);
+  ReadSensors(y, c.env.noise);
+  ReadAutopilot(y, c.autopilot);
+  y.Read("dt", c.env.dt);
+  if (c.env.dt <= 0 || c.env.dt > 1) throw ConfigError(file, "dt", "expected a tick length in (0, 1] s");
+  for (const std::string& key : y.Keys("observation")) {
+    std::string source;
+    y.Read("observation." + key, source);
+    c.env.observation.sources[key] = source;
+  }
+  y.Read("monitors.stop_zone_length", c.env.monitors.stop_zone_length);
+  y.Read("monitors.light_distance", c.env.monitors.light_distance);
+  y.Read("seeds", c.seeds);
+  if (c.seeds.empty()) throw ConfigError(file, "seeds", "expected at least one seed");
+  for (const std::string& metric : y.Keys("expect")) {
+    if (metric != "driving_score" && metric != "route_completion" && metric != "infraction_score")
+      throw ConfigError(file, "expect." + metric, "unknown metric",
+                        "use driving_score, route_completion or infraction_score");
+    ExpectBound b;
+    b.metric = metric;
+    b.has_min = y.Read("expect." + metric + ".min", b.min);
+    b.has_max = y.Read("expect." + metric + ".max", b.max);
+    c.expect.push_back(b);
+  }
+  y.RejectUnused();
+  return c;
+}
+
+}  // namespace sd

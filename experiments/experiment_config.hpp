@@ -1,0 +1,51 @@
+// ExperimentConfig: one study's whole configuration, assembled from a YAML file. Each
+// folder owns its struct and defaults (EnvConfig, TrafficConfig, VehicleParams,
+// AutopilotConfig, ...); this file maps YAML keys onto them and rejects any key no part read.
+// Relative paths resolve against the config file's folder, as SUMO does.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "rl/autopilot.hpp"
+#include "rl/driving_env.hpp"
+
+namespace sd {
+
+// Where the routes come from: a split of the town's routes.yaml, listed ids, another
+// routes file, or random routes planned by SUMO's router.
+struct RouteSource {
+  std::string split = "test";            // train | test | all
+  std::vector<std::string> ids;          // explicit route ids (override split)
+  std::string file;                      // routes.yaml path ("" = next to the network)
+  int random_count = 0;                  // > 0: plan this many random routes instead
+  double random_min_length = 300, random_max_length = 1500;  // m
+  int random_seed = 0;
+  int limit = -1;                        // keep at most this many routes (-1 all)
+};
+
+struct ExpectBound {
+  std::string metric;  // driving_score | route_completion | infraction_score
+  bool has_min = false, has_max = false;
+  double min = 0, max = 1;
+};
+
+struct ExperimentConfig {
+  std::string file;        // the YAML file
+  std::string name;        // config name (file stem unless `name:` is given)
+  std::string network;     // resolved .net.xml path
+  RouteSource routes;
+  EnvConfig env;
+  AutopilotConfig autopilot;
+  std::vector<int> seeds = {0};
+  std::vector<ExpectBound> expect;
+};
+
+// Folder of the bundled towns (networks/ of the source tree, or $SUMODRIVE_NETWORKS).
+std::string NetworksDir();
+// A bundled town name or a path (relative to `base_dir`) -> the .net.xml path.
+std::string ResolveNetwork(const std::string& value, const std::string& base_dir, const std::string& config_file);
+
+ExperimentConfig LoadExperimentConfig(const std::string& file);
+
+}  // namespace sd

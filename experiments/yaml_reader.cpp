@@ -1,0 +1,131 @@
+#include "experiments/yaml_reader.hpp"
+
+#include <filesystem>
+#include <sstream>
+
+#include "core/config_error.hpp"
+
+namespace sd {
+namespace {
+std::vector<std::string> Split(const std::string& path) {
+  std::vector<std::string> parts;
+  std::stringstream ss(path);
+  std::string p;
+  while (std::getline(ss, p, '.')) parts.push_back(p);
+  return parts;
+}
+}  // namespace
+
+YamlReader::YamlReader(const std::string& file) : file_(file) {
+  if (!std::filesystem::exists(file))
+    throw ConfigError(file, "", "config file not found", "check the path given to --config");
+  try {
+    root_ = YAML::LoadFile(file);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(file, "line " + std::to_string(e.mark.line + 1), "not valid YAML: " + e.msg);
+  }
+  if (!root_.IsMap() && !root_.IsNull())
+    throw ConfigError(file, "", "the config must be a YAML mapping of keys to values");
+}
+
+YamlReader::YamlReader(const YAML::Node& root, std::string file) : file_(std::move(file)), root_(root) {}
+
+std::string YamlReader::dir() const {
+  return std::filesystem::absolute(file_).parent_path().string();
+}
+
+YAML::Node YamlReader::Find(const std::string& path) const {
+  YAML::Node node = YAML::Clone(root_);
+  for (const std::string& part : Split(path)) {
+    if (!node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+    YAML::Node child = node[part];
+    if (!child.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
+    node = child;
+  }
+  return node;
+}
+
+bool YamlReader::Has(const std::string& path) const {
+  const YAML::Node n = Find(path);
+  return n.IsDefined() && !n.IsNull();
+}
+
+template <class T>
+bool YamlReader::ReadScalar(const std::string& path, T& value, const char* expected) {
+  const YAML::Node n = Find(path);
+  if (!n.IsDefined() || n.IsNull()) return false;
+  used_.insert(path);
+  if (!n.IsScalar())
+    throw ConfigError(file_, path, std::string("expected ") + expected + ", got a " + (n.IsMap() ? "mapping" : "list"));
+  try {
+    value = n.as<T>();
+  } catch (const YAML::Exception&) {
+    throw ConfigError(file_, path, std::string("expected ") + expected + ", got '" + n.Scalar() + "'");
+  }
+  return true;
+}
+
+bool YamlReader::Read(const std::string& path, double& v) { return ReadScalar(path, v, "a number"); }
+bool YamlReader::Read(const std::string& path, int& v) { return ReadScalar(path, v, "an integer"); }
+bool YamlReader::Read(const std::string& path, bool& v) { return ReadScalar(path, v, "true or false"); }
+bool YamlReader::Read(const std::string& path, std::string& v) { return ReadScalar(path, v, "a string"); }
+
+bool YamlReader::Read(const std::string& path, std::vector<std::string>& v) {
+  const YAML::Node n = Find(path);
+  if (!n.IsDefined() || n.IsNull()) return false;
+  used_.insert(path);
+  if (n.IsScalar()) { v = {n.Scalar()}; return true; }
+  if (!n.IsSequence()) throw ConfigError(file_, path, "expected a list of strings");
+  v.clear();
+  for (const auto& x : n) {
+    if (!x.IsScalar()) throw ConfigError(file_, path, "expected a list of strings");
+    v.push_back(x.Scalar());
+  }
+  return true;
+}
+
+bool YamlReader::Read(const std::string& path, std::vector<int>& v) {
+  const YAML::Node n = Find(path);
+  if (!n.IsDefined() || n.IsNull()) return false;
+  used_.insert(path);
+  try {
+    if (n.IsScalar()) { v = {n.as<int>()}; return true; }
+    if (!n.IsSequence()) throw ConfigError(file_, path, "expected a list of integers");
+    v.clear();
+    for (const auto& x : n) v.push_back(x.as<int>());
+  } catch (const YAML::Exception&) {
+    throw ConfigError(file_, path, "expected a list of integers");
+  }
+  return true;
+}
+
+std::vector<std::string> YamlReader::Keys(const std::string& path) {
+  const YAML::Node n = path.empty() ? root_ : Find(path);
+  std::vector<std::string> keys;
+  if (!n.IsDefined() || n.IsNull()) return keys;
+  if (!n.IsMap()) throw ConfigError(file_, path, "expected a mapping of keys to values");
+  for (const auto& kv : n) keys.push_back(kv.first.as<std::string>());
+  return keys;
+}
+
+void YamlReader::Consume(const std::string& path) { used_.insert(path); }
+
+void YamlReader::CollectLeaves(const YAML::Node& node, const std::string& prefix, std::vector<std::string>& out) const {
+  if (!prefix.empty() && used_.count(prefix)) return;  // consumed as a whole
+  if (node.IsMap() && node.size() > 0) {
+    for (const auto& kv : node)
+      CollectLeaves(kv.second, prefix.empty() ? kv.first.as<std::string>() : prefix + "." + kv.first.as<std::string>(), out);
+  } else if (!prefix.empty()) {
+    out.push_back(prefix);
+  }
+}
+
+void YamlReader::RejectUnused() const {
+  std::vector<std::string> leaves;
+  CollectLeaves(root_, "", leaves);
+  if (!leaves.empty())
+    throw ConfigError(file_, leaves.front(), "unknown config key",
+                      "remove it or check its spelling against experiments/configs/README.md");
+}
+
+}  // namespace sd

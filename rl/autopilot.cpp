@@ -1,0 +1,177 @@
+#include "rl/autopilot.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sd {
+namespace {
+
+// Speed from which the car can stop within `d` metres at `decel`.
+double StopSpeed(double d, double decel) { return d <= 0 ? 0.0 : std::sqrt(2.0 * decel * d); }
+
+}  // namespace
+
+void Autopilot::Reset(std::uint64_t seed) {
+  rng_.seed(seed ^ 0xa070b11e7ULL);
+  target_speed_ = 0;
+  perturb_tick_ = -1;
+  perturb_len_ = 0;
+  stop_sign_wait_ = 0;
+}
+
+std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
+  const WorldState& world = env.world();
+  const EgoState& ego = world.ego;
+  const Route& route = env.route();
+  const RoadMap& map = env.map();
+  const EpisodeMonitor& monitor = env.monitor();
+  const auto& wps = route.waypoints;
+  const int n = static_cast<int>(wps.size());
+  const int idx = monitor.progress().index;
+  const double v = ego.speed();
+  const double half = 0.5 * ego.length;
+  const double ego_s = monitor.progress().s;
+  const double front_s = ego_s + half;
+
+  // Lateral: pure pursuit on a look-ahead point.
+  const double ld = std::clamp(config_.lookahead_min + config_.lookahead_gain * v, config_.lookahead_min,
+                               config_.lookahead_max);
+  const int look = std::min(n - 1, idx + static_cast<int>(std::ceil(ld)));
+  const Vec2 target = ToFrame(ego.pose, wps[look].position);
+  const double alpha = std::atan2(target.y(), std::max(0.1, target.x()));
+  const double dist = std::max(1.0, target.norm());
+  const VehicleParams& vp = env.config().vehicle;
+  const double delta = std::atan(2.0 * vp.wheelbase * std::sin(alpha) / dist);
+  double steer = std::clamp(delta / vp.max_steer, -1.0, 1.0);
+
+  // Longitudinal: the lowest of every limit ahead.
+  double vmax = config_.max_speed;
+  const double horizon = std::max(20.0, v * v / (2 * config_.comfort_decel) + 15.0);
+  for (int k = idx; k < n && wps[k].s - ego_s < horizon; ++k) {
+    const double d = std::max(0.0, wps[k].s - ego_s - 2.0);
+    double limit = wps[k].speed_limit * config_.speed_factor;
+    if (k > 1 && k + 2 < n) {  // curvature from the heading change over 4 m
+      const double dyaw = std::abs(WrapAngle(wps[k + 2].yaw - wps[k - 2].yaw));
+      const double kappa = dyaw / 4.0;
+      if (kappa > 1e-3) limit = std::min(limit, std::sqrt(config_.max_lateral_accel / kappa));
+    }
+    vmax = std::min(vmax, std::sqrt(limit * limit + 2 * config_.comfort_decel * d));
+  }
+  auto stop_at = [&](double d) { vmax = std::min(vmax, StopSpeed(d - config_.stop_margin, config_.comfort_decel)); };
+  const int front_k = std::min(n - 1, std::max(0, static_cast<int>(front_s)));
+  const bool in_junction = map.lanes[wps[front_k].lane].internal;
+  // The next junction along the route: [junction_in, junction_out] in route s (m).
+  double junction_in = -1, junction_out = -1;
+  for (int k = front_k; k < n && wps[k].s - front_s < 60.0; ++k) {
+    const bool internal = map.lanes[wps[k].lane].internal;
+    if (internal && junction_in < 0) junction_in = wps[k].s;
+    if (!internal && junction_in >= 0) { junction_out = wps[k].s; break; }
+  }
+  if (in_junction) junction_in = -1;  // already inside: no waiting at its entry
+  // A conflict inside the junction ahead is waited out at its entry (the stop line), so the
+  // ego never stands on a crossing or in the junction; otherwise just before the conflict.
+  auto yield_before = [&](double conflict_route_s, double margin) {
+    if (junction_in >= 0 && conflict_route_s >= junction_in - 1.0 && conflict_route_s <= junction_out + 3.0)
+      stop_at(junction_in - front_s + config_.stop_margin - 0.5);
+    else
+      stop_at(conflict_route_s - front_s - margin);
+  };
+
+  // Traffic lights: stop at red; at yellow, stop if it can be done comfortably.
+  double light_d = 0;
+  const int light = monitor.next_signal(&light_d);
+  if (light >= 0 && light_d > -0.5 && light_d < 60.0) {
+    const SignalState st = world.stop_lines[light];
+    if (st == SignalState::Red) stop_at(light_d);
+    if (st == SignalState::Yellow && v * v / (2 * 4.5) < light_d + 0.5) stop_at(light_d);
+  }
+  // Stop signs: come to a halt in the zone, wait, then proceed (yielding below).
+  double sign_d = 0;
+  if (monitor.next_stop_sign(&sign_d) >= 0 && sign_d > -1.0) {
+    stop_at(sign_d + config_.stop_margin - 0.5);
+  }
+
+  // Obstacles in the path (leader, stopped cars, pedestrians on it) and predicted conflicts.
+  const double look_s = std::max(30.0, v * config_.yield_horizon + 15.0);
+  Polyline path;
+  for (int k = idx; k < n && wps[k].s - ego_s < look_s; ++k) path.push_back(wps[k].position);
+  if (path.size() >= 2) {
+    for (const Actor& a : world.actors) {
+      const Vec2 rel = ToFrame(ego.pose, a.center);
+      if (rel.norm() > look_s + 10) continue;
+      const bool ped = a.kind == ActorKind::Pedestrian;
+      const double a_half = ped ? 0.5 : 0.5 * a.length;
+      const double yaw_diff = std::abs(WrapAngle(a.yaw - ego.pose.yaw));
+      // Behind the ego and going the same way: a follower, not our concern.
+      if (rel.x() < -0.5 && yaw_diff < 0.6) continue;
+      // 1) Now in the corridor ahead.
+      const PolylineProjection pr = ProjectOntoPolyline(path, a.center);
+      const double ahead = wps[idx].s + pr.s - ego_s;
+      const double corridor = config_.corridor_half_width + (ped ? 0.6 : 0.5 * a.width);
+      if (pr.distance() < corridor && ahead > 0 && pr.s > 1e-3 && pr.s < PolylineLength(path) - 1e-3) {
+        const double gap = ahead - half - a_half;
+        const double lead_v = (!ped && yaw_diff < 0.8) ? a.speed : 0.0;
+        const double desired = config_.min_gap + v * config_.time_gap;
+        vmax = std::min(vmax, std::sqrt(lead_v * lead_v + 2 * config_.comfort_decel * std::max(0.0, gap - desired)));
+        if (gap < config_.min_gap) vmax = 0;
+        if (ped) yield_before(ego_s + ahead, 2.0);
+        continue;
+      }
+      // 2) Predicted to cross the path within the horizon.
+      if (a.speed < (ped ? 0.2 : 0.5)) continue;
+      const Vec2 dir(std::cos(a.yaw), std::sin(a.yaw));
+      const double ego_v = std::max(v, 3.0);
+      const double horizon_t = in_junction && !ped ? 0.6 * config_.yield_horizon : config_.yield_horizon;
+      for (double t = 0.5; t <= horizon_t; t += 0.5) {
+        const Vec2 p = a.center + dir * (a.speed * t);
+        const PolylineProjection q = ProjectOntoPolyline(path, p);
+        if (q.distance() > (ped ? corridor : config_.yield_distance)) continue;
+        if (q.s <= 1e-3 || q.s >= PolylineLength(path) - 1e-3) continue;
+        const double conflict_s = wps[idx].s + q.s - ego_s;  // from the ego centre
+        if (conflict_s < half) continue;                     // already beside us
+        const double ego_t = (conflict_s - half) / ego_v;
+        // The other arrives first or about the same time: let it pass.
+        if (ped || t < ego_t + 1.5) {
+          yield_before(ego_s + conflict_s, ped ? 2.0 : 3.0);
+          break;
+        }
+      }
+    }
+  }
+
+  // Speed controller.
+  target_speed_ = std::max(0.0, vmax);
+  const double err = target_speed_ - v;
+  double acc;
+  if (target_speed_ < 0.05 && v < 0.3) {
+    acc = -1.0;  // hold
+  } else if (err >= 0) {
+    acc = std::clamp(config_.speed_kp * err + 0.15, 0.0, 1.0);
+  } else {
+    acc = std::clamp(0.5 * err, -1.0, 0.0);
+  }
+
+  // Triangular perturbation.
+  if (config_.perturb) {
+    const int steps = std::max(2, static_cast<int>(config_.perturb_duration / world.dt));
+    if (perturb_tick_ < 0) {
+      std::uniform_real_distribution<double> u(0.0, 1.0);
+      if (u(rng_) < config_.perturb_probability) {
+        perturb_tick_ = 0;
+        perturb_len_ = steps;
+        perturb_sign_steer_ = (u(rng_) * 2 - 1) * config_.perturb_steer;
+        perturb_sign_acc_ = (u(rng_) * 2 - 1) * config_.perturb_acc;
+      }
+    }
+    if (perturb_tick_ >= 0) {
+      const double phase = static_cast<double>(perturb_tick_) / perturb_len_;
+      const double tri = 1.0 - std::abs(2.0 * phase - 1.0);
+      steer = std::clamp(steer + tri * perturb_sign_steer_, -1.0, 1.0);
+      acc = std::clamp(acc + tri * perturb_sign_acc_, -1.0, 1.0);
+      if (++perturb_tick_ >= perturb_len_) perturb_tick_ = -1;
+    }
+  }
+  return {acc, steer};
+}
+
+}  // namespace sd

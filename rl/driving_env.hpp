@@ -1,0 +1,98 @@
+// DrivingEnv: one ego car in one SUMO town, stepped by the co-simulation clock (dt 0.1 s),
+// with Gymnasium semantics: Reset(seed, route) -> observation; Step(action) -> observation,
+// reward, terminated, truncated, info. The observation is composed from ChannelSources
+// (one per SPEC.md key, chosen in config) plus ROACH's measurement vector.
+//
+// One tick, in this fixed order (Step's body reads as this list):
+//   1 apply control  2 integrate ego dynamics  3 push ego into SUMO  4 step SUMO
+//   5 read actors and signals  6 run monitors  7 read sensors  8 build observation  9 reward
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/channel_source.hpp"
+#include "core/episode_monitor.hpp"
+#include "core/sensors.hpp"
+#include "core/traffic_sim.hpp"
+#include "core/vehicle_dynamics.hpp"
+#include "render/bev/bev_rasterizer.hpp"
+#include "rl/observation.hpp"
+#include "rl/roach_reward.hpp"
+
+namespace sd {
+
+struct EnvConfig {
+  std::string net_file;                 // path of the town's .net.xml
+  TrafficConfig traffic;
+  VehicleParams vehicle = DefaultSedan();
+  SensorNoise noise;
+  MonitorConfig monitors = DefaultTrainingMonitors();
+  RewardConfig reward;
+  ObservationConfig observation;
+  BevSpec bev = DefaultBevSpec();
+  double dt = 0.1;                      // s per tick
+  double start_offset = 2.0;            // m: the ego's rear starts this far into the route
+};
+
+struct StepInfo {
+  RewardTerms reward;
+  EventList events;                     // this tick's infractions and endings
+  EpisodeEnd end = EpisodeEnd::None;
+  double route_completion = 0;          // [0, 1]
+  bool affected_by_red_light = false;
+};
+
+struct StepResult {
+  double reward = 0;
+  bool terminated = false;              // the episode ended by its rules
+  bool truncated = false;               // ended by the time limit
+  StepInfo info;
+};
+
+class DrivingEnv {
+ public:
+  // Creates the TrafficSim from config.traffic.backend unless one is given.
+  explicit DrivingEnv(EnvConfig config, std::unique_ptr<TrafficSim> sim = nullptr);
+  ~DrivingEnv();
+
+  const Observation& Reset(std::uint64_t seed, const Route& route);
+  // ROACH action: acc in [-1, 1] (>= 0 throttle, < 0 brake), steer in [-1, 1] (+ = left).
+  StepResult Step(const std::array<double, 2>& action);
+  StepResult StepControl(const EgoControl& control);
+
+  const Observation& observation() const { return obs_; }
+  const WorldState& world() const { return world_; }
+  const Route& route() const { return route_; }
+  const RoadMap& map() const { return sim_->map(); }
+  const EpisodeMonitor& monitor() const { return *monitor_; }
+  const EnvConfig& config() const { return config_; }
+  TrafficSim& traffic() { return *sim_; }
+  BevRasterizer& bev() { return *bev_; }
+  int observation_channels() const { return obs_.channels; }
+
+ private:
+  void BuildObservation();
+  TickContext Context() const;
+
+  EnvConfig config_;
+  std::unique_ptr<TrafficSim> sim_;
+  std::unique_ptr<EpisodeMonitor> monitor_;
+  std::unique_ptr<LaneLocator> roads_;
+  std::shared_ptr<BevRasterizer> bev_;
+  std::vector<std::unique_ptr<ChannelSource>> sources_;
+  Route route_;
+  WorldState world_;
+  Observation obs_;
+  std::mt19937_64 sensor_rng_;
+  double prev_steer_ = 0;
+};
+
+// ROACH's action -> control mapping (SPEC.md "Action").
+EgoControl ActionToControl(const std::array<double, 2>& action);
+
+}  // namespace sd
