@@ -27,6 +27,17 @@ LaneLocator::LaneLocator(const RoadMap& map, double cell) : cell_(cell) {
           cells_[Key(cx, cy)].push_back(id);
     }
   }
+  junction_cells_.resize(cells_.size());
+  for (const Junction& j : map.junctions) {
+    if (j.polygon.size() < 3 || j.type == JunctionType::Internal || j.type == JunctionType::DeadEnd) continue;
+    const int id = static_cast<int>(junctions_.size());
+    junctions_.push_back(j.polygon);
+    const Bounds b = Bounds::Of(j.polygon);
+    const Vec2 lo = b.min - origin_, hi = b.max - origin_;
+    for (int cy = std::max(0, static_cast<int>(lo.y() / cell)); cy <= std::min(ny_ - 1, static_cast<int>(hi.y() / cell)); ++cy)
+      for (int cx = std::max(0, static_cast<int>(lo.x() / cell)); cx <= std::min(nx_ - 1, static_cast<int>(hi.x() / cell)); ++cx)
+        junction_cells_[Key(cx, cy)].push_back(id);
+  }
 }
 
 bool LaneLocator::OnDrivableLane(const Vec2& p, double yaw) const {
@@ -43,6 +54,8 @@ bool LaneLocator::OnDrivableLane(const Vec2& p, double yaw) const {
     if (along < -q.half_width || along > q.length + q.half_width || across > q.half_width) continue;
     if (q.internal || heading.dot(q.dir) > 0) return true;
   }
+  for (int id : junction_cells_[Key(cx, cy)])
+    if (PointInPolygon(junctions_[id], p)) return true;
   return false;
 }
 

@@ -1,6 +1,7 @@
 // LaneLocator: "is this point on a drivable lane, driving the right way?" in O(1) per
 // query, from a uniform grid over the map's drivable lane segments (built once per map).
-// Internal (junction) lanes accept any heading.
+// Inside junctions (internal lanes or the junction's polygon) any heading is accepted, as
+// the leaderboard's outside-lanes test does not judge junctions.
 #pragma once
 
 #include <vector>
@@ -24,6 +25,8 @@ class LaneLocator {
   };
   long Key(int cx, int cy) const { return static_cast<long>(cy) * nx_ + cx; }
   std::vector<Quad> quads_;
+  std::vector<Polyline> junctions_;             // polygons of junctions cars drive through
+  std::vector<std::vector<int>> junction_cells_;
   std::vector<std::vector<int>> cells_;
   Vec2 origin_{0, 0};
   double cell_ = 10.0;

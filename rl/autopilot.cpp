@@ -11,12 +11,45 @@ double StopSpeed(double d, double decel) { return d <= 0 ? 0.0 : std::sqrt(2.0 *
 
 }  // namespace
 
+void Autopilot::FindCrossings(const RoadMap& map, const Route& route) {
+  crossings_.clear();
+  crossings_route_ = &route;
+  crossings_route_length_ = route.length;
+  Bounds rb;
+  rb.min = rb.max = route.waypoints.front().position;
+  for (const auto& w : route.waypoints) rb.Extend(w.position);
+  for (const Crossing& c : map.crossings) {
+    if (c.shape.size() < 2) continue;
+    Bounds cb = Bounds::Of(c.shape);
+    cb.min -= Vec2(c.width, c.width);
+    cb.max += Vec2(c.width, c.width);
+    if (!cb.Intersects(rb)) continue;
+    RouteCrossing rc;
+    rc.a = c.shape.front();
+    rc.b = c.shape.back();
+    rc.half_width = 0.5 * c.width;
+    bool inside = false;
+    for (const auto& w : route.waypoints) {
+      const PolylineProjection pr = ProjectOntoPolyline(c.shape, w.position);
+      const bool in = pr.distance() < rc.half_width + 0.5 && pr.s > 0.0 && pr.s < PolylineLength(c.shape);
+      if (in && !inside) rc.s_in = w.s;
+      if (!in && inside) {
+        rc.s_out = w.s;
+        crossings_.push_back(rc);
+      }
+      inside = in;
+    }
+  }
+  std::sort(crossings_.begin(), crossings_.end(), [](const RouteCrossing& x, const RouteCrossing& y) { return x.s_in < y.s_in; });
+}
+
 void Autopilot::Reset(std::uint64_t seed) {
   rng_.seed(seed ^ 0xa070b11e7ULL);
   target_speed_ = 0;
   perturb_tick_ = -1;
   perturb_len_ = 0;
-  stop_sign_wait_ = 0;
+  crossings_route_ = nullptr;
+  crossings_.clear();
 }
 
 std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
@@ -85,10 +118,43 @@ std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
     if (st == SignalState::Red) stop_at(light_d);
     if (st == SignalState::Yellow && v * v / (2 * 4.5) < light_d + 0.5) stop_at(light_d);
   }
+  // Front over a signal's stop line, rear not yet, light no longer green: clear the line.
+  const bool clearing_signal = light >= 0 && light_d < 0 && light_d > -ego.length &&
+                               world.stop_lines[light] != SignalState::Green;
   // Stop signs: come to a halt in the zone, wait, then proceed (yielding below).
   double sign_d = 0;
   if (monitor.next_stop_sign(&sign_d) >= 0 && sign_d > -1.0) {
     stop_at(sign_d + config_.stop_margin - 0.5);
+  }
+
+  // Pedestrians on (or stepping onto) a crossing ahead: wait before it (at the junction's
+  // entry when the crossing belongs to the junction ahead); once on it, clear it.
+  if (crossings_route_ != &route || crossings_route_length_ != route.length) FindCrossings(map, route);
+  for (const RouteCrossing& c : crossings_) {
+    const double to_crossing = c.s_in - front_s;
+    if (to_crossing < 0.3) continue;  // already on or past it
+    if (to_crossing > 40.0) break;
+    const Polyline line = {c.a, c.b};
+    for (const Actor& a : world.actors) {
+      if (a.kind != ActorKind::Pedestrian || (a.center - c.a).norm() > 40.0) continue;
+      const PolylineProjection on = ProjectOntoPolyline(line, a.center);
+      const double len = (c.b - c.a).norm();
+      const bool within_ends = on.s > -1.0 && on.s < len + 1.0;
+      bool conflict = within_ends && on.distance() < c.half_width;  // on the crossing now
+      // Walking at the kerb towards it (SUMO's pedestrians do not wait for the ego).
+      conflict = conflict || (a.speed > 0.05 && on.s > -2.5 && on.s < len + 2.5 && on.distance() < c.half_width + 1.0);
+      if (!conflict && a.speed > 0.2) {
+        const Vec2 dir(std::cos(a.yaw), std::sin(a.yaw));
+        for (double t = 0.5; t <= 4.0 && !conflict; t += 0.5) {
+          const PolylineProjection q = ProjectOntoPolyline(line, a.center + dir * (a.speed * t));
+          conflict = q.distance() < c.half_width && q.s > 0.0 && q.s < (c.b - c.a).norm();
+        }
+      }
+      if (conflict) {
+        yield_before(c.s_in, 1.0);
+        break;
+      }
+    }
   }
 
   // Obstacles in the path (leader, stopped cars, pedestrians on it) and predicted conflicts.
@@ -107,7 +173,7 @@ std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
       // 1) Now in the corridor ahead.
       const PolylineProjection pr = ProjectOntoPolyline(path, a.center);
       const double ahead = wps[idx].s + pr.s - ego_s;
-      const double corridor = config_.corridor_half_width + (ped ? 0.6 : 0.5 * a.width);
+      const double corridor = ped ? 0.5 * ego.width + 0.8 : config_.corridor_half_width + 0.5 * a.width;
       if (pr.distance() < corridor && ahead > 0 && pr.s > 1e-3 && pr.s < PolylineLength(path) - 1e-3) {
         const double gap = ahead - half - a_half;
         const double lead_v = (!ped && yaw_diff < 0.8) ? a.speed : 0.0;
@@ -118,12 +184,16 @@ std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
         continue;
       }
       // 2) Predicted to cross the path within the horizon.
-      if (a.speed < (ped ? 0.2 : 0.5)) continue;
+      if (a.speed < (ped ? 0.2 : 0.1)) continue;
+      if (!ped && clearing_signal) continue;
+      // Cars that roll may be pulling away (e.g. from a light that just turned green):
+      // predict with a gentle acceleration; pedestrians at constant speed.
+      const double accel = ped ? 0.0 : 1.5;
       const Vec2 dir(std::cos(a.yaw), std::sin(a.yaw));
       const double ego_v = std::max(v, 3.0);
       const double horizon_t = in_junction && !ped ? 0.6 * config_.yield_horizon : config_.yield_horizon;
       for (double t = 0.5; t <= horizon_t; t += 0.5) {
-        const Vec2 p = a.center + dir * (a.speed * t);
+        const Vec2 p = a.center + dir * std::min(a.speed * t + 0.5 * accel * t * t, 14.0 * t);
         const PolylineProjection q = ProjectOntoPolyline(path, p);
         if (q.distance() > (ped ? corridor : config_.yield_distance)) continue;
         if (q.s <= 1e-3 || q.s >= PolylineLength(path) - 1e-3) continue;

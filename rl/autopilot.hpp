@@ -49,7 +49,16 @@ class Autopilot {
   double target_speed_ = 0;
   int perturb_tick_ = -1, perturb_len_ = 0;
   double perturb_sign_steer_ = 0, perturb_sign_acc_ = 0;
-  double stop_sign_wait_ = 0;  // s stopped at the current stop sign
+  // Pedestrian crossings the current route passes over, found once per route.
+  struct RouteCrossing {
+    double s_in = 0, s_out = 0;  // route arc length where the path enters and leaves it, m
+    Vec2 a{0, 0}, b{0, 0};       // crossing centreline ends, m
+    double half_width = 2;       // m
+  };
+  void FindCrossings(const RoadMap& map, const Route& route);
+  const Route* crossings_route_ = nullptr;
+  double crossings_route_length_ = -1;
+  std::vector<RouteCrossing> crossings_;
 };
 
 }  // namespace sd

@@ -215,7 +215,8 @@ class SumoBackend final : public TrafficSim {
     for (int attempt = 0; attempt < 10; ++attempt) {
       const int from = PickEdge(car_edges_), to = PickEdge(car_edges_);
       if (from == to) continue;
-      if (route_ && !initial && !route_->edge_indices.empty() && from == route_->edge_indices.front()) continue;
+      // Never insert a car on the ego's first edge: it could appear inside or just behind the ego.
+      if (route_ && !route_->edge_indices.empty() && from == route_->edge_indices.front()) continue;
       std::vector<std::string> edges;
       try {
         edges = Api::Simulation::findRoute(map_.edges[from].id, map_.edges[to].id, "DEFAULT_VEHTYPE").edges;
