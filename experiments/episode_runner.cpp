@@ -5,19 +5,19 @@
 namespace sd {
 
 EpisodeResult RunAutopilotEpisode(DrivingEnv& env, const AutopilotConfig& autopilot_config, const Route& route,
-                                  int seed, const std::function<void(const DrivingEnv&)>& on_tick) {
+                                  int seed, const std::function<void(const DrivingEnv&, const Autopilot&)>& on_tick) {
   const auto t0 = std::chrono::steady_clock::now();
   Autopilot autopilot(autopilot_config);
   autopilot.Reset(static_cast<std::uint64_t>(seed));
   env.Reset(static_cast<std::uint64_t>(seed), route);
-  if (on_tick) on_tick(env);
+  if (on_tick) on_tick(env, autopilot);
   EpisodeResult r;
   r.route = route.name;
   r.seed = seed;
   while (true) {
     const StepResult step = env.Step(autopilot.Act(env));
     ++r.steps;
-    if (on_tick) on_tick(env);
+    if (on_tick) on_tick(env, autopilot);
     if (step.terminated || step.truncated) break;
   }
   const EpisodeMonitor& m = env.monitor();

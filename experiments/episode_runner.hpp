@@ -26,7 +26,7 @@ struct EpisodeResult {
 
 // `on_tick` (optional) is called after reset and after every step (e.g. to record video).
 EpisodeResult RunAutopilotEpisode(DrivingEnv& env, const AutopilotConfig& autopilot, const Route& route, int seed,
-                                  const std::function<void(const DrivingEnv&)>& on_tick = {});
+                                  const std::function<void(const DrivingEnv&, const Autopilot&)>& on_tick = {});
 
 nlohmann::json EpisodeToJson(const EpisodeResult& r);
 EpisodeResult EpisodeFromJson(const nlohmann::json& j);

@@ -24,12 +24,12 @@ int RunRenderBev(const RenderBevOptions& opt) {
   vo.name = "bev";
   VideoWriter writer(opt.out_dir, vo);
   int frames = 0;
-  const EpisodeResult r = RunAutopilotEpisode(env, config.autopilot, routes[opt.route], opt.seed, [&](const DrivingEnv& e) {
+  const EpisodeResult r = RunAutopilotEpisode(env, config.autopilot, routes[opt.route], opt.seed, [&](const DrivingEnv& e, const Autopilot& ap) {
     if (frames >= opt.max_frames) return;
     cv::Mat img = ColorBev(e.observation().bev.data(), e.config().bev, opt.scale);
     char text[128];
-    std::snprintf(text, sizeof(text), "t %.1f s  v %.1f m/s  RC %.2f", e.world().time(), e.world().ego.speed(),
-                  e.monitor().route_completion());
+    std::snprintf(text, sizeof(text), "t %.1f s  v %.1f m/s  RC %.2f  %s", e.world().time(), e.world().ego.speed(),
+                  e.monitor().route_completion(), ap.reason());
     cv::putText(img, text, {8, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {255, 255, 255}, 1, cv::LINE_AA);
     writer.Write(img);
     ++frames;

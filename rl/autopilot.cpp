@@ -79,6 +79,10 @@ std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
 
   // Longitudinal: the lowest of every limit ahead.
   double vmax = config_.max_speed;
+  reason_ = "free";
+  auto limit_by = [&](double v_allowed, const char* reason) {
+    if (v_allowed < vmax) { vmax = v_allowed; reason_ = reason; }
+  };
   const double horizon = std::max(20.0, v * v / (2 * config_.comfort_decel) + 15.0);
   for (int k = idx; k < n && wps[k].s - ego_s < horizon; ++k) {
     const double d = std::max(0.0, wps[k].s - ego_s - 2.0);
@@ -88,9 +92,9 @@ std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
       const double kappa = dyaw / 4.0;
       if (kappa > 1e-3) limit = std::min(limit, std::sqrt(config_.max_lateral_accel / kappa));
     }
-    vmax = std::min(vmax, std::sqrt(limit * limit + 2 * config_.comfort_decel * d));
+    limit_by(std::sqrt(limit * limit + 2 * config_.comfort_decel * d), "speed_limit");
   }
-  auto stop_at = [&](double d) { vmax = std::min(vmax, StopSpeed(d - config_.stop_margin, config_.comfort_decel)); };
+  auto stop_at = [&](double d, const char* why) { limit_by(StopSpeed(d - config_.stop_margin, config_.comfort_decel), why); };
   const int front_k = std::min(n - 1, std::max(0, static_cast<int>(front_s)));
   const bool in_junction = map.lanes[wps[front_k].lane].internal;
   // The next junction along the route: [junction_in, junction_out] in route s (m).
@@ -103,11 +107,11 @@ std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
   if (in_junction) junction_in = -1;  // already inside: no waiting at its entry
   // A conflict inside the junction ahead is waited out at its entry (the stop line), so the
   // ego never stands on a crossing or in the junction; otherwise just before the conflict.
-  auto yield_before = [&](double conflict_route_s, double margin) {
+  auto yield_before = [&](double conflict_route_s, double margin, const char* why) {
     if (junction_in >= 0 && conflict_route_s >= junction_in - 1.0 && conflict_route_s <= junction_out + 3.0)
-      stop_at(junction_in - front_s + config_.stop_margin - 0.5);
+      stop_at(junction_in - front_s + config_.stop_margin - 0.5, why);
     else
-      stop_at(conflict_route_s - front_s - margin);
+      stop_at(conflict_route_s - front_s - margin, why);
   };
 
   // Traffic lights: stop at red; at yellow, stop if it can be done comfortably.
@@ -115,8 +119,8 @@ std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
   const int light = monitor.next_signal(&light_d);
   if (light >= 0 && light_d > -0.5 && light_d < 60.0) {
     const SignalState st = world.stop_lines[light];
-    if (st == SignalState::Red) stop_at(light_d);
-    if (st == SignalState::Yellow && v * v / (2 * 4.5) < light_d + 0.5) stop_at(light_d);
+    if (st == SignalState::Red) stop_at(light_d, "red_light");
+    if (st == SignalState::Yellow && v * v / (2 * 4.5) < light_d + 0.5) stop_at(light_d, "yellow_light");
   }
   // Front over a signal's stop line, rear not yet, light no longer green: clear the line.
   const bool clearing_signal = light >= 0 && light_d < 0 && light_d > -ego.length &&
@@ -124,7 +128,7 @@ std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
   // Stop signs: come to a halt in the zone, wait, then proceed (yielding below).
   double sign_d = 0;
   if (monitor.next_stop_sign(&sign_d) >= 0 && sign_d > -1.0) {
-    stop_at(sign_d + config_.stop_margin - 0.5);
+    stop_at(sign_d + config_.stop_margin - 0.5, "stop_sign");
   }
 
   // Pedestrians on (or stepping onto) a crossing ahead: wait before it (at the junction's
@@ -139,8 +143,8 @@ std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
       if (a.kind != ActorKind::Pedestrian || (a.center - c.a).norm() > 40.0) continue;
       const PolylineProjection on = ProjectOntoPolyline(line, a.center);
       const double len = (c.b - c.a).norm();
-      const bool within_ends = on.s > -1.0 && on.s < len + 1.0;
-      bool conflict = within_ends && on.distance() < c.half_width;  // on the crossing now
+      // On the crossing now (pedestrians waiting at either kerb do not count).
+      bool conflict = on.s > 0.5 && on.s < len - 0.5 && on.distance() < c.half_width;
       // Walking at the kerb towards it (SUMO's pedestrians do not wait for the ego).
       conflict = conflict || (a.speed > 0.05 && on.s > -2.5 && on.s < len + 2.5 && on.distance() < c.half_width + 1.0);
       if (!conflict && a.speed > 0.2) {
@@ -151,7 +155,7 @@ std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
         }
       }
       if (conflict) {
-        yield_before(c.s_in, 1.0);
+        yield_before(c.s_in, 1.0, "crossing");
         break;
       }
     }
@@ -173,14 +177,17 @@ std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
       // 1) Now in the corridor ahead.
       const PolylineProjection pr = ProjectOntoPolyline(path, a.center);
       const double ahead = wps[idx].s + pr.s - ego_s;
-      const double corridor = ped ? 0.5 * ego.width + 0.8 : config_.corridor_half_width + 0.5 * a.width;
+      // Standing pedestrians beside the path (kerbs, corners) are passed closely.
+      const double corridor = ped ? 0.5 * ego.width + (a.speed < 0.2 ? 0.35 : 0.8)
+                                  : config_.corridor_half_width + 0.5 * a.width;
       if (pr.distance() < corridor && ahead > 0 && pr.s > 1e-3 && pr.s < PolylineLength(path) - 1e-3) {
         const double gap = ahead - half - a_half;
         const double lead_v = (!ped && yaw_diff < 0.8) ? a.speed : 0.0;
         const double desired = config_.min_gap + v * config_.time_gap;
-        vmax = std::min(vmax, std::sqrt(lead_v * lead_v + 2 * config_.comfort_decel * std::max(0.0, gap - desired)));
-        if (gap < config_.min_gap) vmax = 0;
-        if (ped) yield_before(ego_s + ahead, 2.0);
+        const char* what = ped ? "pedestrian_ahead" : "leader";
+        limit_by(std::sqrt(lead_v * lead_v + 2 * config_.comfort_decel * std::max(0.0, gap - desired)), what);
+        if (gap < config_.min_gap) limit_by(0.0, what);
+        if (ped) yield_before(ego_s + ahead, 2.0, "pedestrian_ahead");
         continue;
       }
       // 2) Predicted to cross the path within the horizon.
@@ -202,7 +209,7 @@ std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
         const double ego_t = (conflict_s - half) / ego_v;
         // The other arrives first or about the same time: let it pass.
         if (ped || t < ego_t + 1.5) {
-          yield_before(ego_s + conflict_s, ped ? 2.0 : 3.0);
+          yield_before(ego_s + conflict_s, ped ? 2.0 : 3.0, ped ? "yield_pedestrian" : "yield_vehicle");
           break;
         }
       }

@@ -42,11 +42,14 @@ class Autopilot {
   // ROACH action (acc, steer) for the env's current state.
   std::array<double, 2> Act(const DrivingEnv& env);
   double target_speed() const { return target_speed_; }  // m/s, last decision
+  // What limited the last target speed (speed_limit, red_light, leader, yield_vehicle, ...).
+  const char* reason() const { return reason_; }
 
  private:
   AutopilotConfig config_;
   std::mt19937_64 rng_;
   double target_speed_ = 0;
+  const char* reason_ = "free";
   int perturb_tick_ = -1, perturb_len_ = 0;
   double perturb_sign_steer_ = 0, perturb_sign_acc_ = 0;
   // Pedestrian crossings the current route passes over, found once per route.
