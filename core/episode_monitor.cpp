@@ -147,7 +147,8 @@ const EventList& EpisodeMonitor::Update(const WorldState& world) {
 
   // Blocked.
   still_time_ = ego.speed() < config_.blocked_speed ? still_time_ + world.dt : 0.0;
-  if (still_time_ >= config_.blocked_time && !done()) {
+  // Summed dt drifts (1800 x 0.1 = 179.99999999999406): allow a microsecond so 180 s is 180 s.
+  if (still_time_ >= config_.blocked_time - 1e-6 && !done()) {
     Emit(EventType::Blocked, world);
     end_ = EpisodeEnd::Blocked;
   }

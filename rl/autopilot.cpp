@@ -69,11 +69,16 @@ std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
   // Lateral: pure pursuit on a look-ahead point.
   const double ld = std::clamp(config_.lookahead_min + config_.lookahead_gain * v, config_.lookahead_min,
                                config_.lookahead_max);
-  const int look = std::min(n - 1, idx + static_cast<int>(std::ceil(ld)));
-  const Vec2 target = ToFrame(ego.pose, wps[look].position);
+  // Pure pursuit works from the rear axle (the kinematic bicycle's reference point).
+  const VehicleParams& vp = env.config().vehicle;
+  const double rear_offset = vp.cg_to_box_center + (vp.wheelbase - vp.cg_to_front);
+  const Pose2 rear{ego.pose.x - std::cos(ego.pose.yaw) * rear_offset, ego.pose.y - std::sin(ego.pose.yaw) * rear_offset,
+                   ego.pose.yaw};
+  int look = idx;
+  while (look + 1 < n && (wps[look].position - rear.position()).norm() < ld) ++look;
+  const Vec2 target = ToFrame(rear, wps[look].position);
   const double alpha = std::atan2(target.y(), std::max(0.1, target.x()));
   const double dist = std::max(1.0, target.norm());
-  const VehicleParams& vp = env.config().vehicle;
   const double delta = std::atan(2.0 * vp.wheelbase * std::sin(alpha) / dist);
   double steer = std::clamp(delta / vp.max_steer, -1.0, 1.0);
 

@@ -15,3 +15,11 @@ sd_test(sumo_bridge sd_sumo_bridge)
 sd_test(render sd_render)
 sd_test(rl sd_rl)
 sd_test(experiments sd_experiments)
+add_dependencies(test_experiments sumodrive)
+
+# Google Benchmark targets (not run by CTest): build/tests/bench_*
+if(SUMODRIVE_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_bev ${CMAKE_CURRENT_SOURCE_DIR}/bench/bev_bench.cpp)
+  target_link_libraries(bench_bev PRIVATE sd_render benchmark::benchmark_main)
+endif()

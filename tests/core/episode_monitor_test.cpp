@@ -1,0 +1,474 @@
+// Tests for core/episode_monitor with hand-built WorldStates (no SUMO): collisions (rising
+// edge), red lights (rear crosses a red line), stop signs, outside lanes, completion,
+// deviation, blocked, timeout, and the two termination modes. The map is a tiny T junction:
+// A runs east 0..95 m into J1 (signal or stop sign), on to B (105..200 m), left C, right E.
+#include "core/episode_monitor.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "core/route_builder.hpp"
+
+namespace sd {
+namespace {
+
+Polyline Arc(Vec2 centre, double r, double a0, double a1, int n = 9) {
+  Polyline p;
+  for (int i = 0; i < n; ++i) {
+    const double a = a0 + (a1 - a0) * i / (n - 1);
+    p.emplace_back(centre.x() + r * std::cos(a), centre.y() + r * std::sin(a));
+  }
+  return p;
+}
+
+struct TMap {
+  RoadMap map;
+  int a = -1, ar = -1, b = -1, c = -1, e = -1, d = -1;  // lanes
+  int via_straight = -1, via_left = -1, via_right = -1;  // internal lanes
+  int stop_straight = -1, stop_left = -1, stop_right = -1;
+};
+
+int AddEdge(RoadMap& m, const std::string& id, EdgeKind kind, int from, int to, Polyline shape,
+            double speed = 13.89) {
+  Edge e;
+  e.id = id;
+  e.kind = kind;
+  e.from_junction = from;
+  e.to_junction = to;
+  Lane l;
+  l.id = id + "_0";
+  l.edge = static_cast<int>(m.edges.size());
+  l.shape = std::move(shape);
+  l.length = PolylineLength(l.shape);
+  l.speed_limit = speed;
+  l.drivable = true;
+  l.internal = kind == EdgeKind::Internal;
+  e.lanes.push_back(static_cast<int>(m.lanes.size()));
+  e.length = l.length;
+  m.lanes.push_back(std::move(l));
+  m.edges.push_back(std::move(e));
+  return m.edges.back().lanes.front();
+}
+
+int AddStopLine(RoadMap& m, int from, int to, int via, LinkControl control, int link) {
+  StopLine sl;
+  sl.from_lane = from;
+  sl.to_lane = to;
+  sl.via_lane = via;
+  sl.control = control;
+  if (control == LinkControl::Signal) { sl.tls = 0; sl.link_index = link; }
+  const Lane& lane = m.lanes[from];
+  const Vec2 end = lane.shape.back(), dir = (end - lane.shape[lane.shape.size() - 2]).normalized();
+  const Vec2 left(-dir.y(), dir.x());
+  sl.left = end + left * (0.5 * lane.width);
+  sl.right = end - left * (0.5 * lane.width);
+  sl.heading = std::atan2(dir.y(), dir.x());
+  m.stop_lines.push_back(sl);
+  return static_cast<int>(m.stop_lines.size()) - 1;
+}
+
+void Link(RoadMap& m, int from, int to, int via, TurnDir dir, LinkControl control, int stop) {
+  Connection c;
+  c.to_lane = to;
+  c.via_lane = via;
+  c.control = control;
+  c.dir = dir;
+  c.stop_line = stop;
+  m.lanes[from].out.push_back(c);
+  if (via >= 0) {
+    Connection vc;
+    vc.to_lane = to;
+    vc.control = control;
+    vc.dir = dir;
+    m.lanes[via].out.push_back(vc);
+  }
+}
+
+TMap MakeTMap(LinkControl straight = LinkControl::Signal) {
+  TMap t;
+  RoadMap& m = t.map;
+  m.source_file = "inline_t.net.xml";
+  m.junctions = {{"J0", JunctionType::DeadEnd, {0, 0}, {}},
+                 {"J1", JunctionType::TrafficLight, {100, 0}, {{95, -5}, {105, -5}, {105, 5}, {95, 5}}},
+                 {"J2", JunctionType::DeadEnd, {200, 0}, {}},
+                 {"J3", JunctionType::DeadEnd, {100, 105}, {}},
+                 {"J4", JunctionType::DeadEnd, {100, -105}, {}}};
+  t.a = AddEdge(m, "A", EdgeKind::Normal, 0, 1, {{0, 0}, {50, 0}, {95, 0}});
+  t.ar = AddEdge(m, "Ar", EdgeKind::Normal, 1, 0, {{95, 3.2}, {0, 3.2}});
+  t.via_straight = AddEdge(m, ":J1_0", EdgeKind::Internal, -1, -1, {{95, 0}, {105, 0}}, 8.0);
+  t.via_left = AddEdge(m, ":J1_1", EdgeKind::Internal, -1, -1, Arc({95, 5}, 5, -kPi / 2, 0), 6.0);
+  t.via_right = AddEdge(m, ":J1_2", EdgeKind::Internal, -1, -1, Arc({95, -5}, 5, kPi / 2, 0), 5.0);
+  t.b = AddEdge(m, "B", EdgeKind::Normal, 1, 2, {{105, 0}, {200, 0}});
+  t.c = AddEdge(m, "C", EdgeKind::Normal, 1, 3, {{100, 5}, {100, 105}});
+  t.e = AddEdge(m, "E", EdgeKind::Normal, 1, 4, {{100, -5}, {100, -105}});
+  t.d = AddEdge(m, "D", EdgeKind::Normal, 2, 3, {{210, 10}, {210, 100}});  // joined to nothing
+  m.edges[0].opposite = 1;
+  m.edges[1].opposite = 0;
+  TrafficLight tl;
+  tl.id = "J1";
+  tl.phases.push_back({30, 30, 30, "GGG"});
+  tl.num_links = 3;
+  m.traffic_lights.push_back(tl);
+  t.stop_straight = AddStopLine(m, t.a, t.b, t.via_straight, straight, 0);
+  t.stop_left = AddStopLine(m, t.a, t.c, t.via_left, LinkControl::Signal, 1);
+  t.stop_right = AddStopLine(m, t.a, t.e, t.via_right, LinkControl::Signal, 2);
+  Link(m, t.a, t.b, t.via_straight, TurnDir::Straight, straight, t.stop_straight);
+  Link(m, t.a, t.c, t.via_left, TurnDir::Left, LinkControl::Signal, t.stop_left);
+  Link(m, t.a, t.e, t.via_right, TurnDir::Right, LinkControl::Signal, t.stop_right);
+  m.bounds = Bounds::Of(m.lanes.front().shape);
+  for (const Lane& l : m.lanes)
+    for (const Vec2& p : l.shape) m.bounds.Extend(p);
+  m.BuildIndex();
+  return t;
+}
+
+// One episode on a route of the T map: the ego drives along y = `y` (heading east).
+struct Episode {
+  TMap t;
+  Route route;
+  WorldState world;
+  std::unique_ptr<EpisodeMonitor> monitor;
+
+  Episode(MonitorConfig config, std::vector<std::string> edges = {"A", "B"},
+          LinkControl straight = LinkControl::Signal)
+      : t(MakeTMap(straight)) {
+    route = BuildRoute(t.map, edges, "test");
+    world.dt = 0.1;
+    world.stop_lines.assign(t.map.stop_lines.size(), SignalState::Green);
+    monitor = std::make_unique<EpisodeMonitor>(t.map, std::move(config));
+  }
+  void Place(double x, double y, double yaw, double speed) {
+    world.ego.pose = {x, y, yaw};
+    world.ego.vx = speed;
+    world.ego.vy = 0;
+  }
+  void Reset(double x, double y = 0, double yaw = 0, double speed = 0) {
+    world.tick = 0;
+    Place(x, y, yaw, speed);
+    monitor->Reset(route, world);
+  }
+  const EventList& Step(double x, double y = 0, double yaw = 0, double speed = 5) {
+    ++world.tick;
+    Place(x, y, yaw, speed);
+    return monitor->Update(world);
+  }
+  // Drives from x0 to x1 (east, y = 0) in steps of dx; returns the events of the whole drive.
+  EventList Drive(double x0, double x1, double dx = 0.5, double speed = 5) {
+    EventList out;
+    for (double x = x0; x <= x1 + 1e-9; x += dx) {
+      const EventList& ev = Step(x, 0, 0, speed);
+      out.insert(out.end(), ev.begin(), ev.end());
+      if (monitor->done()) break;
+    }
+    return out;
+  }
+};
+
+int Count(const EventList& ev, EventType type) {
+  return static_cast<int>(std::count_if(ev.begin(), ev.end(), [&](const Event& e) { return e.type == type; }));
+}
+
+TEST(EpisodeMonitor, DefaultsMatchTheSpec) {
+  const MonitorConfig lb = DefaultLeaderboardMonitors(), tr = DefaultTrainingMonitors();
+  EXPECT_EQ(lb.mode, "leaderboard");
+  EXPECT_EQ(tr.mode, "training");
+  EXPECT_DOUBLE_EQ(lb.blocked_time, 180.0);
+  EXPECT_DOUBLE_EQ(tr.blocked_time, 90.0);
+  EXPECT_DOUBLE_EQ(lb.blocked_speed, 0.1);
+  EXPECT_DOUBLE_EQ(tr.blocked_speed, 0.1);
+  EXPECT_DOUBLE_EQ(lb.deviation_limit, 30.0);
+  EXPECT_DOUBLE_EQ(tr.deviation_limit, 3.5);
+  EXPECT_DOUBLE_EQ(lb.timeout_per_metre, 0.8);
+  EXPECT_DOUBLE_EQ(lb.timeout_base, 5.0);
+  EXPECT_DOUBLE_EQ(lb.completion_fraction, 0.99);
+  EXPECT_DOUBLE_EQ(lb.completion_distance, 10.0);
+  EXPECT_DOUBLE_EQ(lb.stop_speed, 0.1);
+  EXPECT_DOUBLE_EQ(lb.light_distance, 18.0);
+  EXPECT_FALSE(lb.end_on_collision);
+  EXPECT_FALSE(lb.end_on_red_light);
+  EXPECT_TRUE(tr.end_on_collision);
+  EXPECT_TRUE(tr.end_on_red_light);
+  EXPECT_STREQ(EpisodeEndName(EpisodeEnd::RedLight), "red_light");
+  EXPECT_STREQ(EpisodeEndName(EpisodeEnd::Completed), "completed");
+}
+
+TEST(EpisodeMonitor, VehicleCollisionIsARisingEdge) {
+  Episode ep(DefaultLeaderboardMonitors());
+  ep.Reset(50);
+  Actor car;
+  car.uid = 7;
+  car.center = {53, 0};  // ego front at 52.3, car rear at 50.75
+  Actor beside;
+  beside.uid = 8;
+  beside.center = {50, 3.2};  // next lane: 0.95 + 0.9 < 3.2, no contact
+  ep.world.actors = {car, beside};
+  EventList all;
+  for (int i = 0; i < 5; ++i) {
+    const EventList& ev = ep.Step(50, 0, 0, 0);
+    all.insert(all.end(), ev.begin(), ev.end());
+  }
+  ASSERT_EQ(Count(all, EventType::CollisionVehicle), 1);
+  EXPECT_EQ(all.front().actor, 7);
+  EXPECT_FALSE(ep.monitor->done());  // leaderboard: infractions do not end the route
+  // Separate, then touch again: a second collision.
+  ep.world.actors[0].center = {60, 0};
+  EXPECT_EQ(Count(ep.Step(50, 0, 0, 0), EventType::CollisionVehicle), 0);
+  ep.world.actors[0].center = {53, 0};
+  EXPECT_EQ(Count(ep.Step(50, 0, 0, 0), EventType::CollisionVehicle), 1);
+  EXPECT_EQ(Count(ep.monitor->all_events(), EventType::CollisionVehicle), 2);
+}
+
+TEST(EpisodeMonitor, PedestrianCollisionAndTrainingEnd) {
+  Episode ep(DefaultTrainingMonitors());
+  ep.Reset(50);
+  Actor ped;
+  ped.uid = 3;
+  ped.kind = ActorKind::Pedestrian;
+  ped.center = {51, 0.5};
+  ped.length = ped.width = 0.5;
+  ep.world.actors = {ped};
+  const EventList& ev = ep.Step(50, 0, 0, 2);
+  ASSERT_EQ(Count(ev, EventType::CollisionPedestrian), 1);
+  EXPECT_EQ(Count(ev, EventType::CollisionVehicle), 0);
+  EXPECT_EQ(ev.front().actor, 3);
+  EXPECT_TRUE(ep.monitor->done());
+  EXPECT_EQ(ep.monitor->end(), EpisodeEnd::Collision);
+  EXPECT_TRUE(ep.Step(50, 0, 0, 2).empty());  // nothing after the end
+}
+
+TEST(EpisodeMonitor, RedLightWhenTheRearCrossesARedLine) {
+  Episode ep(DefaultLeaderboardMonitors());
+  ep.Reset(80, 0, 0, 5);
+  ep.world.stop_lines[ep.t.stop_straight] = SignalState::Red;
+  const EventList ev = ep.Drive(80.5, 120);
+  ASSERT_EQ(Count(ev, EventType::RedLight), 1);
+  // The rear (centre - 2.3 m) crosses the line at x = 95: centre between 97.3 and 97.8.
+  for (const Event& e : ev)
+    if (e.type == EventType::RedLight) {
+      EXPECT_GE(e.x, 97.3 - 1e-9);
+      EXPECT_LE(e.x, 97.8 + 1e-9);
+    }
+  EXPECT_FALSE(ep.monitor->done());
+  EXPECT_EQ(ep.monitor->end(), EpisodeEnd::None);
+}
+
+TEST(EpisodeMonitor, GreenLightOrAnotherLinksRedIsNoInfraction) {
+  Episode green(DefaultTrainingMonitors());
+  green.Reset(80, 0, 0, 5);
+  EXPECT_EQ(Count(green.Drive(80.5, 120), EventType::RedLight), 0);
+  EXPECT_FALSE(green.monitor->done());
+  // The left turn's light is red, ours (straight) is green.
+  Episode other(DefaultTrainingMonitors());
+  other.Reset(80, 0, 0, 5);
+  other.world.stop_lines[other.t.stop_left] = SignalState::Red;
+  other.world.stop_lines[other.t.stop_right] = SignalState::Red;
+  EXPECT_EQ(Count(other.Drive(80.5, 120), EventType::RedLight), 0);
+  EXPECT_FALSE(other.monitor->done());
+  // Red while the front is over the line but the rear has already crossed on green: fine.
+  Episode late(DefaultTrainingMonitors());
+  late.Reset(80, 0, 0, 5);
+  late.Drive(80.5, 98);
+  late.world.stop_lines[late.t.stop_straight] = SignalState::Red;
+  EXPECT_EQ(Count(late.Drive(98.5, 110), EventType::RedLight), 0);
+}
+
+TEST(EpisodeMonitor, TrainingEndsOnRedLight) {
+  Episode ep(DefaultTrainingMonitors());
+  ep.Reset(80, 0, 0, 5);
+  ep.world.stop_lines[ep.t.stop_straight] = SignalState::Red;
+  const EventList ev = ep.Drive(80.5, 120);
+  EXPECT_EQ(Count(ev, EventType::RedLight), 1);
+  EXPECT_TRUE(ep.monitor->done());
+  EXPECT_EQ(ep.monitor->end(), EpisodeEnd::RedLight);
+  EXPECT_LT(ep.world.ego.pose.x, 98.0);  // ended on the crossing tick
+}
+
+TEST(EpisodeMonitor, CompletesAtTheEndOfTheRoute) {
+  Episode ep(DefaultLeaderboardMonitors());
+  ep.Reset(2, 0, 0, 5);
+  ep.Drive(3, 150, 1.0);
+  EXPECT_FALSE(ep.monitor->done());
+  EXPECT_NEAR(ep.monitor->route_completion(), 0.75, 0.02);
+  const EventList ev = ep.Drive(151, 200, 1.0);
+  EXPECT_EQ(Count(ev, EventType::RouteCompleted), 1);
+  EXPECT_TRUE(ep.monitor->done());
+  EXPECT_EQ(ep.monitor->end(), EpisodeEnd::Completed);
+  EXPECT_DOUBLE_EQ(ep.monitor->route_completion(), 1.0);
+  EXPECT_EQ(Count(ep.monitor->all_events(), EventType::RedLight), 0);
+  EXPECT_GT(ep.world.ego.pose.x, 190.0);
+}
+
+TEST(EpisodeMonitor, LeaderboardDeviationBeyondThirtyMetres) {
+  Episode ep(DefaultLeaderboardMonitors());
+  ep.Reset(50, 0, 0, 5);
+  ep.Step(51, -25, 0, 5);
+  EXPECT_FALSE(ep.monitor->done());
+  EXPECT_EQ(Count(ep.monitor->all_events(), EventType::RouteDeviation), 0);
+  const EventList& ev = ep.Step(52, -31, 0, 5);
+  ASSERT_EQ(Count(ev, EventType::RouteDeviation), 1);
+  EXPECT_TRUE(ep.monitor->done());
+  EXPECT_EQ(ep.monitor->end(), EpisodeEnd::Deviation);
+}
+
+TEST(EpisodeMonitor, TrainingDeviationNeedsGrowingDistance) {
+  Episode ep(DefaultTrainingMonitors());
+  ep.Reset(50, 0, 0, 5);
+  ep.Step(51, -3.0, 0, 5);
+  EXPECT_FALSE(ep.monitor->done());
+  ep.Step(52, -4.0, 0, 5);
+  EXPECT_TRUE(ep.monitor->done());
+  EXPECT_EQ(ep.monitor->end(), EpisodeEnd::Deviation);
+}
+
+TEST(EpisodeMonitor, BlockedAfterTheConfiguredStillTime) {
+  MonitorConfig cfg = DefaultLeaderboardMonitors();
+  cfg.blocked_time = 2.0;
+  Episode ep(cfg);
+  ep.Reset(10);
+  for (int i = 1; i < 20; ++i) {
+    ep.Step(10, 0, 0, 0.05);  // below 0.1 m/s counts as still
+    ASSERT_FALSE(ep.monitor->done()) << "tick " << i;
+  }
+  ep.Step(10, 0, 0, 0.0);
+  EXPECT_TRUE(ep.monitor->done());
+  EXPECT_EQ(ep.monitor->end(), EpisodeEnd::Blocked);
+  // Moving resets the still time.
+  Episode moving(cfg);
+  moving.Reset(10);
+  for (int i = 1; i <= 60; ++i) moving.Step(10, 0, 0, i % 15 == 0 ? 0.5 : 0.0);
+  EXPECT_FALSE(moving.monitor->done());
+}
+
+TEST(EpisodeMonitor, BlockedAtExactlyTheDefaultTimesWithTenthSecondTicks) {
+  for (const MonitorConfig& base : {DefaultLeaderboardMonitors(), DefaultTrainingMonitors()}) {
+    MonitorConfig cfg = base;
+    cfg.timeout_base = 1e4;  // keep the timeout out of the way
+    Episode ep(cfg);
+    ep.Reset(10);
+    const int ticks = static_cast<int>(std::lround(cfg.blocked_time / 0.1));
+    int blocked_at = -1;
+    for (int i = 1; i <= ticks + 5 && blocked_at < 0; ++i)
+      if (Count(ep.Step(10, 0, 0, 0), EventType::Blocked) > 0) blocked_at = i;
+    EXPECT_EQ(blocked_at, ticks) << cfg.mode << ": still for " << cfg.blocked_time << " s at dt 0.1";
+    EXPECT_EQ(ep.monitor->end(), EpisodeEnd::Blocked);
+  }
+}
+
+TEST(EpisodeMonitor, TimeoutAfterPointEightSecondsPerMetrePlusFive) {
+  Episode ep(DefaultLeaderboardMonitors());
+  const double limit = 0.8 * ep.route.length + 5.0;
+  EXPECT_NEAR(limit, 165.0, 1e-6);
+  ep.Reset(10);
+  double ended_at = -1;
+  for (int i = 1; i < 2000 && ended_at < 0; ++i) {
+    // Not moving along the route, but faster than "blocked".
+    if (Count(ep.Step(10, 0, 0, 1.0), EventType::Timeout) > 0) ended_at = ep.world.time();
+    if (ended_at < 0) {
+      ASSERT_FALSE(ep.monitor->done()) << ep.world.time();
+    }
+  }
+  EXPECT_GT(ended_at, limit - 1e-9);
+  EXPECT_LE(ended_at, limit + 0.1 + 1e-9);
+  EXPECT_EQ(ep.monitor->end(), EpisodeEnd::Timeout);
+}
+
+TEST(EpisodeMonitor, StopSignRunWithoutStopping) {
+  Episode ep(DefaultLeaderboardMonitors(), {"A", "B"}, LinkControl::Stop);
+  ep.Reset(80, 0, 0, 5);
+  double d = 0;
+  EXPECT_EQ(ep.monitor->next_stop_sign(&d), ep.t.stop_straight);
+  EXPECT_NEAR(d, 95.0 - 82.3, 1e-6);
+  const EventList ev = ep.Drive(80.5, 120);
+  ASSERT_EQ(Count(ev, EventType::StopSign), 1);
+  EXPECT_EQ(Count(ev, EventType::RedLight), 0);
+  // Judged when the front (centre + 2.3 m) passes the line at x = 95.
+  for (const Event& e : ev)
+    if (e.type == EventType::StopSign) {
+      EXPECT_GE(e.x, 92.7 - 1e-9);
+      EXPECT_LE(e.x, 93.2 + 1e-9);
+    }
+  EXPECT_FALSE(ep.monitor->done());
+  EXPECT_EQ(ep.monitor->next_stop_sign(), -1);
+}
+
+TEST(EpisodeMonitor, StopSignSatisfiedByStoppingInTheZone) {
+  Episode ep(DefaultLeaderboardMonitors(), {"A", "B"}, LinkControl::Stop);
+  ep.Reset(80, 0, 0, 5);
+  ep.Drive(80.5, 90);  // front at 92.3: inside the 5 m zone
+  EXPECT_EQ(ep.monitor->next_stop_sign(), ep.t.stop_straight);
+  ep.Step(90, 0, 0, 0.05);
+  EXPECT_EQ(ep.monitor->next_stop_sign(), -1);  // satisfied
+  const EventList ev = ep.Drive(90.5, 120);
+  EXPECT_EQ(Count(ev, EventType::StopSign), 0);
+  EXPECT_EQ(Count(ep.monitor->all_events(), EventType::StopSign), 0);
+}
+
+TEST(EpisodeMonitor, StoppingBeforeTheZoneDoesNotCount) {
+  Episode ep(DefaultLeaderboardMonitors(), {"A", "B"}, LinkControl::Stop);
+  ep.Reset(80, 0, 0, 5);
+  ep.Drive(80.5, 85);  // front at 87.3: 7.7 m before the line, outside the zone
+  ep.Step(85, 0, 0, 0.0);
+  EXPECT_EQ(Count(ep.Drive(85.5, 120), EventType::StopSign), 1);
+}
+
+TEST(EpisodeMonitor, AffectedByRedLightWithinEighteenMetres) {
+  Episode ep(DefaultLeaderboardMonitors());
+  const int line = ep.t.stop_straight;
+  ep.world.stop_lines[line] = SignalState::Red;
+  ep.Reset(60, 0, 0, 5);
+  ep.Step(70, 0, 0, 5);  // front at 72.3: 22.7 m to the line
+  EXPECT_FALSE(ep.monitor->affected_by_red_light(ep.world));
+  ep.Step(74.2, 0, 0, 5);  // 18.5 m
+  EXPECT_FALSE(ep.monitor->affected_by_red_light(ep.world));
+  ep.Step(75.2, 0, 0, 5);  // 17.5 m
+  EXPECT_TRUE(ep.monitor->affected_by_red_light(ep.world));
+  double d = 0;
+  EXPECT_EQ(ep.monitor->next_signal(&d), line);
+  EXPECT_NEAR(d, 17.5, 0.05);
+  ep.Step(80, 0, 0, 5);
+  EXPECT_TRUE(ep.monitor->affected_by_red_light(ep.world));
+  ep.world.stop_lines[line] = SignalState::Yellow;
+  EXPECT_TRUE(ep.monitor->affected_by_red_light(ep.world));
+  ep.world.stop_lines[line] = SignalState::Green;
+  EXPECT_FALSE(ep.monitor->affected_by_red_light(ep.world));
+  // Once crossed, the line no longer affects the ego.
+  ep.Drive(80.5, 100);
+  ep.world.stop_lines[line] = SignalState::Red;
+  EXPECT_FALSE(ep.monitor->affected_by_red_light(ep.world));
+  EXPECT_EQ(ep.monitor->next_signal(&d), -1);
+}
+
+TEST(EpisodeMonitor, DrivingBesideTheRoadAccumulatesOutsideFraction) {
+  Episode ep(DefaultLeaderboardMonitors());
+  ep.Reset(10, -5, 0, 5);  // 5 m right of lane A's centre (half width 1.6)
+  EventList all;
+  for (int x = 11; x <= 60; ++x) {
+    const EventList& ev = ep.Step(x, -5, 0, 5);
+    all.insert(all.end(), ev.begin(), ev.end());
+  }
+  EXPECT_EQ(Count(all, EventType::OutsideLanes), 1);  // once per excursion
+  EXPECT_NEAR(ep.monitor->outside_fraction(), 50.0 / ep.route.length, 1e-6);
+  // Back on the lane: the fraction stays.
+  for (int x = 61; x <= 110; ++x) ep.Step(x, 0, 0, 5);
+  EXPECT_NEAR(ep.monitor->outside_fraction(), 50.0 / ep.route.length, 0.03);
+  EXPECT_FALSE(ep.monitor->done());
+}
+
+TEST(EpisodeMonitor, OnTheLaneNothingIsOutside) {
+  Episode ep(DefaultLeaderboardMonitors(), {"A", "C"});
+  ep.Reset(1, 0, 0, 5);
+  for (std::size_t i = 2; i < ep.route.waypoints.size(); ++i) {
+    const RouteWaypoint& w = ep.route.waypoints[i];
+    ep.Step(w.position.x(), w.position.y(), w.yaw, 5);
+  }
+  EXPECT_DOUBLE_EQ(ep.monitor->outside_fraction(), 0.0);
+  EXPECT_EQ(Count(ep.monitor->all_events(), EventType::OutsideLanes), 0);
+  EXPECT_EQ(ep.monitor->end(), EpisodeEnd::Completed);
+}
+
+}  // namespace
+}  // namespace sd

@@ -1,0 +1,175 @@
+// End-to-end tests of the sumodrive program: the real stack (libsumo, BEV, autopilot) on
+// the bundled town01, and the exit statuses and messages of bad input.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+namespace fs = std::filesystem;
+
+struct RunResult {
+  int status = -1;
+  std::string output;  // stdout + stderr
+};
+
+RunResult Sumodrive(const std::string& args) {
+  const std::string cmd = std::string(SD_BINARY_DIR) + "/sumodrive " + args + " 2>&1";
+  RunResult r;
+  std::FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p)) r.output += buf.data();
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+fs::path TempDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("sumodrive_cli_test_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+fs::path Write(const fs::path& file, const std::string& text) {
+  std::ofstream(file) << text;
+  return file;
+}
+
+const std::string kSource = SD_SOURCE_DIR;
+
+TEST(Cli, SmokeScenarioDrivesWithoutCollision) {
+  const fs::path out = TempDir("smoke");
+  const RunResult r = Sumodrive("batch --config " + kSource + "/experiments/configs/smoke.yaml --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(in);
+  ASSERT_EQ(s["episodes"].size(), 2u);
+  EXPECT_GE(s["aggregate"]["driving_score"]["mean"].get<double>(), 0.9);
+  for (const auto& e : s["episodes"]) {
+    EXPECT_EQ(e["infractions"]["collision_vehicle"].get<int>(), 0) << e.dump();
+    EXPECT_EQ(e["infractions"]["collision_pedestrian"].get<int>(), 0) << e.dump();
+    EXPECT_EQ(e["end"], "completed");
+    for (const char* k : {"route", "seed", "driving_score", "route_completion", "infraction_score", "events",
+                          "sim_seconds", "steps"})
+      EXPECT_TRUE(e.contains(k)) << k;
+  }
+  for (const char* k : {"config", "agent", "run", "aggregate", "per_seed"}) EXPECT_TRUE(s.contains(k)) << k;
+  EXPECT_TRUE(s["run"].contains("git"));
+  EXPECT_TRUE(fs::exists(out / "summary.md"));
+  // Progress went to stderr, one line per episode.
+  EXPECT_NE(r.output.find("[2/2]"), std::string::npos) << r.output;
+
+  // --resume finds both episodes done and runs nothing.
+  const RunResult again = Sumodrive("batch --resume --config " + kSource + "/experiments/configs/smoke.yaml --out " + out.string());
+  ASSERT_EQ(again.status, 0) << again.output;
+  EXPECT_EQ(again.output.find("[1/2]"), std::string::npos) << again.output;
+  std::ifstream in2(out / "summary.json");
+  EXPECT_EQ(nlohmann::json::parse(in2)["episodes"].size(), 2u);
+}
+
+TEST(Cli, MissedExpectBoundExitsOne) {
+  const fs::path d = TempDir("expect");
+  const fs::path cfg = Write(d / "c.yaml",
+                             "network: " + kSource + "/networks/town01/town01.net.xml\n"
+                             "routes: [town01_test_05]\ntraffic: {vehicles: 5, pedestrians: 5}\n"
+                             "expect:\n  route_completion: {max: 0.1}\n");
+  const RunResult r = Sumodrive("batch --config " + cfg.string() + " --out " + (d / "out").string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("route_completion"), std::string::npos) << r.output;
+}
+
+TEST(Cli, MissingNetworkExitsTwoNamingIt) {
+  const fs::path d = TempDir("missing");
+  const fs::path cfg = Write(d / "c.yaml", "network: nowhere/none.net.xml\n");
+  const RunResult r = Sumodrive("batch --config " + cfg.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("none.net.xml"), std::string::npos) << r.output;
+}
+
+TEST(Cli, GarbledNetworkExitsTwoNamingIt) {
+  const fs::path d = TempDir("garbled");
+  Write(d / "bad.net.xml", "<net version=\"1.9\"><edge id=\"a\"><lane id=");
+  const fs::path cfg = Write(d / "c.yaml", "network: bad.net.xml\nrandom_routes: {count: 1}\n");
+  const RunResult r = Sumodrive("batch --config " + cfg.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("bad.net.xml"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("XML"), std::string::npos) << r.output;
+}
+
+TEST(Cli, UnknownConfigKeyExitsTwoNamingIt) {
+  const fs::path d = TempDir("unknown");
+  const fs::path cfg = Write(d / "c.yaml", "network: town01\ntraffic:\n  vehicles: 3\n  vehicels_typo: 4\n");
+  const RunResult r = Sumodrive("batch --config " + cfg.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("traffic.vehicels_typo"), std::string::npos) << r.output;
+}
+
+TEST(Cli, DisconnectedRouteExitsTwoNamingTheEdges) {
+  const fs::path d = TempDir("disconnected");
+  Write(d / "routes.yaml", "routes:\n  - id: broken\n    split: test\n    edges: [A0B0, C2C1]\n");
+  const fs::path cfg = Write(d / "c.yaml", "network: town01\nroutes_file: routes.yaml\n");
+  const RunResult r = Sumodrive("batch --config " + cfg.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("A0B0"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("C2C1"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("do not connect"), std::string::npos) << r.output;
+}
+
+TEST(Cli, WrongFlagsExitTwoAndHelpExitsZero) {
+  EXPECT_EQ(Sumodrive("batch --no-such-flag").status, 2);
+  EXPECT_EQ(Sumodrive("frobnicate").status, 2);
+  EXPECT_EQ(Sumodrive("batch --config " + kSource + "/experiments/configs/smoke.yaml --seeds 0,x").status, 2);
+  for (const char* sub : {"batch", "bench", "render-bev"}) {
+    const RunResult h = Sumodrive(std::string(sub) + " --help");
+    EXPECT_EQ(h.status, 0) << sub;
+    EXPECT_NE(h.output.find("--config"), std::string::npos) << sub;
+  }
+}
+
+TEST(Cli, BenchPrintsStepsPerSecond) {
+  const RunResult r = Sumodrive("bench --config " + kSource + "/experiments/configs/smoke.yaml --steps 200 --json");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
+  EXPECT_GT(j["steps_per_second"]["privileged_env"].get<double>(), 0.0);
+  EXPECT_GT(j["steps_per_second"]["traffic_only"].get<double>(), 0.0);
+  EXPECT_GT(j["peak_rss_mb"].get<double>(), 0.0);
+  EXPECT_GE(j["cores"].get<int>(), 1);
+}
+
+TEST(Cli, RenderBevWritesFramesAndVideo) {
+  const fs::path out = TempDir("render");
+  const RunResult r = Sumodrive("render-bev --config " + kSource + "/experiments/configs/smoke.yaml --max-frames 30 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out / "frame_00000.png"));
+  EXPECT_TRUE(fs::exists(out / "frame_00029.png"));
+  EXPECT_FALSE(fs::exists(out / "frame_00030.png"));
+  bool video = false;
+  for (const auto& f : fs::directory_iterator(out))
+    video = video || ((f.path().extension() == ".mp4" || f.path().extension() == ".avi") && fs::file_size(f) > 0);
+  EXPECT_TRUE(video);
+}
+
+// Any SUMO network works: a real city (Bologna) with random routes planned by SUMO's router.
+TEST(Cli, RealNetworkWithRandomRoutes) {
+  fs::path net = fs::path(kSource) / "../shared/real-networks/bologna_acosta_peds/bologna_acosta_peds.net.xml";
+  if (!fs::exists(net)) net = "/work/shared/real-networks/bologna_acosta_peds/bologna_acosta_peds.net.xml";
+  if (!fs::exists(net)) GTEST_SKIP() << "shared/real-networks/bologna_acosta_peds is absent; skipping the real-network test";
+  const fs::path d = TempDir("bologna");
+  const fs::path cfg = Write(d / "c.yaml", "network: " + fs::weakly_canonical(net).string() +
+                                               "\nrandom_routes: {count: 2, min_length: 300, max_length: 700, seed: 3}\n"
+                                               "traffic: {vehicles: 30, pedestrians: 30}\n");
+  const RunResult r = Sumodrive("batch --config " + cfg.string() + " --out " + (d / "out").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(d / "out" / "summary.json");
+  const auto s = nlohmann::json::parse(in);
+  ASSERT_EQ(s["episodes"].size(), 2u);
+  for (const auto& e : s["episodes"]) EXPECT_GE(e["route_completion"].get<double>(), 0.9) << e.dump();
+}
+
+}  // namespace

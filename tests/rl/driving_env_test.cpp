@@ -1,0 +1,187 @@
+// DrivingEnv and the autopilot on the real stack (libsumo, town01).
+#include <gtest/gtest.h>
+
+#include <functional>
+
+#include "core/config_error.hpp"
+#include "core/route_builder.hpp"
+#include "rl/autopilot.hpp"
+#include "rl/driving_env.hpp"
+
+namespace sd {
+namespace {
+
+const std::string kTown01 = std::string(SD_SOURCE_DIR) + "/networks/town01/town01.net.xml";
+// town01_test_00's edges would do as well; a fixed route keeps the test independent of routes.yaml.
+const std::vector<std::string> kEdges = {"A0B0", "B0B1", "B1B2", "B2A2", "A2A1"};
+
+EnvConfig Config() {
+  EnvConfig c;
+  c.net_file = kTown01;
+  c.traffic.vehicles = 30;
+  c.traffic.pedestrians = 30;
+  return c;
+}
+
+std::size_t Hash(const Observation& o) {
+  std::size_t h = 1469598103934665603ull;
+  for (std::uint8_t b : o.bev) h = (h ^ b) * 1099511628211ull;
+  for (float m : o.measurements) h = (h ^ std::hash<float>{}(m)) * 1099511628211ull;
+  return h;
+}
+
+// One shared env per test binary: libsumo allows one simulation per process.
+DrivingEnv& SharedEnv() {
+  static DrivingEnv env(Config());
+  return env;
+}
+
+TEST(DrivingEnv, ObservationLayoutIsRoach) {
+  DrivingEnv& env = SharedEnv();
+  const Route route = BuildRoute(env.map(), kEdges, "r");
+  const Observation& obs = env.Reset(1, route);
+  EXPECT_EQ(obs.channels, 15);
+  EXPECT_EQ(obs.bev.size(), 15u * 192 * 192);
+  EXPECT_EQ(obs.measurements.size(), 6u);
+  // Road under the ego, route drawn ahead of it.
+  EXPECT_EQ(obs.bev[0 * 192 * 192 + 140 * 192 + 96], 255);
+  EXPECT_EQ(obs.bev[1 * 192 * 192 + 140 * 192 + 96], 255);
+  EXPECT_NEAR(obs.gnss.geo.lat, 48.13, 0.05);
+  EXPECT_NEAR(obs.gnss.geo.lon, 11.55, 0.05);
+}
+
+TEST(DrivingEnv, SameSeedSameEpisodeBitForBit) {
+  DrivingEnv& env = SharedEnv();
+  const Route route = BuildRoute(env.map(), kEdges, "r");
+  auto run = [&](std::uint64_t seed) {
+    Autopilot ap;
+    ap.Reset(seed);
+    std::size_t h = Hash(env.Reset(seed, route));
+    double reward = 0;
+    for (int i = 0; i < 300; ++i) {
+      const StepResult r = env.Step(ap.Act(env));
+      reward += r.reward;
+      h = h * 31 + Hash(env.observation());
+      if (r.terminated || r.truncated) break;
+    }
+    return std::make_pair(h, reward);
+  };
+  const auto a = run(5), b = run(5), c = run(6);
+  EXPECT_EQ(a.first, b.first);
+  EXPECT_EQ(a.second, b.second);
+  EXPECT_NE(a.first, c.first);
+}
+
+TEST(DrivingEnv, AutopilotFollowsTheRouteAndEarnsReward) {
+  DrivingEnv& env = SharedEnv();
+  const Route route = BuildRoute(env.map(), kEdges, "r");
+  Autopilot ap;
+  ap.Reset(2);
+  env.Reset(2, route);
+  double reward = 0, max_lateral = 0;
+  int steps = 0;
+  for (; steps < 600; ++steps) {
+    const StepResult r = env.Step(ap.Act(env));
+    reward += r.reward;
+    max_lateral = std::max(max_lateral, env.monitor().progress().distance());
+    ASSERT_TRUE(std::isfinite(r.reward));
+    if (r.terminated || r.truncated) break;
+  }
+  EXPECT_GT(env.monitor().route_completion(), 0.3);  // 60 s of driving covers a good part
+  EXPECT_LT(max_lateral, 1.0);
+  EXPECT_GT(reward / steps, 0.3);
+}
+
+TEST(DrivingEnv, ActionMappingFollowsRoach) {
+  EgoControl c = ActionToControl({0.5, -0.3});
+  EXPECT_DOUBLE_EQ(c.throttle, 0.5);
+  EXPECT_DOUBLE_EQ(c.brake, 0.0);
+  EXPECT_DOUBLE_EQ(c.steer, -0.3);
+  c = ActionToControl({-0.7, 2.0});
+  EXPECT_DOUBLE_EQ(c.throttle, 0.0);
+  EXPECT_DOUBLE_EQ(c.brake, 0.7);
+  EXPECT_DOUBLE_EQ(c.steer, 1.0);
+}
+
+TEST(DrivingEnv, MeasurementsReportAppliedControlAndVelocity) {
+  DrivingEnv& env = SharedEnv();
+  const Route route = BuildRoute(env.map(), kEdges, "r");
+  env.Reset(3, route);
+  for (int i = 0; i < 30; ++i) env.Step({0.6, 0.0});
+  const auto& m = env.observation().measurements;
+  EXPECT_FLOAT_EQ(m[0], 0.6f);
+  EXPECT_FLOAT_EQ(m[2], 0.0f);
+  EXPECT_GT(m[4], 1.0f);                // moving forward
+  EXPECT_NEAR(m[4], env.world().ego.vx, 1e-5);
+}
+
+TEST(Autopilot, StopsAtRedLightsAndRunsNone) {
+  DrivingEnv& env = SharedEnv();
+  const Route route = BuildRoute(env.map(), kEdges, "r");
+  int stopped_at_red = 0;
+  for (std::uint64_t seed : {0, 1, 2}) {
+    Autopilot ap;
+    ap.Reset(seed);
+    env.Reset(seed, route);
+    for (int i = 0; i < 3000; ++i) {
+      const StepResult r = env.Step(ap.Act(env));
+      for (const Event& e : r.info.events) EXPECT_NE(e.type, EventType::RedLight) << "seed " << seed;
+      double d = 0;
+      const int light = env.monitor().next_signal(&d);
+      if (light >= 0 && d >= 0 && d < 4 && env.world().stop_lines[light] == SignalState::Red &&
+          env.world().ego.speed() < 0.1)
+        ++stopped_at_red;
+      if (r.terminated || r.truncated) break;
+    }
+  }
+  EXPECT_GT(stopped_at_red, 0) << "the autopilot never waited at a red light on this route";
+}
+
+TEST(Autopilot, PerturbationIsSeededAndChangesActions) {
+  DrivingEnv& env = SharedEnv();
+  const Route route = BuildRoute(env.map(), kEdges, "r");
+  AutopilotConfig cfg;
+  cfg.perturb = true;
+  cfg.perturb_probability = 0.2;
+  auto actions = [&](const AutopilotConfig& c, std::uint64_t seed) {
+    Autopilot ap(c);
+    ap.Reset(seed);
+    env.Reset(9, route);
+    std::vector<double> out;
+    for (int i = 0; i < 100; ++i) {
+      const auto a = ap.Act(env);
+      out.push_back(a[1]);
+      env.Step(a);
+    }
+    return out;
+  };
+  const auto p1 = actions(cfg, 1), p2 = actions(cfg, 1), plain = actions(AutopilotConfig{}, 1);
+  EXPECT_EQ(p1, p2);
+  EXPECT_NE(p1, plain);
+}
+
+TEST(DrivingEnv, ChannelSourcesComeFromConfig) {
+  // A second env would need a second libsumo: use the libtraci backend.
+  EnvConfig c = Config();
+  c.traffic.backend = "libtraci";
+  c.observation.sources["road"] = "off";
+  c.observation.sources["lane"] = "off";
+  c.observation.sources["stop_zone"] = "gt_binary";
+  DrivingEnv env(c);
+  const Route route = BuildRoute(env.map(), kEdges, "r");
+  const Observation& obs = env.Reset(1, route);
+  EXPECT_EQ(obs.channels, 13);
+  // stop_zone gt_binary planes are all 0 or all 255.
+  const int plane = 192 * 192;
+  for (int k = 9; k < 13; ++k) {
+    const std::uint8_t first = obs.bev[k * plane];
+    for (int i = 0; i < plane; i += 97) ASSERT_EQ(obs.bev[k * plane + i], first);
+  }
+  EnvConfig bad = Config();
+  bad.traffic.backend = "libtraci";
+  bad.observation.sources["route"] = "psychic";
+  EXPECT_THROW(DrivingEnv{bad}, ConfigError);
+}
+
+}  // namespace
+}  // namespace sd
