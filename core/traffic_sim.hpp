@@ -44,6 +44,9 @@ class TrafficSim {
   // Reads actors near the ego and every stop line's signal state into `world`.
   virtual void Read(WorldState& world) = 0;
 
+  // How many background vehicles and pedestrians live in the whole simulation now.
+  virtual void Population(int* vehicles, int* pedestrians) = 0;
+
   // Shortest drivable edge sequence from `from_edge` to `to_edge` (SUMO's router);
   // empty when unreachable.
   virtual std::vector<std::string> FindRoute(const std::string& from_edge,

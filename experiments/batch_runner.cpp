@@ -28,7 +28,7 @@ using nlohmann::json;
 namespace {
 
 std::string GitRevision() {
-  std::string cmd = std::string("git -C '") + SD_SOURCE_DIR + "' rev-parse --short HEAD 2>/dev/null";
+  std::string cmd = std::string("git -C '") + SD_SOURCE_DIR + "' describe --always --dirty 2>/dev/null";
   std::FILE* p = popen(cmd.c_str(), "r");
   if (!p) return "unknown";
   char buf[64] = {0};

@@ -33,7 +33,7 @@ int RunBench(const BenchOptions& opt) {
   };
   reset();
   double env_s = 0, act_s = 0;
-  long actors = 0, vehicles = 0;
+  long actors = 0, vehicles = 0, population_v = 0, population_p = 0;
   for (int i = 0; i < steps; ++i) {
     const auto a = Clock::now();
     const auto action = autopilot.Act(env);
@@ -44,6 +44,12 @@ int RunBench(const BenchOptions& opt) {
     env_s += Seconds(b, c);
     actors += env.world().actors.size();
     for (const Actor& x : env.world().actors) vehicles += x.kind == ActorKind::Vehicle;
+    if (i % 100 == 99) {
+      int pv = 0, pp = 0;
+      env.traffic().Population(&pv, &pp);
+      population_v += pv;
+      population_p += pp;
+    }
     if (r.terminated || r.truncated) reset();
   }
 
@@ -84,6 +90,8 @@ int RunBench(const BenchOptions& opt) {
       {"backend", config.env.traffic.backend},
       {"vehicles_target", config.env.traffic.vehicles},
       {"pedestrians_target", config.env.traffic.pedestrians},
+      {"mean_vehicles_in_simulation", population_v / std::max(1.0, steps / 100.0)},
+      {"mean_pedestrians_in_simulation", population_p / std::max(1.0, steps / 100.0)},
       {"mean_actors_in_range", static_cast<double>(actors) / steps},
       {"mean_vehicles_in_range", static_cast<double>(vehicles) / steps},
       {"network_lanes", drivable},

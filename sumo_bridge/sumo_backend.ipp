@@ -143,6 +143,11 @@ class SumoBackend final : public TrafficSim {
     }
   }
 
+  void Population(int* vehicles, int* pedestrians) override {
+    *vehicles = Api::Vehicle::getIDCount() - 1;  // without the ego
+    *pedestrians = Api::Person::getIDCount();
+  }
+
   std::vector<std::string> FindRoute(const std::string& from, const std::string& to) override {
     EnsureRunning();
     try {
