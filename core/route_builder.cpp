@@ -158,7 +158,9 @@ Route BuildRoute(const RoadMap& map, const std::vector<std::string>& edge_ids,
   if (all.size() < 2) throw ConfigError(where, "route " + name, "route geometry is empty");
   const std::vector<double> cum = CumulativeLength(all);
   route.length = cum.back();
-  const int count = std::max(2, static_cast<int>(std::floor(route.length / opt.waypoint_spacing)) + 1);
+  // Every `spacing` metres, plus the route's exact end when the last step falls short of it.
+  int count = std::max(2, static_cast<int>(std::floor(route.length / opt.waypoint_spacing)) + 1);
+  if (route.length - (count - 1) * opt.waypoint_spacing > 0.05 * opt.waypoint_spacing) ++count;
   std::size_t seg = 0;
   for (int k = 0; k < count; ++k) {
     const double s = std::min(route.length, k * opt.waypoint_spacing);

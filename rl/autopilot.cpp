@@ -160,7 +160,7 @@ std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
         }
       }
       if (conflict) {
-        yield_before(c.s_in, 1.0, "crossing");
+        yield_before(c.s_in, 2.0, "crossing");
         break;
       }
     }

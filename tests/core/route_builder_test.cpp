@@ -43,12 +43,17 @@ TEST(RouteBuilder, WaypointsOneMetreApartWithIncreasingS) {
     ASSERT_GE(r.waypoints.size(), 150u);
     EXPECT_DOUBLE_EQ(r.waypoints.front().s, 0.0);
     EXPECT_NEAR(r.waypoints.front().position.x(), 0.0, 1e-9);
-    EXPECT_NEAR(r.waypoints.back().s, r.length, 1.0);
-    EXPECT_EQ(r.waypoints.size(), static_cast<std::size_t>(std::floor(r.length)) + 1);
+    // The last waypoint is the route's exact end; all others are 1 m apart.
+    EXPECT_DOUBLE_EQ(r.waypoints.back().s, r.length);
+    EXPECT_EQ(r.waypoints.size(), static_cast<std::size_t>(std::ceil(r.length)) + 1);
     for (std::size_t i = 1; i < r.waypoints.size(); ++i) {
       const double ds = r.waypoints[i].s - r.waypoints[i - 1].s;
       const double dp = (r.waypoints[i].position - r.waypoints[i - 1].position).norm();
       ASSERT_GT(ds, 0.0) << "s not increasing at " << i;
+      if (i + 1 == r.waypoints.size()) {
+        ASSERT_LE(ds, 1.0 + 1e-9);
+        continue;
+      }
       ASSERT_NEAR(ds, 1.0, 1e-9) << i;
       // Chords of the 5 m turning radius are a little shorter than the arc.
       ASSERT_LE(dp, 1.0 + 1e-6) << i;

@@ -124,3 +124,40 @@ TEST(SumoBackend, RouterFindsAConnectedRoute) {
 
 }  // namespace
 }  // namespace sd
+
+namespace sd {
+namespace {
+
+// The ego has a real route in SUMO, so SUMO's traffic brakes and queues behind it instead of
+// driving through it.
+TEST(SumoBackend, TrafficQueuesBehindAStandingEgo) {
+  TrafficConfig c = Busy("libsumo");
+  c.vehicles = 80;
+  c.pedestrians = 0;
+  auto sim = MakeTrafficSim(kTown01, c);
+  const Route route = BuildRoute(sim->map(), {"B1B2", "B2C2"}, "q");
+  EgoState ego;
+  const auto& w = route.waypoints[60];
+  ego.pose = {w.position.x(), w.position.y(), w.yaw};
+  sim->Reset(4, route, ego);
+  WorldState world;
+  int overlaps = 0, queued = 0;
+  for (int t = 0; t < 1200; ++t) {
+    sim->SetEgo(ego, 60);
+    sim->Step();
+    sim->Read(world);
+    for (const Actor& a : world.actors) {
+      if (a.kind != ActorKind::Vehicle) continue;
+      overlaps += BoxesOverlap(ego.Box(), a.Box());
+      const Vec2 rel = ToFrame(ego.pose, a.center);
+      if (rel.x() < -3 && rel.x() > -15 && std::abs(rel.y()) < 1.0 && a.speed < 0.2 &&
+          std::abs(WrapAngle(a.yaw - ego.pose.yaw)) < 0.3)
+        ++queued;
+    }
+  }
+  EXPECT_EQ(overlaps, 0);
+  EXPECT_GT(queued, 0) << "no car ever waited behind the ego";
+}
+
+}  // namespace
+}  // namespace sd
