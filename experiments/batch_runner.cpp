@@ -151,6 +151,31 @@ int RunBatch(const BatchOptions& opt) {
                         "delete the file or run without --resume");
     }
   }
+  // An episode that was running when the process died (SUMO can abort) is recorded as
+  // crashed, so --resume moves past it instead of crashing on it again.
+  const std::string running_path = (fs::path(out) / "running.json").string();
+  if (opt.resume && fs::exists(running_path)) {
+    std::ifstream in(running_path);
+    json r;
+    try {
+      in >> r;
+      EpisodeResult crashed;
+      crashed.route = r.at("route").get<std::string>();
+      crashed.seed = r.at("seed").get<int>();
+      crashed.end = "crashed";
+      crashed.score = ScoreRoute({}, 0.0, 0.0);
+      crashed.raw_events = json::array();
+      bool known = false;
+      for (const auto& e : done) known = known || (e.route == crashed.route && e.seed == crashed.seed);
+      if (!known) {
+        done.push_back(crashed);
+        std::fprintf(stderr, "resume: %s seed %d was running when the last batch died; recorded as crashed\n",
+                     crashed.route.c_str(), crashed.seed);
+      }
+    } catch (const std::exception&) {
+      // An unreadable marker only means no episode was recorded as crashed.
+    }
+  }
   auto finished = [&](const std::string& route, int seed) {
     for (const auto& e : done)
       if (e.route == route && e.seed == seed) return true;
@@ -180,6 +205,7 @@ int RunBatch(const BatchOptions& opt) {
     for (const Route& route : routes) {
       ++k;
       if (finished(route.name, seed)) continue;
+      WriteFileAtomic(running_path, json{{"route", route.name}, {"seed", seed}}.dump() + "\n");
       EpisodeResult r = RunAutopilotEpisode(env, config.autopilot, route, seed);
       done.push_back(r);
       ++ran;
@@ -194,6 +220,7 @@ int RunBatch(const BatchOptions& opt) {
       }
     }
   write_summary();
+  fs::remove(running_path);
 
   json per_seed;
   const json agg = Aggregate(done, &per_seed);

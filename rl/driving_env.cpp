@@ -21,6 +21,9 @@ EgoControl ActionToControl(const std::array<double, 2>& action) {
 
 DrivingEnv::DrivingEnv(EnvConfig config, std::unique_ptr<TrafficSim> sim)
     : config_(std::move(config)), sim_(std::move(sim)) {
+  // One definition of the stop-sign zone and of "affected by a red light" for every part.
+  config_.bev.stop_zone_length = config_.monitors.stop_zone_length;
+  config_.bev.red_light_distance = config_.monitors.light_distance;
   if (!sim_) sim_ = MakeTrafficSim(config_.net_file, config_.traffic);
   monitor_ = std::make_unique<EpisodeMonitor>(sim_->map(), config_.monitors);
   roads_ = std::make_unique<LaneLocator>(sim_->map());

@@ -173,3 +173,25 @@ TEST(Cli, RealNetworkWithRandomRoutes) {
 }
 
 }  // namespace
+
+namespace {
+
+// A batch that died inside an episode (e.g. SUMO aborted) leaves running.json behind;
+// --resume records that episode as crashed and goes on with the rest.
+TEST(Cli, ResumeRecordsTheEpisodeThatDiedAsCrashed) {
+  const fs::path out = TempDir("crashed");
+  Write(out / "running.json", "{\"route\": \"town01_test_00\", \"seed\": 0}\n");
+  const RunResult r = Sumodrive("batch --resume --config " + kSource + "/experiments/configs/smoke.yaml --out " + out.string());
+  ASSERT_EQ(r.status, 1) << r.output;  // the crashed episode scores 0, missing smoke's DS >= 0.9
+  EXPECT_NE(r.output.find("recorded as crashed"), std::string::npos) << r.output;
+  std::ifstream in(out / "summary.json");
+  const auto s = nlohmann::json::parse(in);
+  ASSERT_EQ(s["episodes"].size(), 2u);
+  EXPECT_EQ(s["episodes"][0]["route"], "town01_test_00");
+  EXPECT_EQ(s["episodes"][0]["end"], "crashed");
+  EXPECT_EQ(s["episodes"][0]["driving_score"].get<double>(), 0.0);
+  EXPECT_EQ(s["episodes"][1]["end"], "completed");
+  EXPECT_FALSE(fs::exists(out / "running.json"));
+}
+
+}  // namespace

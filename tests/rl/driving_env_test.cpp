@@ -185,3 +185,37 @@ TEST(DrivingEnv, ChannelSourcesComeFromConfig) {
 
 }  // namespace
 }  // namespace sd
+
+namespace sd {
+namespace {
+
+TEST(Autopilot, HaltsAtAllWayStopsAndCommitsNoStopSignInfraction) {
+  EnvConfig c;
+  c.net_file = std::string(SD_SOURCE_DIR) + "/networks/town02/town02.net.xml";
+  c.traffic.backend = "libtraci";  // this process may already hold the one libsumo
+  c.traffic.vehicles = 10;
+  c.traffic.pedestrians = 10;
+  c.monitors = DefaultLeaderboardMonitors();
+  DrivingEnv env(c);
+  const Route route = BuildRoute(env.map(), {"B4B5", "B5C5", "C5C4", "C4D4"}, "stops");
+  int signs = 0;
+  for (const RouteStop& s : route.stops) signs += env.map().stop_lines[s.stop_line].control == LinkControl::AllWayStop;
+  ASSERT_GE(signs, 1) << "the route should cross the all-way stop C5";
+  Autopilot ap;
+  ap.Reset(0);
+  env.Reset(0, route);
+  bool halted_at_sign = false;
+  for (int i = 0; i < 3000; ++i) {
+    double sign_d = 1e9;
+    const bool sign_ahead = env.monitor().next_stop_sign(&sign_d) >= 0 && sign_d < 5.0;  // in its zone
+    const StepResult r = env.Step(ap.Act(env));
+    for (const Event& e : r.info.events) EXPECT_NE(e.type, EventType::StopSign);
+    if (sign_ahead && env.world().ego.speed() < 0.1 && env.world().time() > 1.0) halted_at_sign = true;
+    if (r.terminated || r.truncated) break;
+  }
+  EXPECT_TRUE(halted_at_sign);
+  EXPECT_EQ(env.monitor().end(), EpisodeEnd::Completed);
+}
+
+}  // namespace
+}  // namespace sd
