@@ -4,6 +4,7 @@
 // the leaderboard's outside-lanes test does not judge junctions.
 #pragma once
 
+#include <unordered_map>
 #include <vector>
 
 #include "core/road_map.hpp"
@@ -26,8 +27,9 @@ class LaneLocator {
   long Key(int cx, int cy) const { return static_cast<long>(cy) * nx_ + cx; }
   std::vector<Quad> quads_;
   std::vector<Polyline> junctions_;             // polygons of junctions cars drive through
-  std::vector<std::vector<int>> junction_cells_;
-  std::vector<std::vector<int>> cells_;
+  std::unordered_map<long, std::vector<int>> junction_cells_;
+  // Only occupied cells are stored, so memory follows the road length, not the map's area.
+  std::unordered_map<long, std::vector<int>> cells_;
   Vec2 origin_{0, 0};
   double cell_ = 10.0;
   int nx_ = 1, ny_ = 1;

@@ -20,11 +20,19 @@ struct LibsumoApi {
   using Person = libsumo::Person;
   using Route = libsumo::Route;
   using TrafficLight = libsumo::TrafficLight;
-  static void Start(const std::vector<std::string>& args) { Simulation::start(args); }
-  static void Stop(bool running) {
-    if (running) {
+  struct Connection {
+    bool running = false;
+  };
+  static void Start(const std::vector<std::string>& args, Connection& c) {
+    Simulation::start(args);
+    c.running = true;
+  }
+  static void Activate(const Connection&) {}  // one simulation per process: always active
+  static void Stop(Connection& c) {
+    if (c.running) {
       try { Simulation::close(); } catch (...) {}
     }
+    c.running = false;
   }
 };
 

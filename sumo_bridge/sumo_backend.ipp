@@ -40,7 +40,7 @@ class SumoBackend final : public TrafficSim {
     additional_ = WriteSignalProgrammes(map_, config_);
   }
 
-  ~SumoBackend() override { Api::Stop(running_); }
+  ~SumoBackend() override { Api::Stop(conn_); }
 
   const RoadMap& map() const override { return map_; }
   const char* backend_name() const override { return Api::kName; }
@@ -53,10 +53,10 @@ class SumoBackend final : public TrafficSim {
     spawned_ = 0;
     route_ = &route;
     const std::vector<std::string> args = SumoArgs(net_file_, config_, seed, additional_);
-    if (!running_) {
-      Api::Start(args);
-      running_ = true;
+    if (!conn_.running) {
+      Api::Start(args, conn_);
     } else {
+      Api::Activate(conn_);
       Api::Simulation::load(std::vector<std::string>(args.begin() + 1, args.end()));
     }
     if (config_.signal_mode == "off")
@@ -91,6 +91,7 @@ class SumoBackend final : public TrafficSim {
   }
 
   void SetEgo(const EgoState& ego, double route_s) override {
+    Api::Activate(conn_);
     const Vec2 front = ego.pose.position() + ego.pose.forward() * (0.5 * ego.length);
     std::string edge;
     int lane = -1;
@@ -112,6 +113,7 @@ class SumoBackend final : public TrafficSim {
   }
 
   void Step() override {
+    Api::Activate(conn_);
     Api::Simulation::step();
     ++tick_;
     if (tick_ % 10 == 0) {  // hold the densities once a second
@@ -123,6 +125,7 @@ class SumoBackend final : public TrafficSim {
   }
 
   void Read(WorldState& world) override {
+    Api::Activate(conn_);
     world.actors.clear();
     ReadContext(Api::Vehicle::getContextSubscriptionResults(kEgo), world);
     world.stop_lines.assign(map_.stop_lines.size(), SignalState::None);
@@ -144,6 +147,7 @@ class SumoBackend final : public TrafficSim {
   }
 
   void Population(int* vehicles, int* pedestrians) override {
+    Api::Activate(conn_);
     *vehicles = Api::Vehicle::getIDCount() - 1;  // without the ego
     *pedestrians = Api::Person::getIDCount();
   }
@@ -162,9 +166,11 @@ class SumoBackend final : public TrafficSim {
   static constexpr int kBrakeLightBit = 1 << 3;  // SUMO VEH_SIGNAL_BRAKELIGHT
 
   void EnsureRunning() {
-    if (running_) return;
-    Api::Start(SumoArgs(net_file_, config_, 0, additional_));
-    running_ = true;
+    if (conn_.running) {
+      Api::Activate(conn_);
+      return;
+    }
+    Api::Start(SumoArgs(net_file_, config_, 0, additional_), conn_);
   }
 
   int Uid(const std::string& id) {
@@ -278,7 +284,7 @@ class SumoBackend final : public TrafficSim {
   int next_uid_ = 0;
   long spawned_ = 0;
   std::int64_t tick_ = 0;
-  bool running_ = false;
+  typename Api::Connection conn_;  // this backend's simulation (and server, for libtraci)
   const Route* route_ = nullptr;
   std::vector<std::string> tls_state_;
   std::vector<std::pair<double, double>> sizes_;  // length, width per uid

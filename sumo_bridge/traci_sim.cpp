@@ -62,17 +62,23 @@ struct TraciApi {
   using Person = libtraci::Person;
   using Route = libtraci::Route;
   using TrafficLight = libtraci::TrafficLight;
-  static inline pid_t server = -1;  // the server of this process's one libtraci connection
+  // One server and one labelled libtraci connection per backend, so several libtraci
+  // simulations can run in one process (each call first activates its own connection).
+  struct Connection {
+    bool running = false;
+    pid_t server = -1;
+    std::string label;
+  };
 
-  static void Start(const std::vector<std::string>& args) {
+  static void Start(const std::vector<std::string>& args, Connection& c) {
     const int port = FreePort();
     std::vector<std::string> cmd = args;
     cmd.push_back("--remote-port");
     cmd.push_back(std::to_string(port));
     cmd.push_back("--num-clients");
     cmd.push_back("1");
-    server = fork();
-    if (server == 0) {
+    c.server = fork();
+    if (c.server == 0) {
       std::vector<char*> argv;
       for (auto& a : cmd) argv.push_back(a.data());
       argv.push_back(nullptr);
@@ -80,38 +86,49 @@ struct TraciApi {
       execvp("sumo", argv.data());
       _exit(127);
     }
-    if (server < 0) throw ConfigError("", "traffic.backend", "cannot fork the sumo server");
+    if (c.server < 0) throw ConfigError("", "traffic.backend", "cannot fork the sumo server");
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
     while (!Listening(port)) {
       int status = 0;
-      if (waitpid(server, &status, WNOHANG) == server) {
-        server = -1;
+      if (waitpid(c.server, &status, WNOHANG) == c.server) {
+        c.server = -1;
         throw ConfigError("", "traffic.backend", "the sumo server exited before listening",
                           "is 'sumo' on PATH? run the printed options by hand to see SUMO's error");
       }
       if (std::chrono::steady_clock::now() > deadline) {
-        kill(server, SIGKILL);
-        waitpid(server, nullptr, 0);
-        server = -1;
+        kill(c.server, SIGKILL);
+        waitpid(c.server, nullptr, 0);
+        c.server = -1;
         throw ConfigError("", "traffic.backend", "the sumo server did not listen within 30 s");
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
-    Simulation::init(port, 60, "127.0.0.1");
+    c.label = "sumodrive_" + std::to_string(port);
+    Simulation::init(port, 60, "127.0.0.1", c.label);
+    c.running = true;
   }
 
-  static void Stop(bool running) {
-    if (running) {
-      try { Simulation::close(); } catch (...) {}
+  static void Activate(const Connection& c) {
+    if (c.running) Simulation::switchConnection(c.label);
+  }
+
+  static void Stop(Connection& c) {
+    if (c.running) {
+      try {
+        Simulation::switchConnection(c.label);
+        Simulation::close();
+      } catch (...) {
+      }
+      c.running = false;
     }
-    if (server > 0) {
+    if (c.server > 0) {
       for (int i = 0; i < 200; ++i) {
-        if (waitpid(server, nullptr, WNOHANG) == server) { server = -1; return; }
+        if (waitpid(c.server, nullptr, WNOHANG) == c.server) { c.server = -1; return; }
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
       }
-      kill(server, SIGKILL);
-      waitpid(server, nullptr, 0);
-      server = -1;
+      kill(c.server, SIGKILL);
+      waitpid(c.server, nullptr, 0);
+      c.server = -1;
     }
   }
 };

@@ -161,3 +161,27 @@ TEST(SumoBackend, TrafficQueuesBehindAStandingEgo) {
 
 }  // namespace
 }  // namespace sd
+
+namespace sd {
+namespace {
+
+// Each libtraci backend has its own server and labelled connection: several can run side by
+// side in one process (vectorised envs), each giving the episode it gives alone.
+TEST(SumoBackend, TwoLibtraciSimulationsInOneProcessStayIndependent) {
+  EpisodeTrace alone;
+  {
+    auto sim = MakeTrafficSim(kTown01, Busy("libtraci"));
+    alone = RunEpisode(*sim, 8, 100, 4.0);
+  }
+  auto a = MakeTrafficSim(kTown01, Busy("libtraci"));
+  auto b = MakeTrafficSim(kTown01, Busy("libtraci"));
+  const EpisodeTrace other = RunEpisode(*b, 9, 50, 4.0);  // b starts first and stays open
+  const EpisodeTrace first = RunEpisode(*a, 8, 100, 4.0);
+  const EpisodeTrace other_again = RunEpisode(*b, 9, 50, 4.0);
+  EXPECT_EQ(first.hash, alone.hash);
+  EXPECT_EQ(other.hash, other_again.hash);
+  EXPECT_NE(first.hash, other.hash);
+}
+
+}  // namespace
+}  // namespace sd
