@@ -15,7 +15,7 @@
 namespace sd {
 
 struct AutopilotConfig {
-  double lookahead_min = 4.0, lookahead_gain = 0.6, lookahead_max = 14.0;  // m, s, m
+  double lookahead_min = 2.5, lookahead_gain = 0.3, lookahead_max = 12.0;  // m, s, m
   double max_lateral_accel = 2.0;   // m/s^2 in curves
   double comfort_decel = 3.0;       // m/s^2 planned braking
   double time_gap = 1.2;            // s to the leader

@@ -78,17 +78,20 @@ TEST(DrivingEnv, AutopilotFollowsTheRouteAndEarnsReward) {
   Autopilot ap;
   ap.Reset(2);
   env.Reset(2, route);
-  double reward = 0, max_lateral = 0;
-  int steps = 0;
+  double reward = 0, max_lateral = 0, prev_steer = 0;
+  int steps = 0, jerky = 0;
   for (; steps < 600; ++steps) {
     const StepResult r = env.Step(ap.Act(env));
     reward += r.reward;
+    jerky += std::abs(env.world().ego.control.steer - prev_steer) > 0.05;
+    prev_steer = env.world().ego.control.steer;
     max_lateral = std::max(max_lateral, env.monitor().progress().distance());
     ASSERT_TRUE(std::isfinite(r.reward));
     if (r.terminated || r.truncated) break;
   }
   EXPECT_GT(env.monitor().route_completion(), 0.3);  // 60 s of driving covers a good part
   EXPECT_LT(max_lateral, 1.0);
+  EXPECT_LT(jerky, steps / 20) << "steering oscillates";  // smooth: few large steer changes
   EXPECT_GT(reward / steps, 0.3);
 }
 
