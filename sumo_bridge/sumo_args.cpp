@@ -38,7 +38,7 @@ std::vector<std::string> SumoArgs(const std::string& net_file, const TrafficConf
   return args;
 }
 
-std::string WriteSignalProgrammes(const RoadMap& map, const TrafficConfig& config) {
+std::string WriteSignalProgrammes(const RoadMap& map, const TrafficConfig& config, const std::string& tag) {
   const std::string& mode = config.signal_mode;
   if (mode == "sumo" || mode == "off") return "";
   if (mode != "scaled" && mode != "actuated")
@@ -47,7 +47,7 @@ std::string WriteSignalProgrammes(const RoadMap& map, const TrafficConfig& confi
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / ("sumodrive_" + std::to_string(getpid()));
   fs::create_directories(dir);
-  const fs::path file = dir / ("signals_" + mode + ".add.xml");
+  const fs::path file = dir / ("signals_" + mode + "_" + tag + ".add.xml");
   std::ofstream out(file);
   out << "<additional>\n";
   for (const TrafficLight& tl : map.traffic_lights) {

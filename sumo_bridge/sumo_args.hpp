@@ -27,6 +27,7 @@ std::vector<std::string> SumoArgs(const std::string& net_file, const TrafficConf
 
 // Writes a SUMO additional file with the signal programmes changed per config.signal_mode
 // (scaled / actuated); returns its path, or "" when the net's programmes are used as is.
-std::string WriteSignalProgrammes(const RoadMap& map, const TrafficConfig& config);
+// `tag` makes the file name unique per simulation within one process.
+std::string WriteSignalProgrammes(const RoadMap& map, const TrafficConfig& config, const std::string& tag = "0");
 
 }  // namespace sd

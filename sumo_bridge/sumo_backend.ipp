@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <random>
 #include <string>
 #include <unordered_map>
@@ -37,10 +39,18 @@ class SumoBackend final : public TrafficSim {
       if (car && edge.length > 10) car_edges_.push_back(static_cast<int>(e));
       if (walk && edge.length > 10) walk_edges_.push_back(static_cast<int>(e));
     }
-    additional_ = WriteSignalProgrammes(map_, config_);
+    additional_ = WriteSignalProgrammes(map_, config_, std::to_string(reinterpret_cast<std::uintptr_t>(this)));
   }
 
-  ~SumoBackend() override { Api::Stop(conn_); }
+  ~SumoBackend() override {
+    Api::Stop(conn_);
+    if (!additional_.empty()) {  // our temporary signal programmes
+      std::error_code ec;
+      const std::filesystem::path file(additional_);
+      std::filesystem::remove(file, ec);
+      std::filesystem::remove(file.parent_path(), ec);  // only if empty
+    }
+  }
 
   const RoadMap& map() const override { return map_; }
   const char* backend_name() const override { return Api::kName; }
