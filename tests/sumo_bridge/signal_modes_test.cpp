@@ -1,6 +1,7 @@
 // Traffic-light studies: SUMO's programme as is, scaled, actuated, or lights off.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -76,6 +77,7 @@ TEST(SignalModes, ActuatedProgrammeIsWrittenAndRuns) {
   text << in.rdbuf();
   EXPECT_NE(text.str().find("type=\"actuated\""), std::string::npos);
   EXPECT_NE(text.str().find("maxDur"), std::string::npos);
+  std::filesystem::remove(file);
   const SignalStats s = Observe(c, 900);
   EXPECT_GT(s.changes, 0);
   EXPECT_GT(s.lit, 0);
