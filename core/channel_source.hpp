@@ -19,8 +19,8 @@ struct TickContext {
   const RoadMap* map = nullptr;
   const Route* route = nullptr;
   const WorldState* world = nullptr;
-  int route_index = 0;           // index of the ego's current route waypoint
-  int next_stop_sign = -1;       // stop line of the next unsatisfied stop sign, -1 none
+  int route_index = 0;      // index of the ego's current route waypoint
+  int next_stop_sign = -1;  // stop line of the next unsatisfied stop sign, -1 none
 };
 
 class ChannelSource {

@@ -19,15 +19,24 @@ MonitorConfig DefaultTrainingMonitors() {
 
 const char* EpisodeEndName(EpisodeEnd end) {
   switch (end) {
-    case EpisodeEnd::None: return "running";
-    case EpisodeEnd::Completed: return "completed";
-    case EpisodeEnd::Timeout: return "timeout";
-    case EpisodeEnd::Blocked: return "blocked";
-    case EpisodeEnd::Deviation: return "deviation";
-    case EpisodeEnd::Collision: return "collision";
-    case EpisodeEnd::RedLight: return "red_light";
-    case EpisodeEnd::StopSign: return "stop_sign";
-    case EpisodeEnd::NumericalError: return "numerical_error";
+    case EpisodeEnd::None:
+      return "running";
+    case EpisodeEnd::Completed:
+      return "completed";
+    case EpisodeEnd::Timeout:
+      return "timeout";
+    case EpisodeEnd::Blocked:
+      return "blocked";
+    case EpisodeEnd::Deviation:
+      return "deviation";
+    case EpisodeEnd::Collision:
+      return "collision";
+    case EpisodeEnd::RedLight:
+      return "red_light";
+    case EpisodeEnd::StopSign:
+      return "stop_sign";
+    case EpisodeEnd::NumericalError:
+      return "numerical_error";
   }
   return "unknown";
 }
@@ -161,9 +170,7 @@ const EventList& EpisodeMonitor::Update(const WorldState& world) {
   return tick_events_;
 }
 
-double EpisodeMonitor::route_completion() const {
-  return completed_ ? 1.0 : tracker_.progress().completion;
-}
+double EpisodeMonitor::route_completion() const { return completed_ ? 1.0 : tracker_.progress().completion; }
 
 double EpisodeMonitor::outside_fraction() const {
   return route_ && route_->length > 0 ? std::min(1.0, outside_m_ / route_->length) : 0.0;

@@ -18,19 +18,19 @@ namespace sd {
 
 // Both termination modes of SPEC.md; `Default...()` give the numbers.
 struct MonitorConfig {
-  std::string mode = "leaderboard";  // leaderboard | training
-  double deviation_limit = 30.0;     // m (training: 3.5 m and growing)
-  double blocked_speed = 0.1;        // m/s
-  double blocked_time = 180.0;       // s (training: 90 s)
-  double timeout_per_metre = 0.8;    // s per metre of route
-  double timeout_base = 5.0;         // s
-  double completion_fraction = 0.99; // RC above this and
-  double completion_distance = 10.0; // within this of the goal (m) completes the route
-  double stop_zone_length = 5.0;     // m before a stop sign's line
-  double stop_speed = 0.1;           // m/s to satisfy a stop sign
-  double light_distance = 18.0;      // m: "affected by a red light" range
-  bool end_on_collision = false;     // training: true
-  bool end_on_red_light = false;     // training: true
+  std::string mode = "leaderboard";   // leaderboard | training
+  double deviation_limit = 30.0;      // m (training: 3.5 m and growing)
+  double blocked_speed = 0.1;         // m/s
+  double blocked_time = 180.0;        // s (training: 90 s)
+  double timeout_per_metre = 0.8;     // s per metre of route
+  double timeout_base = 5.0;          // s
+  double completion_fraction = 0.99;  // RC above this and
+  double completion_distance = 10.0;  // within this of the goal (m) completes the route
+  double stop_zone_length = 5.0;      // m before a stop sign's line
+  double stop_speed = 0.1;            // m/s to satisfy a stop sign
+  double light_distance = 18.0;       // m: "affected by a red light" range
+  bool end_on_collision = false;      // training: true
+  bool end_on_red_light = false;      // training: true
   bool end_on_stop_sign = false;
 };
 
@@ -54,8 +54,8 @@ class EpisodeMonitor {
   EpisodeEnd end() const { return end_; }
   const EventList& all_events() const { return all_; }
   const RouteProgress& progress() const { return tracker_.progress(); }
-  double route_completion() const;       // [0, 1], 1 once completed
-  double outside_fraction() const;       // metres outside lanes / route length
+  double route_completion() const;  // [0, 1], 1 once completed
+  double outside_fraction() const;  // metres outside lanes / route length
   // Stop line index of the next stop sign the ego has not yet satisfied, -1 none.
   // `distance` (optional) gets the route distance from the front bumper to its line (m).
   int next_stop_sign(double* distance = nullptr) const;
@@ -74,12 +74,12 @@ class EpisodeMonitor {
   const Route* route_ = nullptr;
   EventList tick_events_, all_;
   EpisodeEnd end_ = EpisodeEnd::None;
-  std::set<int> touching_;         // actor uids overlapping the ego last tick
+  std::set<int> touching_;  // actor uids overlapping the ego last tick
   double prev_rear_s_ = 0, prev_front_s_ = 0;
-  std::size_t next_stop_ = 0;      // index into route->stops of the first not yet crossed
-  double stop_min_speed_ = 1e9;    // lowest speed in the current stop-sign zone
-  double still_time_ = 0;          // s below blocked_speed
-  double outside_m_ = 0;           // m driven outside lanes
+  std::size_t next_stop_ = 0;    // index into route->stops of the first not yet crossed
+  double stop_min_speed_ = 1e9;  // lowest speed in the current stop-sign zone
+  double still_time_ = 0;        // s below blocked_speed
+  double outside_m_ = 0;         // m driven outside lanes
   bool outside_ = false;
   double prev_lateral_ = 0;
   Vec2 prev_pos_{0, 0};

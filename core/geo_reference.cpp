@@ -39,8 +39,7 @@ struct GeoReference::Impl {
     if (projected == nullptr) {
       const int err = proj_context_errno(impl->ctx);
       throw ConfigError("", "location.projParameter",
-                        "PROJ rejected projection '" + proj + "': " +
-                            proj_context_errno_string(impl->ctx, err),
+                        "PROJ rejected projection '" + proj + "': " + proj_context_errno_string(impl->ctx, err),
                         "use a PROJ string such as '+proj=utm +zone=32 +ellps=WGS84 "
                         "+datum=WGS84 +units=m +no_defs', or '!' for none");
     }
@@ -52,8 +51,7 @@ struct GeoReference::Impl {
     }
     proj_destroy(projected);
     if (raw == nullptr) {
-      throw ConfigError("", "location.projParameter",
-                        "PROJ could not build a transformation for '" + proj + "'",
+      throw ConfigError("", "location.projParameter", "PROJ could not build a transformation for '" + proj + "'",
                         "check the net's <location projParameter>");
     }
     impl->pj = proj_normalize_for_visualization(impl->ctx, raw);
@@ -75,8 +73,7 @@ GeoReference::~GeoReference() = default;
 GeoReference::GeoReference(GeoReference&&) noexcept = default;
 GeoReference& GeoReference::operator=(GeoReference&&) noexcept = default;
 
-GeoReference::GeoReference(const GeoReference& o)
-    : net_offset_(o.net_offset_), proj_(o.proj_) {
+GeoReference::GeoReference(const GeoReference& o) : net_offset_(o.net_offset_), proj_(o.proj_) {
   if (o.impl_ != nullptr) impl_ = Impl::Create(proj_);
 }
 

@@ -223,8 +223,7 @@ bool Bounds::Contains(const Vec2& p) const {
 }
 
 bool Bounds::Intersects(const Bounds& o) const {
-  return min.x() <= o.max.x() && o.min.x() <= max.x() && min.y() <= o.max.y() &&
-         o.min.y() <= max.y();
+  return min.x() <= o.max.x() && o.min.x() <= max.x() && min.y() <= o.max.y() && o.min.y() <= max.y();
 }
 
 void Bounds::Extend(const Vec2& p) {

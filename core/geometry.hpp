@@ -44,10 +44,10 @@ bool BoxesOverlap(const OrientedBox& a, const OrientedBox& b);
 
 // Result of projecting a point onto a polyline.
 struct PolylineProjection {
-  double s = 0;          // arc length of the foot point from the polyline start, m
-  double lateral = 0;    // signed distance, + = left of the direction of travel, m
+  double s = 0;             // arc length of the foot point from the polyline start, m
+  double lateral = 0;       // signed distance, + = left of the direction of travel, m
   std::size_t segment = 0;  // index of the segment holding the foot point
-  Vec2 foot{0, 0};       // foot point, map frame
+  Vec2 foot{0, 0};          // foot point, map frame
   double distance() const { return lateral < 0 ? -lateral : lateral; }
 };
 

@@ -20,13 +20,13 @@ class LaneLocator {
 
  private:
   struct Quad {
-    Vec2 a, dir;      // segment start and unit direction
+    Vec2 a, dir;  // segment start and unit direction
     double length, half_width;
     bool internal;
   };
   long Key(int cx, int cy) const { return static_cast<long>(cy) * nx_ + cx; }
   std::vector<Quad> quads_;
-  std::vector<Polyline> junctions_;             // polygons of junctions cars drive through
+  std::vector<Polyline> junctions_;  // polygons of junctions cars drive through
   std::unordered_map<long, std::vector<int>> junction_cells_;
   // Only occupied cells are stored, so memory follows the road length, not the map's area.
   std::unordered_map<long, std::vector<int>> cells_;

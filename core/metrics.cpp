@@ -10,20 +10,25 @@ namespace sd {
 
 namespace {
 constexpr EventType kAllEvents[] = {
-    EventType::CollisionVehicle, EventType::CollisionPedestrian, EventType::CollisionLayout,
-    EventType::RedLight,         EventType::StopSign,            EventType::OutsideLanes,
-    EventType::RouteDeviation,   EventType::Blocked,             EventType::Timeout,
-    EventType::RouteCompleted,   EventType::NumericalError};
+    EventType::CollisionVehicle, EventType::CollisionPedestrian, EventType::CollisionLayout, EventType::RedLight,
+    EventType::StopSign,         EventType::OutsideLanes,        EventType::RouteDeviation,  EventType::Blocked,
+    EventType::Timeout,          EventType::RouteCompleted,      EventType::NumericalError};
 
 // Penalty factor of one event; 1 for events that end a route or are scored otherwise.
 double Factor(EventType type, const PenaltyFactors& f) {
   switch (type) {
-    case EventType::CollisionPedestrian: return f.collision_pedestrian;
-    case EventType::CollisionVehicle: return f.collision_vehicle;
-    case EventType::CollisionLayout: return f.collision_layout;
-    case EventType::RedLight: return f.red_light;
-    case EventType::StopSign: return f.stop_sign;
-    default: return 1.0;
+    case EventType::CollisionPedestrian:
+      return f.collision_pedestrian;
+    case EventType::CollisionVehicle:
+      return f.collision_vehicle;
+    case EventType::CollisionLayout:
+      return f.collision_layout;
+    case EventType::RedLight:
+      return f.red_light;
+    case EventType::StopSign:
+      return f.stop_sign;
+    default:
+      return 1.0;
   }
 }
 }  // namespace
@@ -39,11 +44,9 @@ RouteScore ScoreRoute(const EventList& events, double route_completion, double o
     is *= Factor(e.type, factors);
     if (e.type != EventType::RouteCompleted) ++score.infractions[EventName(e.type)];
   }
-  const double outside =
-      std::isfinite(outside_fraction) ? std::clamp(outside_fraction, 0.0, 1.0) : 0.0;
+  const double outside = std::isfinite(outside_fraction) ? std::clamp(outside_fraction, 0.0, 1.0) : 0.0;
   is *= std::max(0.0, 1.0 - outside);
-  score.route_completion =
-      std::isfinite(route_completion) ? std::clamp(route_completion, 0.0, 1.0) : 0.0;
+  score.route_completion = std::isfinite(route_completion) ? std::clamp(route_completion, 0.0, 1.0) : 0.0;
   score.infraction_score = is;
   score.driving_score = score.route_completion * is;
   return score;

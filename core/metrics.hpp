@@ -19,9 +19,9 @@ struct PenaltyFactors {
 };
 
 struct RouteScore {
-  double route_completion = 0;   // [0, 1]
-  double infraction_score = 1;   // [0, 1]
-  double driving_score = 0;      // RC x IS
+  double route_completion = 0;             // [0, 1]
+  double infraction_score = 1;             // [0, 1]
+  double driving_score = 0;                // RC x IS
   std::map<std::string, int> infractions;  // counts per EventName
 };
 
@@ -30,7 +30,9 @@ struct RouteScore {
 RouteScore ScoreRoute(const EventList& events, double route_completion, double outside_fraction,
                       const PenaltyFactors& factors = {});
 
-struct MeanStd { double mean = 0, std = 0; };
+struct MeanStd {
+  double mean = 0, std = 0;
+};
 // Mean over all values and std (population) over per-group means, as the contract says.
 MeanStd MeanOverAllStdOverGroups(const std::vector<double>& values, const std::vector<int>& group);
 

@@ -38,17 +38,17 @@ struct Connection {
 };
 
 struct Lane {
-  std::string id;           // SUMO lane id
-  int edge = -1;            // owning edge index
-  int index_in_edge = 0;    // 0 = rightmost
-  Polyline shape;           // centreline in driving direction, m, map frame
-  double width = 3.2;       // m
-  double length = 0;        // m (along the shape)
-  double speed_limit = 13.89;  // m/s
-  bool drivable = false;    // passenger cars allowed
-  bool pedestrian = false;  // pedestrians allowed (sidewalk, crossing, walking area)
-  bool internal = false;    // inside a junction
-  int left = -1, right = -1;  // neighbour lanes of the same edge (-1 none)
+  std::string id;               // SUMO lane id
+  int edge = -1;                // owning edge index
+  int index_in_edge = 0;        // 0 = rightmost
+  Polyline shape;               // centreline in driving direction, m, map frame
+  double width = 3.2;           // m
+  double length = 0;            // m (along the shape)
+  double speed_limit = 13.89;   // m/s
+  bool drivable = false;        // passenger cars allowed
+  bool pedestrian = false;      // pedestrians allowed (sidewalk, crossing, walking area)
+  bool internal = false;        // inside a junction
+  int left = -1, right = -1;    // neighbour lanes of the same edge (-1 none)
   std::vector<Connection> out;  // outgoing links
 };
 
@@ -56,13 +56,20 @@ struct Edge {
   std::string id;
   EdgeKind kind = EdgeKind::Normal;
   int from_junction = -1, to_junction = -1;
-  std::vector<int> lanes;   // lane indices, rightmost first
-  int opposite = -1;        // edge running the other way between the same junctions, -1 if none
-  double length = 0;        // m (lane 0)
+  std::vector<int> lanes;  // lane indices, rightmost first
+  int opposite = -1;       // edge running the other way between the same junctions, -1 if none
+  double length = 0;       // m (lane 0)
 };
 
 enum class JunctionType : std::uint8_t {
-  TrafficLight, Priority, PriorityStop, AllWayStop, RightBeforeLeft, DeadEnd, Internal, Other
+  TrafficLight,
+  Priority,
+  PriorityStop,
+  AllWayStop,
+  RightBeforeLeft,
+  DeadEnd,
+  Internal,
+  Other
 };
 
 struct Junction {
@@ -77,11 +84,11 @@ struct Junction {
 struct StopLine {
   int from_lane = -1, to_lane = -1, via_lane = -1;
   LinkControl control = LinkControl::Signal;  // Signal, Stop or AllWayStop
-  int tls = -1;         // index into RoadMap::traffic_lights for signals, else -1
-  int link_index = -1;  // SUMO link index within the light's state string
+  int tls = -1;                               // index into RoadMap::traffic_lights for signals, else -1
+  int link_index = -1;                        // SUMO link index within the light's state string
   Vec2 left{0, 0}, right{0, 0};
   Vec2 center() const { return (left + right) * 0.5; }
-  double heading = 0;   // rad, direction of travel over the line
+  double heading = 0;  // rad, direction of travel over the line
 };
 
 enum class MarkingType : std::uint8_t { Solid, Broken };
@@ -96,7 +103,7 @@ struct LaneMarking {
 
 struct SignalPhase {
   double duration = 0, min_duration = 0, max_duration = 0;  // s
-  std::string state;  // SUMO's per-link characters (rRyYgGsuo...)
+  std::string state;                                        // SUMO's per-link characters (rRyYgGsuo...)
 };
 
 // A traffic-light programme as written in the net (tlLogic).
@@ -106,13 +113,13 @@ struct TrafficLight {
   std::string type;        // "static", "actuated", ...
   double offset = 0;       // s
   std::vector<SignalPhase> phases;
-  int num_links = 0;       // length of the state strings
+  int num_links = 0;  // length of the state strings
 };
 
 // A pedestrian crossing over a road (SUMO crossing edge).
 struct Crossing {
   int edge = -1;
-  Polyline shape;   // centreline, m
+  Polyline shape;  // centreline, m
   double width = 4;
 };
 
@@ -125,8 +132,8 @@ struct RoadMap {
   std::vector<TrafficLight> traffic_lights;
   std::vector<Crossing> crossings;
   std::vector<LaneMarking> markings;
-  Bounds bounds;          // of all lane shapes
-  GeoReference geo;       // from the net's <location>
+  Bounds bounds;     // of all lane shapes
+  GeoReference geo;  // from the net's <location>
 
   // Id lookups (for loading routes and configs; not for the hot loop). -1 when absent.
   int FindEdge(const std::string& id) const;

@@ -13,10 +13,10 @@
 namespace sd {
 
 struct RouteWaypoint {
-  Vec2 position{0, 0};  // m, map frame, lane centreline
-  double yaw = 0;       // rad, direction of travel
-  double s = 0;         // arc length from the route start, m
-  int lane = -1;        // lane (normal or internal) the point lies on
+  Vec2 position{0, 0};         // m, map frame, lane centreline
+  double yaw = 0;              // rad, direction of travel
+  double s = 0;                // arc length from the route start, m
+  int lane = -1;               // lane (normal or internal) the point lies on
   double speed_limit = 13.89;  // m/s of that lane
 };
 
@@ -37,9 +37,9 @@ struct RouteStop {
 };
 
 struct Route {
-  std::string name;                 // e.g. "town01_test_00"
-  std::vector<std::string> edges;   // SUMO edge ids, driving order (what SUMO is given)
-  std::vector<int> edge_indices;    // the same as RoadMap edge indices
+  std::string name;                // e.g. "town01_test_00"
+  std::vector<std::string> edges;  // SUMO edge ids, driving order (what SUMO is given)
+  std::vector<int> edge_indices;   // the same as RoadMap edge indices
   std::vector<RouteWaypoint> waypoints;
   std::vector<GnssTarget> targets;
   std::vector<RouteStop> stops;

@@ -44,8 +44,8 @@ void Append(std::vector<Piece>& pieces, Polyline line, int lane) {
 
 }  // namespace
 
-Route BuildRoute(const RoadMap& map, const std::vector<std::string>& edge_ids,
-                 const std::string& name, const RouteBuildOptions& opt, const std::string& source) {
+Route BuildRoute(const RoadMap& map, const std::vector<std::string>& edge_ids, const std::string& name,
+                 const RouteBuildOptions& opt, const std::string& source) {
   Route route;
   route.name = name;
   route.edges = edge_ids;
@@ -89,7 +89,10 @@ Route BuildRoute(const RoadMap& map, const std::vector<std::string>& edge_ids,
     for (std::size_t b = 0; b < lanes[i].size(); ++b)
       for (std::size_t a = 0; a < lanes[i].size(); ++a) {
         const double c = entry_cost[i][a] + std::abs(static_cast<double>(a) - static_cast<double>(b));
-        if (c < exit_cost[i][b]) { exit_cost[i][b] = c; exit_from[i][b] = static_cast<int>(a); }
+        if (c < exit_cost[i][b]) {
+          exit_cost[i][b] = c;
+          exit_from[i][b] = static_cast<int>(a);
+        }
       }
     if (i + 1 == n) break;
     bool any = false;
@@ -110,8 +113,8 @@ Route BuildRoute(const RoadMap& map, const std::vector<std::string>& edge_ids,
   // Backtrack.
   std::vector<int> entry(n), exit(n);
   {
-    int b = static_cast<int>(std::min_element(exit_cost[n - 1].begin(), exit_cost[n - 1].end()) -
-                             exit_cost[n - 1].begin());
+    int b =
+        static_cast<int>(std::min_element(exit_cost[n - 1].begin(), exit_cost[n - 1].end()) - exit_cost[n - 1].begin());
     for (std::size_t k = n; k-- > 0;) {
       exit[k] = b;
       entry[k] = exit_from[k][b];
@@ -199,12 +202,11 @@ Route BuildRoute(const RoadMap& map, const std::vector<std::string>& edge_ids,
     std::size_t after = before;
     while (after < pieces.size() && map.lanes[pieces[after].lane].internal) ++after;
     const double s_out = after > 0 ? piece_end_s[after - 1] : s_in;
-    const bool turn = link->dir == TurnDir::Left || link->dir == TurnDir::Right ||
-                      link->dir == TurnDir::PartLeft || link->dir == TurnDir::PartRight ||
-                      link->dir == TurnDir::UTurn;
+    const bool turn = link->dir == TurnDir::Left || link->dir == TurnDir::Right || link->dir == TurnDir::PartLeft ||
+                      link->dir == TurnDir::PartRight || link->dir == TurnDir::UTurn;
     if (turn) {
-      const RouteCommand cmd = (link->dir == TurnDir::Right || link->dir == TurnDir::PartRight)
-                                   ? RouteCommand::Right : RouteCommand::Left;
+      const RouteCommand cmd =
+          (link->dir == TurnDir::Right || link->dir == TurnDir::PartRight) ? RouteCommand::Right : RouteCommand::Left;
       add_target(s_in, cmd);
       add_target(s_out, RouteCommand::LaneFollow);
     } else if (map.lanes[link->to_lane].edge >= 0 && link->via_lane >= 0) {

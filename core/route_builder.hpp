@@ -14,13 +14,12 @@
 namespace sd {
 
 struct RouteBuildOptions {
-  double waypoint_spacing = 1.0;   // m
-  double target_spacing = 50.0;    // m between GNSS targets on straight stretches
-  double lane_change_min = 20.0;   // m of edge needed to blend one lane change
+  double waypoint_spacing = 1.0;  // m
+  double target_spacing = 50.0;   // m between GNSS targets on straight stretches
+  double lane_change_min = 20.0;  // m of edge needed to blend one lane change
 };
 
-Route BuildRoute(const RoadMap& map, const std::vector<std::string>& edge_ids,
-                 const std::string& name, const RouteBuildOptions& options = {},
-                 const std::string& source = "");
+Route BuildRoute(const RoadMap& map, const std::vector<std::string>& edge_ids, const std::string& name,
+                 const RouteBuildOptions& options = {}, const std::string& source = "");
 
 }  // namespace sd

@@ -12,7 +12,10 @@ void RouteTracker::Reset(const Route& route, const Pose2& ego) {
   double best = 1e18;
   for (std::size_t i = 0; i < route.waypoints.size(); ++i) {
     const double d = (route.waypoints[i].position - ego.position()).squaredNorm();
-    if (d < best) { best = d; p_.index = static_cast<int>(i); }
+    if (d < best) {
+      best = d;
+      p_.index = static_cast<int>(i);
+    }
   }
   p_.passed = p_.index;
   Update(ego);
@@ -26,7 +29,10 @@ const RouteProgress& RouteTracker::Update(const Pose2& ego) {
   int best_i = p_.index;
   for (int i = lo; i <= hi; ++i) {
     const double d = (w[i].position - ego.position()).squaredNorm();
-    if (d < best) { best = d; best_i = i; }
+    if (d < best) {
+      best = d;
+      best_i = i;
+    }
   }
   p_.index = best_i;
   // Project onto the segment around the nearest waypoint.

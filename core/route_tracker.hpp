@@ -8,12 +8,12 @@
 namespace sd {
 
 struct RouteProgress {
-  int index = 0;            // nearest waypoint now
-  int passed = 0;           // furthest waypoint passed so far (never decreases)
-  double s = 0;             // arc length of the ego's projection, m
-  double lateral = 0;       // signed distance to the route, m (+ = ego left of the route)
-  double heading_error = 0; // ego yaw minus route yaw, rad, wrapped
-  double completion = 0;    // waypoints[passed].s / length, [0, 1]
+  int index = 0;                // nearest waypoint now
+  int passed = 0;               // furthest waypoint passed so far (never decreases)
+  double s = 0;                 // arc length of the ego's projection, m
+  double lateral = 0;           // signed distance to the route, m (+ = ego left of the route)
+  double heading_error = 0;     // ego yaw minus route yaw, rad, wrapped
+  double completion = 0;        // waypoints[passed].s / length, [0, 1]
   double distance_to_goal = 0;  // m, straight line from the ego to the last waypoint
   double distance() const { return lateral < 0 ? -lateral : lateral; }  // m to the route
 };
@@ -27,7 +27,7 @@ class RouteTracker {
  private:
   const Route* route_ = nullptr;
   RouteProgress p_;
-  double pass_radius_ = 4.0;  // m: a waypoint counts as passed only when this close
+  double pass_radius_ = 4.0;                 // m: a waypoint counts as passed only when this close
   int window_back_ = 3, window_ahead_ = 40;  // waypoints searched around the last index
 };
 

@@ -12,9 +12,7 @@ namespace sd {
 
 namespace {
 // Uniform in (0, 1): 53 random bits, never exactly 0.
-double Uniform(std::mt19937_64& rng) {
-  return (static_cast<double>(rng() >> 11) + 0.5) * (1.0 / 9007199254740992.0);
-}
+double Uniform(std::mt19937_64& rng) { return (static_cast<double>(rng() >> 11) + 0.5) * (1.0 / 9007199254740992.0); }
 
 // N(0, std^2); draws nothing when std <= 0 so a noise-free sensor is exact.
 double Gaussian(double std, std::mt19937_64& rng) {
@@ -24,8 +22,7 @@ double Gaussian(double std, std::mt19937_64& rng) {
 }
 }  // namespace
 
-GnssReading ReadGnss(const GeoReference& geo, const EgoState& ego, const SensorNoise& noise,
-                     std::mt19937_64& rng) {
+GnssReading ReadGnss(const GeoReference& geo, const EgoState& ego, const SensorNoise& noise, std::mt19937_64& rng) {
   const double dx = Gaussian(noise.gnss_position_std, rng);  // m, east
   const double dy = Gaussian(noise.gnss_position_std, rng);  // m, north
   GnssReading r;

@@ -15,16 +15,16 @@
 namespace sd {
 
 struct TrafficConfig {
-  int vehicles = 50;            // background vehicles kept alive (re-spawned to hold density)
-  int pedestrians = 50;         // walking pedestrians kept alive
-  double sense_radius = 60.0;   // m, actors within this distance of the ego are read
-  double vehicle_min_trip = 200.0;  // m, shortest background trip
+  int vehicles = 50;                 // background vehicles kept alive (re-spawned to hold density)
+  int pedestrians = 50;              // walking pedestrians kept alive
+  double sense_radius = 60.0;        // m, actors within this distance of the ego are read
+  double vehicle_min_trip = 200.0;   // m, shortest background trip
   std::string signal_mode = "sumo";  // sumo | scaled | actuated | off
-  double cycle_scale = 1.0;     // green/red phase durations x this (signal_mode scaled)
-  double yellow_scale = 1.0;    // yellow phase durations x this (signal_mode scaled)
-  double ego_min_gap = 2.0;     // m, minGap of the ego's SUMO type
-  std::string backend = "libsumo";  // libsumo | libtraci
-  bool sumo_warnings = false;   // pass SUMO's warnings through
+  double cycle_scale = 1.0;          // green/red phase durations x this (signal_mode scaled)
+  double yellow_scale = 1.0;         // yellow phase durations x this (signal_mode scaled)
+  double ego_min_gap = 2.0;          // m, minGap of the ego's SUMO type
+  std::string backend = "libsumo";   // libsumo | libtraci
+  bool sumo_warnings = false;        // pass SUMO's warnings through
 };
 
 class TrafficSim {
@@ -49,8 +49,7 @@ class TrafficSim {
 
   // Shortest drivable edge sequence from `from_edge` to `to_edge` (SUMO's router);
   // empty when unreachable.
-  virtual std::vector<std::string> FindRoute(const std::string& from_edge,
-                                             const std::string& to_edge) = 0;
+  virtual std::vector<std::string> FindRoute(const std::string& from_edge, const std::string& to_edge) = 0;
 };
 
 }  // namespace sd

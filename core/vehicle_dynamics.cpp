@@ -16,21 +16,19 @@ VehicleParams DefaultSedan() { return VehicleParams{}; }
 
 namespace {
 
-constexpr double kGravity = 9.81;           // m/s^2
-constexpr double kKinematicTau = 0.05;      // s, relaxation of vy, r onto the kinematic constraint
-constexpr double kMinSlipSpeed = 1.0;       // m/s, floor of vx in the slip-angle denominators
+constexpr double kGravity = 9.81;       // m/s^2
+constexpr double kKinematicTau = 0.05;  // s, relaxation of vy, r onto the kinematic constraint
+constexpr double kMinSlipSpeed = 1.0;   // m/s, floor of vx in the slip-angle denominators
 
 struct State {
   double x = 0, y = 0, yaw = 0;  // CG, m / rad, map frame
   double vx = 0, vy = 0, r = 0;  // m/s ego frame, rad/s
 
-  State operator+(const State& o) const {
-    return {x + o.x, y + o.y, yaw + o.yaw, vx + o.vx, vy + o.vy, r + o.r};
-  }
+  State operator+(const State& o) const { return {x + o.x, y + o.y, yaw + o.yaw, vx + o.vx, vy + o.vy, r + o.r}; }
   State operator*(double k) const { return {x * k, y * k, yaw * k, vx * k, vy * k, r * k}; }
   bool finite() const {
-    return std::isfinite(x) && std::isfinite(y) && std::isfinite(yaw) && std::isfinite(vx) &&
-           std::isfinite(vy) && std::isfinite(r);
+    return std::isfinite(x) && std::isfinite(y) && std::isfinite(yaw) && std::isfinite(vx) && std::isfinite(vy) &&
+           std::isfinite(r);
   }
 };
 
@@ -55,8 +53,7 @@ State Derivative(const VehicleParams& p, const State& s, const Inputs& in) {
   const double cap_f = p.friction * fz_f, cap_r = p.friction * fz_r;
 
   // Longitudinal forces (N). Tyre force = engine - brake, capped by friction, split by load.
-  const double engine =
-      in.throttle * std::min(p.max_engine_force, p.max_power / std::max(speed, 1.0));
+  const double engine = in.throttle * std::min(p.max_engine_force, p.max_power / std::max(speed, 1.0));
   const double brake = in.brake * p.max_brake_force;
   const double roll = p.rolling_resistance * m * kGravity;
   const double drag = 0.5 * p.air_density * p.drag_area * s.vx * std::abs(s.vx);
@@ -82,8 +79,8 @@ State Derivative(const VehicleParams& p, const State& s, const Inputs& in) {
   d.yaw = s.r;
 
   const double span = p.blend_speed_high - p.blend_speed_low;
-  const double w = span > 0 ? std::clamp((s.vx - p.blend_speed_low) / span, 0.0, 1.0)
-                            : (s.vx >= p.blend_speed_high ? 1.0 : 0.0);
+  const double w =
+      span > 0 ? std::clamp((s.vx - p.blend_speed_low) / span, 0.0, 1.0) : (s.vx >= p.blend_speed_high ? 1.0 : 0.0);
 
   // Kinematic bicycle: vx driven by the net force; vy, r relax onto their kinematic values.
   const double tan_d = std::tan(delta);
@@ -116,8 +113,7 @@ State Derivative(const VehicleParams& p, const State& s, const Inputs& in) {
 }
 
 // One RK4 step of h seconds; the wheel angle ramps linearly from steer0 to steer1.
-State Rk4(const VehicleParams& p, const State& s, Inputs in, double steer0, double steer1,
-          double h) {
+State Rk4(const VehicleParams& p, const State& s, Inputs in, double steer0, double steer1, double h) {
   in.steer = steer0;
   const State k1 = Derivative(p, s, in);
   in.steer = 0.5 * (steer0 + steer1);

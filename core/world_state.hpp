@@ -14,13 +14,13 @@ namespace sd {
 enum class ActorKind : std::uint8_t { Vehicle, Pedestrian };
 
 struct Actor {
-  int uid = -1;            // stable per episode (assigned by the TrafficSim), never reused
+  int uid = -1;  // stable per episode (assigned by the TrafficSim), never reused
   ActorKind kind = ActorKind::Vehicle;
-  Vec2 center{0, 0};       // box centre, m, map frame
-  double yaw = 0;          // rad
+  Vec2 center{0, 0};                 // box centre, m, map frame
+  double yaw = 0;                    // rad
   double length = 4.5, width = 1.8;  // m
-  double speed = 0;        // m/s along yaw
-  bool braking = false;    // brake lights on
+  double speed = 0;                  // m/s along yaw
+  bool braking = false;              // brake lights on
   OrientedBox Box() const { return {center, yaw, 0.5 * length, 0.5 * width}; }
 };
 
@@ -34,22 +34,22 @@ struct EgoControl {
 };
 
 struct EgoState {
-  Pose2 pose;               // bounding-box centre, m / rad, map frame
-  double vx = 0, vy = 0;    // m/s, ego frame (x forward, y left)
-  double yaw_rate = 0;      // rad/s
-  double ax = 0, ay = 0;    // m/s^2, ego frame (for the IMU)
-  double steer_angle = 0;   // rad, front wheel
-  int gear = 1;             // 1..5 (automatic)
+  Pose2 pose;                        // bounding-box centre, m / rad, map frame
+  double vx = 0, vy = 0;             // m/s, ego frame (x forward, y left)
+  double yaw_rate = 0;               // rad/s
+  double ax = 0, ay = 0;             // m/s^2, ego frame (for the IMU)
+  double steer_angle = 0;            // rad, front wheel
+  int gear = 1;                      // 1..5 (automatic)
   double length = 4.6, width = 1.9;  // m
-  EgoControl control;       // applied this tick
-  double speed() const;     // |v|, m/s
+  EgoControl control;                // applied this tick
+  double speed() const;              // |v|, m/s
   OrientedBox Box() const { return {pose.position(), pose.yaw, 0.5 * length, 0.5 * width}; }
 };
 
 // Weather and time of day (used by the camera renderer; carried here so the tick owns it).
 struct Weather {
-  double sun_altitude = 1.0;  // rad
-  double sun_azimuth = 0.0;   // rad
+  double sun_altitude = 1.0;                                               // rad
+  double sun_azimuth = 0.0;                                                // rad
   double cloudiness = 0, precipitation = 0, wetness = 0, fog_density = 0;  // [0, 1]
 };
 
@@ -59,8 +59,8 @@ struct WorldState {
   double time() const { return static_cast<double>(tick) * dt; }
 
   EgoState ego;
-  std::vector<Actor> actors;             // background vehicles and pedestrians near the ego
-  std::vector<SignalState> stop_lines;   // per RoadMap::stop_lines; None for stop signs
+  std::vector<Actor> actors;            // background vehicles and pedestrians near the ego
+  std::vector<SignalState> stop_lines;  // per RoadMap::stop_lines; None for stop signs
   Weather weather;
 };
 

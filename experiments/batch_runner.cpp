@@ -95,8 +95,9 @@ std::string Markdown(const json& summary) {
   char buf[256];
   md << "# sumodrive batch: " << summary["config"].get<std::string>() << "\n\n";
   md << "- agent: " << summary["agent"].get<std::string>() << "\n- network: " << summary["network"].get<std::string>()
-     << "\n- git: " << summary["run"]["git"].get<std::string>() << ", started " << summary["run"]["started"].get<std::string>()
-     << "\n- episodes: " << summary["episodes"].size() << " of " << summary["planned_episodes"].get<int>() << "\n\n";
+     << "\n- git: " << summary["run"]["git"].get<std::string>() << ", started "
+     << summary["run"]["started"].get<std::string>() << "\n- episodes: " << summary["episodes"].size() << " of "
+     << summary["planned_episodes"].get<int>() << "\n\n";
   const json& a = summary["aggregate"];
   md << "| metric | mean | std over seeds |\n|---|---|---|\n";
   for (const char* m : kMetrics) {
@@ -224,9 +225,9 @@ int RunBatch(const BatchOptions& opt) {
 
   json per_seed;
   const json agg = Aggregate(done, &per_seed);
-  std::fprintf(stderr, "mean DS %.3f  RC %.3f  IS %.3f over %zu episodes -> %s\n", agg["driving_score"]["mean"].get<double>(),
-               agg["route_completion"]["mean"].get<double>(), agg["infraction_score"]["mean"].get<double>(), done.size(),
-               summary_path.c_str());
+  std::fprintf(stderr, "mean DS %.3f  RC %.3f  IS %.3f over %zu episodes -> %s\n",
+               agg["driving_score"]["mean"].get<double>(), agg["route_completion"]["mean"].get<double>(),
+               agg["infraction_score"]["mean"].get<double>(), done.size(), summary_path.c_str());
   int status = 0;
   for (const ExpectBound& b : config.expect) {
     const double v = agg[b.metric]["mean"].get<double>();

@@ -14,8 +14,8 @@ namespace sd {
 
 struct BatchOptions {
   std::string config_file;
-  std::string out_dir;              // "" = runs/<config name>
-  std::vector<int> seeds;           // empty = the config's
+  std::string out_dir;     // "" = runs/<config name>
+  std::vector<int> seeds;  // empty = the config's
   std::string agent = "autopilot";
   bool resume = false;
   bool quiet = false;

@@ -95,10 +95,13 @@ int RunBench(const BenchOptions& opt) {
       {"mean_actors_in_range", static_cast<double>(actors) / steps},
       {"mean_vehicles_in_range", static_cast<double>(vehicles) / steps},
       {"network_lanes", drivable},
-      {"network_extent_m", {env.map().bounds.max.x() - env.map().bounds.min.x(), env.map().bounds.max.y() - env.map().bounds.min.y()}},
+      {"network_extent_m",
+       {env.map().bounds.max.x() - env.map().bounds.min.x(), env.map().bounds.max.y() - env.map().bounds.min.y()}},
       {"peak_rss_mb", usage.ru_maxrss / 1024.0},
       {"steps_per_second",
-       {{"privileged_env", steps / env_s}, {"traffic_only", steps / traffic_s}, {"bev_render", bev_steps / bev_s},
+       {{"privileged_env", steps / env_s},
+        {"traffic_only", steps / traffic_s},
+        {"bev_render", bev_steps / bev_s},
         {"autopilot_act", steps / act_s}}}};
   if (opt.json) {
     std::printf("%s\n", out.dump(2).c_str());

@@ -33,9 +33,9 @@ nlohmann::json EpisodeToJson(const EpisodeResult& r) {
   nlohmann::json events = r.raw_events.is_null() ? nlohmann::json::array() : r.raw_events;
   if (r.raw_events.is_null())
     for (const Event& e : r.events) {
-    if (e.type == EventType::RouteCompleted) continue;
-    events.push_back({{"type", EventName(e.type)}, {"t", e.t}, {"x", e.x}, {"y", e.y}, {"actor", e.actor}});
-  }
+      if (e.type == EventType::RouteCompleted) continue;
+      events.push_back({{"type", EventName(e.type)}, {"t", e.t}, {"x", e.x}, {"y", e.y}, {"actor", e.actor}});
+    }
   return {{"route", r.route},
           {"seed", r.seed},
           {"driving_score", r.score.driving_score},

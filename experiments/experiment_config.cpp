@@ -36,16 +36,24 @@ std::string ResolveNetwork(const std::string& value, const std::string& base_dir
 namespace {
 
 void ReadVehicle(YamlReader& y, VehicleParams& v) {
-  const std::pair<const char*, double*> keys[] = {
-      {"mass", &v.mass}, {"yaw_inertia", &v.yaw_inertia}, {"wheelbase", &v.wheelbase},
-      {"cg_to_front", &v.cg_to_front}, {"length", &v.length}, {"width", &v.width},
-      {"cornering_stiffness_front", &v.cornering_stiffness_front},
-      {"cornering_stiffness_rear", &v.cornering_stiffness_rear}, {"friction", &v.friction},
-      {"max_engine_force", &v.max_engine_force}, {"max_power", &v.max_power},
-      {"max_brake_force", &v.max_brake_force}, {"drag_area", &v.drag_area},
-      {"rolling_resistance", &v.rolling_resistance}, {"max_steer", &v.max_steer},
-      {"max_steer_rate", &v.max_steer_rate}, {"blend_speed_low", &v.blend_speed_low},
-      {"blend_speed_high", &v.blend_speed_high}};
+  const std::pair<const char*, double*> keys[] = {{"mass", &v.mass},
+                                                  {"yaw_inertia", &v.yaw_inertia},
+                                                  {"wheelbase", &v.wheelbase},
+                                                  {"cg_to_front", &v.cg_to_front},
+                                                  {"length", &v.length},
+                                                  {"width", &v.width},
+                                                  {"cornering_stiffness_front", &v.cornering_stiffness_front},
+                                                  {"cornering_stiffness_rear", &v.cornering_stiffness_rear},
+                                                  {"friction", &v.friction},
+                                                  {"max_engine_force", &v.max_engine_force},
+                                                  {"max_power", &v.max_power},
+                                                  {"max_brake_force", &v.max_brake_force},
+                                                  {"drag_area", &v.drag_area},
+                                                  {"rolling_resistance", &v.rolling_resistance},
+                                                  {"max_steer", &v.max_steer},
+                                                  {"max_steer_rate", &v.max_steer_rate},
+                                                  {"blend_speed_low", &v.blend_speed_low},
+                                                  {"blend_speed_high", &v.blend_speed_high}};
   for (const auto& [k, p] : keys) y.Read(std::string("ego.") + k, *p);
   double deg = 0;
   if (y.Read("ego.max_steer_deg", deg)) v.max_steer = deg * kPi / 180.0;
@@ -84,12 +92,16 @@ void ReadSensors(YamlReader& y, SensorNoise& n) {
 }
 
 void ReadAutopilot(YamlReader& y, AutopilotConfig& a) {
-  const std::pair<const char*, double*> keys[] = {
-      {"time_gap", &a.time_gap}, {"min_gap", &a.min_gap}, {"comfort_decel", &a.comfort_decel},
-      {"max_lateral_accel", &a.max_lateral_accel}, {"speed_factor", &a.speed_factor},
-      {"max_speed", &a.max_speed}, {"perturb_probability", &a.perturb_probability},
-      {"perturb_steer", &a.perturb_steer}, {"perturb_acc", &a.perturb_acc},
-      {"perturb_duration", &a.perturb_duration}};
+  const std::pair<const char*, double*> keys[] = {{"time_gap", &a.time_gap},
+                                                  {"min_gap", &a.min_gap},
+                                                  {"comfort_decel", &a.comfort_decel},
+                                                  {"max_lateral_accel", &a.max_lateral_accel},
+                                                  {"speed_factor", &a.speed_factor},
+                                                  {"max_speed", &a.max_speed},
+                                                  {"perturb_probability", &a.perturb_probability},
+                                                  {"perturb_steer", &a.perturb_steer},
+                                                  {"perturb_acc", &a.perturb_acc},
+                                                  {"perturb_duration", &a.perturb_duration}};
   for (const auto& [k, p] : keys) y.Read(std::string("autopilot.") + k, *p);
   y.Read("autopilot.perturb", a.perturb);
 }
@@ -99,11 +111,14 @@ void ReadRoutes(YamlReader& y, RouteSource& r, const std::string& section) {
   if (y.Has(base)) {
     std::vector<std::string> v;
     y.Read(base, v);
-    if (v.size() == 1 && (v[0] == "train" || v[0] == "test" || v[0] == "all")) r.split = v[0];
-    else r.ids = v;
+    if (v.size() == 1 && (v[0] == "train" || v[0] == "test" || v[0] == "all"))
+      r.split = v[0];
+    else
+      r.ids = v;
   }
   const std::string pre = section.empty() ? "" : section + ".";
-  if (y.Read(pre + "routes_file", r.file) && fs::path(r.file).is_relative()) r.file = (fs::path(y.dir()) / r.file).string();
+  if (y.Read(pre + "routes_file", r.file) && fs::path(r.file).is_relative())
+    r.file = (fs::path(y.dir()) / r.file).string();
   y.Read(pre + "route_limit", r.limit);
   y.Read(pre + "random_routes.count", r.random_count);
   y.Read(pre + "random_routes.min_length", r.random_min_length);

@@ -15,13 +15,13 @@ namespace sd {
 // Where the routes come from: a split of the town's routes.yaml, listed ids, another
 // routes file, or random routes planned by SUMO's router.
 struct RouteSource {
-  std::string split = "test";            // train | test | all
-  std::vector<std::string> ids;          // explicit route ids (override split)
-  std::string file;                      // routes.yaml path ("" = next to the network)
-  int random_count = 0;                  // > 0: plan this many random routes instead
+  std::string split = "test";                                // train | test | all
+  std::vector<std::string> ids;                              // explicit route ids (override split)
+  std::string file;                                          // routes.yaml path ("" = next to the network)
+  int random_count = 0;                                      // > 0: plan this many random routes instead
   double random_min_length = 300, random_max_length = 1500;  // m
   int random_seed = 0;
-  int limit = -1;                        // keep at most this many routes (-1 all)
+  int limit = -1;  // keep at most this many routes (-1 all)
 };
 
 struct ExpectBound {
@@ -31,9 +31,9 @@ struct ExpectBound {
 };
 
 struct ExperimentConfig {
-  std::string file;        // the YAML file
-  std::string name;        // config name (file stem unless `name:` is given)
-  std::string network;     // resolved .net.xml path
+  std::string file;     // the YAML file
+  std::string name;     // config name (file stem unless `name:` is given)
+  std::string network;  // resolved .net.xml path
   RouteSource routes;
   EnvConfig env;
   AutopilotConfig autopilot;

@@ -2,7 +2,6 @@
 // print one message naming the file and key and exit with status 2; a missed `expect:`
 // bound in `batch` exits 1.
 #include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <sstream>
 

@@ -19,21 +19,23 @@ int RunRenderBev(const RenderBevOptions& opt) {
   DrivingEnv env(config.env);
   const std::vector<Route> routes = PlanRoutes(config, env.traffic());
   if (opt.route < 0 || opt.route >= static_cast<int>(routes.size()))
-    throw ConfigError(opt.config_file, "--route", "route index out of range (have " + std::to_string(routes.size()) + ")");
+    throw ConfigError(opt.config_file, "--route",
+                      "route index out of range (have " + std::to_string(routes.size()) + ")");
   VideoWriterOptions vo;
   vo.name = "bev";
   VideoWriter writer(opt.out_dir, vo);
   int frames = 0;
-  const EpisodeResult r = RunAutopilotEpisode(env, config.autopilot, routes[opt.route], opt.seed, [&](const DrivingEnv& e, const Autopilot& ap) {
-    if (frames >= opt.max_frames) return;
-    cv::Mat img = ColorBev(e.observation().bev.data(), e.config().bev, opt.scale);
-    char text[128];
-    std::snprintf(text, sizeof(text), "t %.1f s  v %.1f m/s  RC %.2f  %s", e.world().time(), e.world().ego.speed(),
-                  e.monitor().route_completion(), ap.reason());
-    cv::putText(img, text, {8, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {255, 255, 255}, 1, cv::LINE_AA);
-    writer.Write(img);
-    ++frames;
-  });
+  const EpisodeResult r = RunAutopilotEpisode(
+      env, config.autopilot, routes[opt.route], opt.seed, [&](const DrivingEnv& e, const Autopilot& ap) {
+        if (frames >= opt.max_frames) return;
+        cv::Mat img = ColorBev(e.observation().bev.data(), e.config().bev, opt.scale);
+        char text[128];
+        std::snprintf(text, sizeof(text), "t %.1f s  v %.1f m/s  RC %.2f  %s", e.world().time(), e.world().ego.speed(),
+                      e.monitor().route_completion(), ap.reason());
+        cv::putText(img, text, {8, 20}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {255, 255, 255}, 1, cv::LINE_AA);
+        writer.Write(img);
+        ++frames;
+      });
   writer.Close();
   std::fprintf(stderr, "%s seed %d: DS %.3f RC %.3f (%s), %d frames -> %s (%s)\n", r.route.c_str(), r.seed,
                r.score.driving_score, r.score.route_completion, r.end.c_str(), frames, opt.out_dir.c_str(),

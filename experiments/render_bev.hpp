@@ -8,9 +8,9 @@ namespace sd {
 struct RenderBevOptions {
   std::string config_file, out_dir;
   int seed = 0;
-  int route = 0;        // index into the config's routes
+  int route = 0;  // index into the config's routes
   int max_frames = 3000;
-  int scale = 3;        // upscaling of the 192 x 192 picture
+  int scale = 3;  // upscaling of the 192 x 192 picture
 };
 
 int RunRenderBev(const RenderBevOptions& options);

@@ -73,8 +73,8 @@ std::vector<Route> RandomRoutes(TrafficSim& sim, int count, double min_length, d
   }
   if (static_cast<int>(out.size()) < count)
     throw ConfigError(map.source_file, "random_routes",
-                      "found only " + std::to_string(out.size()) + " of " + std::to_string(count) +
-                          " routes of " + std::to_string(static_cast<int>(min_length)) + "-" +
+                      "found only " + std::to_string(out.size()) + " of " + std::to_string(count) + " routes of " +
+                          std::to_string(static_cast<int>(min_length)) + "-" +
                           std::to_string(static_cast<int>(max_length)) + " m",
                       "widen the length range or ask for fewer routes");
   return out;

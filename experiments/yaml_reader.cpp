@@ -30,9 +30,7 @@ YamlReader::YamlReader(const std::string& file) : file_(file) {
 
 YamlReader::YamlReader(const YAML::Node& root, std::string file) : file_(std::move(file)), root_(root) {}
 
-std::string YamlReader::dir() const {
-  return std::filesystem::absolute(file_).parent_path().string();
-}
+std::string YamlReader::dir() const { return std::filesystem::absolute(file_).parent_path().string(); }
 
 YAML::Node YamlReader::Find(const std::string& path) const {
   YAML::Node node = YAML::Clone(root_);
@@ -74,7 +72,10 @@ bool YamlReader::Read(const std::string& path, std::vector<std::string>& v) {
   const YAML::Node n = Find(path);
   if (!n.IsDefined() || n.IsNull()) return false;
   used_.insert(path);
-  if (n.IsScalar()) { v = {n.Scalar()}; return true; }
+  if (n.IsScalar()) {
+    v = {n.Scalar()};
+    return true;
+  }
   if (!n.IsSequence()) throw ConfigError(file_, path, "expected a list of strings");
   v.clear();
   for (const auto& x : n) {
@@ -89,7 +90,10 @@ bool YamlReader::Read(const std::string& path, std::vector<int>& v) {
   if (!n.IsDefined() || n.IsNull()) return false;
   used_.insert(path);
   try {
-    if (n.IsScalar()) { v = {n.as<int>()}; return true; }
+    if (n.IsScalar()) {
+      v = {n.as<int>()};
+      return true;
+    }
     if (!n.IsSequence()) throw ConfigError(file_, path, "expected a list of integers");
     v.clear();
     for (const auto& x : n) v.push_back(x.as<int>());
@@ -114,7 +118,8 @@ void YamlReader::CollectLeaves(const YAML::Node& node, const std::string& prefix
   if (!prefix.empty() && used_.count(prefix)) return;  // consumed as a whole
   if (node.IsMap() && node.size() > 0) {
     for (const auto& kv : node)
-      CollectLeaves(kv.second, prefix.empty() ? kv.first.as<std::string>() : prefix + "." + kv.first.as<std::string>(), out);
+      CollectLeaves(kv.second, prefix.empty() ? kv.first.as<std::string>() : prefix + "." + kv.first.as<std::string>(),
+                    out);
   } else if (!prefix.empty()) {
     out.push_back(prefix);
   }

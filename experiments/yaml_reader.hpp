@@ -38,7 +38,8 @@ class YamlReader {
 
  private:
   YAML::Node Find(const std::string& path) const;
-  template <class T> bool ReadScalar(const std::string& path, T& value, const char* expected);
+  template <class T>
+  bool ReadScalar(const std::string& path, T& value, const char* expected);
   void CollectLeaves(const YAML::Node& node, const std::string& prefix, std::vector<std::string>& out) const;
 
   std::string file_;

@@ -40,7 +40,8 @@ void Autopilot::FindCrossings(const RoadMap& map, const Route& route) {
       inside = in;
     }
   }
-  std::sort(crossings_.begin(), crossings_.end(), [](const RouteCrossing& x, const RouteCrossing& y) { return x.s_in < y.s_in; });
+  std::sort(crossings_.begin(), crossings_.end(),
+            [](const RouteCrossing& x, const RouteCrossing& y) { return x.s_in < y.s_in; });
 }
 
 void Autopilot::Reset(std::uint64_t seed) {
@@ -67,8 +68,8 @@ std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
   const double front_s = ego_s + half;
 
   // Lateral: pure pursuit on a look-ahead point.
-  const double ld = std::clamp(config_.lookahead_min + config_.lookahead_gain * v, config_.lookahead_min,
-                               config_.lookahead_max);
+  const double ld =
+      std::clamp(config_.lookahead_min + config_.lookahead_gain * v, config_.lookahead_min, config_.lookahead_max);
   // Pure pursuit works from the rear axle (the kinematic bicycle's reference point).
   const VehicleParams& vp = env.config().vehicle;
   const double rear_offset = vp.cg_to_box_center + (vp.wheelbase - vp.cg_to_front);
@@ -86,7 +87,10 @@ std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
   double vmax = config_.max_speed;
   reason_ = "free";
   auto limit_by = [&](double v_allowed, const char* reason) {
-    if (v_allowed < vmax) { vmax = v_allowed; reason_ = reason; }
+    if (v_allowed < vmax) {
+      vmax = v_allowed;
+      reason_ = reason;
+    }
   };
   const double horizon = std::max(20.0, v * v / (2 * config_.comfort_decel) + 15.0);
   for (int k = idx; k < n && wps[k].s - ego_s < horizon; ++k) {
@@ -99,7 +103,9 @@ std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
     }
     limit_by(std::sqrt(limit * limit + 2 * config_.comfort_decel * d), "speed_limit");
   }
-  auto stop_at = [&](double d, const char* why) { limit_by(StopSpeed(d - config_.stop_margin, config_.comfort_decel), why); };
+  auto stop_at = [&](double d, const char* why) {
+    limit_by(StopSpeed(d - config_.stop_margin, config_.comfort_decel), why);
+  };
   const int front_k = std::min(n - 1, std::max(0, static_cast<int>(front_s)));
   const bool in_junction = map.lanes[wps[front_k].lane].internal;
   // The next junction along the route: [junction_in, junction_out] in route s (m).
@@ -107,7 +113,10 @@ std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
   for (int k = front_k; k < n && wps[k].s - front_s < 60.0; ++k) {
     const bool internal = map.lanes[wps[k].lane].internal;
     if (internal && junction_in < 0) junction_in = wps[k].s;
-    if (!internal && junction_in >= 0) { junction_out = wps[k].s; break; }
+    if (!internal && junction_in >= 0) {
+      junction_out = wps[k].s;
+      break;
+    }
   }
   if (in_junction) junction_in = -1;  // already inside: no waiting at its entry
   // A conflict inside the junction ahead is waited out at its entry (the stop line), so the
@@ -128,8 +137,8 @@ std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
     if (st == SignalState::Yellow && v * v / (2 * 4.5) < light_d + 0.5) stop_at(light_d, "yellow_light");
   }
   // Front over a signal's stop line, rear not yet, light no longer green: clear the line.
-  const bool clearing_signal = light >= 0 && light_d < 0 && light_d > -ego.length &&
-                               world.stop_lines[light] != SignalState::Green;
+  const bool clearing_signal =
+      light >= 0 && light_d < 0 && light_d > -ego.length && world.stop_lines[light] != SignalState::Green;
   // Stop signs: come to a halt in the zone, wait, then proceed (yielding below).
   double sign_d = 0;
   if (monitor.next_stop_sign(&sign_d) >= 0 && sign_d > -1.0) {
@@ -183,8 +192,8 @@ std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
       const PolylineProjection pr = ProjectOntoPolyline(path, a.center);
       const double ahead = wps[idx].s + pr.s - ego_s;
       // Standing pedestrians beside the path (kerbs, corners) are passed closely.
-      const double corridor = ped ? 0.5 * ego.width + (a.speed < 0.2 ? 0.35 : 0.8)
-                                  : config_.corridor_half_width + 0.5 * a.width;
+      const double corridor =
+          ped ? 0.5 * ego.width + (a.speed < 0.2 ? 0.35 : 0.8) : config_.corridor_half_width + 0.5 * a.width;
       if (pr.distance() < corridor && ahead > 0 && pr.s > 1e-3 && pr.s < PolylineLength(path) - 1e-3) {
         const double gap = ahead - half - a_half;
         const double lead_v = (!ped && yaw_diff < 0.8) ? a.speed : 0.0;

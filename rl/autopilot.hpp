@@ -16,17 +16,17 @@ namespace sd {
 
 struct AutopilotConfig {
   double lookahead_min = 2.5, lookahead_gain = 0.3, lookahead_max = 12.0;  // m, s, m
-  double max_lateral_accel = 2.0;   // m/s^2 in curves
-  double comfort_decel = 3.0;       // m/s^2 planned braking
-  double time_gap = 1.2;            // s to the leader
-  double min_gap = 3.0;             // m to the leader when stopped
-  double stop_margin = 1.0;         // m before a stop line
-  double corridor_half_width = 1.8; // m: half width of the ego's path for obstacles
-  double yield_horizon = 4.0;       // s over which crossing traffic is predicted
-  double yield_distance = 3.0;      // m: predicted closer than this = conflict
-  double speed_kp = 0.6;            // throttle per m/s of speed error
-  double speed_factor = 1.0;        // x lane speed limit
-  double max_speed = 13.9;          // m/s, absolute cap
+  double max_lateral_accel = 2.0;                                          // m/s^2 in curves
+  double comfort_decel = 3.0;                                              // m/s^2 planned braking
+  double time_gap = 1.2;                                                   // s to the leader
+  double min_gap = 3.0;                                                    // m to the leader when stopped
+  double stop_margin = 1.0;                                                // m before a stop line
+  double corridor_half_width = 1.8;  // m: half width of the ego's path for obstacles
+  double yield_horizon = 4.0;        // s over which crossing traffic is predicted
+  double yield_distance = 3.0;       // m: predicted closer than this = conflict
+  double speed_kp = 0.6;             // throttle per m/s of speed error
+  double speed_factor = 1.0;         // x lane speed limit
+  double max_speed = 13.9;           // m/s, absolute cap
   // Triangular perturbation (data collection).
   bool perturb = false;
   double perturb_probability = 0.02;  // per tick, start of a perturbation

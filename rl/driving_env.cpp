@@ -66,12 +66,14 @@ const Observation& DrivingEnv::Reset(std::uint64_t seed, const Route& route) {
   ego.length = config_.vehicle.length;
   ego.width = config_.vehicle.width;
   const double s0 = std::min(route_.length, config_.start_offset + 0.5 * ego.length);
-  const Pose2 start = PoseAtArcLength([&] {
-    Polyline p;
-    p.reserve(route_.waypoints.size());
-    for (const auto& w : route_.waypoints) p.push_back(w.position);
-    return p;
-  }(), s0);
+  const Pose2 start = PoseAtArcLength(
+      [&] {
+        Polyline p;
+        p.reserve(route_.waypoints.size());
+        for (const auto& w : route_.waypoints) p.push_back(w.position);
+        return p;
+      }(),
+      s0);
   ego.pose = start;
   sensor_rng_.seed(seed ^ 0x5eed5eedULL);
   prev_steer_ = 0;
@@ -129,9 +131,12 @@ void DrivingEnv::BuildObservation() {
     out += static_cast<std::ptrdiff_t>(s->num_planes()) * plane;
   }
   const EgoState& ego = world_.ego;
-  obs_.measurements = {static_cast<float>(ego.control.throttle), static_cast<float>(ego.control.steer),
-                       static_cast<float>(ego.control.brake), static_cast<float>(ego.gear / 5.0),
-                       static_cast<float>(ego.vx), static_cast<float>(ego.vy)};
+  obs_.measurements = {static_cast<float>(ego.control.throttle),
+                       static_cast<float>(ego.control.steer),
+                       static_cast<float>(ego.control.brake),
+                       static_cast<float>(ego.gear / 5.0),
+                       static_cast<float>(ego.vx),
+                       static_cast<float>(ego.vy)};
   if (sim_->map().geo.valid()) obs_.gnss = ReadGnss(sim_->map().geo, ego, config_.noise, sensor_rng_);
   obs_.imu = ReadImu(ego, config_.noise, sensor_rng_);
   obs_.speed = ReadSpeedometer(ego, config_.noise, sensor_rng_);

@@ -27,7 +27,7 @@
 namespace sd {
 
 struct EnvConfig {
-  std::string net_file;                 // path of the town's .net.xml
+  std::string net_file;  // path of the town's .net.xml
   TrafficConfig traffic;
   VehicleParams vehicle = DefaultSedan();
   SensorNoise noise;
@@ -35,22 +35,22 @@ struct EnvConfig {
   RewardConfig reward;
   ObservationConfig observation;
   BevSpec bev = DefaultBevSpec();
-  double dt = 0.1;                      // s per tick
-  double start_offset = 2.0;            // m: the ego's rear starts this far into the route
+  double dt = 0.1;            // s per tick
+  double start_offset = 2.0;  // m: the ego's rear starts this far into the route
 };
 
 struct StepInfo {
   RewardTerms reward;
-  EventList events;                     // this tick's infractions and endings
+  EventList events;  // this tick's infractions and endings
   EpisodeEnd end = EpisodeEnd::None;
-  double route_completion = 0;          // [0, 1]
+  double route_completion = 0;  // [0, 1]
   bool affected_by_red_light = false;
 };
 
 struct StepResult {
   double reward = 0;
-  bool terminated = false;              // the episode ended by its rules
-  bool truncated = false;               // ended by the time limit
+  bool terminated = false;  // the episode ended by its rules
+  bool truncated = false;   // ended by the time limit
   StepInfo info;
 };
 

@@ -14,9 +14,8 @@ namespace sd {
 // Per channel key (road, lane, route, vehicles, pedestrians, stop_zone) its source
 // (gt | off | gt_binary ...). Keys follow SPEC.md "Observation channel sources".
 struct ObservationConfig {
-  std::map<std::string, std::string> sources = {
-      {"road", "gt"}, {"lane", "gt"}, {"route", "gt"},
-      {"vehicles", "gt"}, {"pedestrians", "gt"}, {"stop_zone", "gt"}};
+  std::map<std::string, std::string> sources = {{"road", "gt"},     {"lane", "gt"},        {"route", "gt"},
+                                                {"vehicles", "gt"}, {"pedestrians", "gt"}, {"stop_zone", "gt"}};
   int height = 192, width = 192;  // px
 };
 

@@ -32,11 +32,11 @@ RewardTerms RoachReward(const RewardConfig& c, const WorldState& world, const Ep
   const int light = monitor.next_signal(&light_d);
   if (light >= 0 && light_d >= 0 && light_d < c.light_range) {
     const SignalState st = world.stop_lines[light];
-    if (st == SignalState::Red || st == SignalState::Yellow) v_des = std::min(v_des, hazard_speed(light_d, c.light_offset));
+    if (st == SignalState::Red || st == SignalState::Yellow)
+      v_des = std::min(v_des, hazard_speed(light_d, c.light_offset));
   }
   double stop_d = 0;
-  if (monitor.next_stop_sign(&stop_d) >= 0 && stop_d >= 0)
-    v_des = std::min(v_des, hazard_speed(stop_d, c.stop_offset));
+  if (monitor.next_stop_sign(&stop_d) >= 0 && stop_d >= 0) v_des = std::min(v_des, hazard_speed(stop_d, c.stop_offset));
   r.desired_speed = v_des;
   const double v = ego.speed();
   r.speed = 1.0 - std::abs(v - v_des) / c.max_speed;

@@ -9,13 +9,13 @@
 namespace sd {
 
 struct RewardConfig {
-  double max_speed = 6.0;            // m/s, v_des cap
-  double hazard_span = 5.0;          // m over which a hazard's speed limit ramps to max
+  double max_speed = 6.0;    // m/s, v_des cap
+  double hazard_span = 5.0;  // m over which a hazard's speed limit ramps to max
   double vehicle_offset = 8.0, vehicle_range = 9.5, vehicle_cone = 0.785398;  // m, m, rad (45 deg)
-  double pedestrian_offset = 6.0, pedestrian_range = 9.5;  // m
-  double light_offset = 5.0, light_range = 18.0;           // m
-  double stop_offset = 5.0;          // m
-  double steer_change = 0.01;        // |delta steer| above which r_action = -0.1
+  double pedestrian_offset = 6.0, pedestrian_range = 9.5;                     // m
+  double light_offset = 5.0, light_range = 18.0;                              // m
+  double stop_offset = 5.0;                                                   // m
+  double steer_change = 0.01;  // |delta steer| above which r_action = -0.1
   double action_penalty = 0.1;
 };
 

@@ -30,7 +30,10 @@ struct LibsumoApi {
   static void Activate(const Connection&) {}  // one simulation per process: always active
   static void Stop(Connection& c) {
     if (c.running) {
-      try { Simulation::close(); } catch (...) {}
+      try {
+        Simulation::close();
+      } catch (...) {
+      }
     }
     c.running = false;
   }
@@ -57,12 +60,16 @@ class LibsumoSim final : public TrafficSim {
   }
   const RoadMap& map() const override { return impl_->map(); }
   const char* backend_name() const override { return impl_->backend_name(); }
-  void Reset(std::uint64_t seed, const sd::Route& route, const EgoState& ego) override { impl_->Reset(seed, route, ego); }
+  void Reset(std::uint64_t seed, const sd::Route& route, const EgoState& ego) override {
+    impl_->Reset(seed, route, ego);
+  }
   void SetEgo(const EgoState& ego, double s) override { impl_->SetEgo(ego, s); }
   void Step() override { impl_->Step(); }
   void Read(WorldState& world) override { impl_->Read(world); }
   void Population(int* v, int* p) override { impl_->Population(v, p); }
-  std::vector<std::string> FindRoute(const std::string& a, const std::string& b) override { return impl_->FindRoute(a, b); }
+  std::vector<std::string> FindRoute(const std::string& a, const std::string& b) override {
+    return impl_->FindRoute(a, b);
+  }
 
  private:
   std::unique_ptr<SumoBackend<LibsumoApi>> impl_;

@@ -1,10 +1,9 @@
 #include "sumo_bridge/net_reader.hpp"
 
-#include <pugixml.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <pugixml.hpp>
 #include <sstream>
 
 #include "core/config_error.hpp"
@@ -70,11 +69,17 @@ TurnDir ParseDir(const std::string& d) {
 LinkControl ParseLinkState(char c, bool has_tl) {
   if (has_tl) return LinkControl::Signal;
   switch (c) {
-    case 'M': return LinkControl::Priority;
-    case 'm': case '=': return LinkControl::Yield;
-    case 's': return LinkControl::Stop;
-    case 'w': return LinkControl::AllWayStop;
-    default: return LinkControl::Uncontrolled;
+    case 'M':
+      return LinkControl::Priority;
+    case 'm':
+    case '=':
+      return LinkControl::Yield;
+    case 's':
+      return LinkControl::Stop;
+    case 'w':
+      return LinkControl::AllWayStop;
+    default:
+      return LinkControl::Uncontrolled;
   }
 }
 
@@ -94,12 +99,10 @@ void AddMarkings(RoadMap& map) {
       if (map.lanes[l].drivable && map.lanes[l].shape.size() >= 2) drive.push_back(l);
     if (drive.empty()) continue;
     const Lane& right = map.lanes[drive.front()];
-    map.markings.push_back({OffsetPolyline(right.shape, -0.5 * right.width), MarkingType::Solid,
-                            MarkingColor::White});
+    map.markings.push_back({OffsetPolyline(right.shape, -0.5 * right.width), MarkingType::Solid, MarkingColor::White});
     for (std::size_t i = 0; i + 1 < drive.size(); ++i) {
       const Lane& a = map.lanes[drive[i]];
-      map.markings.push_back({OffsetPolyline(a.shape, 0.5 * a.width), MarkingType::Broken,
-                              MarkingColor::White});
+      map.markings.push_back({OffsetPolyline(a.shape, 0.5 * a.width), MarkingType::Broken, MarkingColor::White});
     }
     const Lane& left = map.lanes[drive.back()];
     const bool two_way = edge.opposite >= 0;
@@ -121,12 +124,10 @@ RoadMap ReadSumoNet(const std::string& net_file) {
   pugi::xml_parse_result res = doc.load_file(net_file.c_str());
   if (!res)
     throw ConfigError(net_file, "network",
-                      std::string("not valid XML: ") + res.description() + " at byte " +
-                          std::to_string(res.offset),
+                      std::string("not valid XML: ") + res.description() + " at byte " + std::to_string(res.offset),
                       "regenerate the network with netconvert");
   pugi::xml_node net = doc.child("net");
-  if (!net)
-    throw ConfigError(net_file, "network", "no <net> root element", "is this a SUMO .net.xml?");
+  if (!net) throw ConfigError(net_file, "network", "no <net> root element", "is this a SUMO .net.xml?");
 
   RoadMap map;
   map.source_file = net_file;
@@ -166,9 +167,8 @@ RoadMap ReadSumoNet(const std::string& net_file) {
         edge.lanes.push_back(static_cast<int>(map.lanes.size()));
         map.lanes.push_back(std::move(lane));
       }
-      std::sort(edge.lanes.begin(), edge.lanes.end(), [&](int a, int b) {
-        return map.lanes[a].index_in_edge < map.lanes[b].index_in_edge;
-      });
+      std::sort(edge.lanes.begin(), edge.lanes.end(),
+                [&](int a, int b) { return map.lanes[a].index_in_edge < map.lanes[b].index_in_edge; });
       if (!edge.lanes.empty()) edge.length = map.lanes[edge.lanes.front()].length;
       if (edge.kind == EdgeKind::Crossing && !edge.lanes.empty()) {
         const Lane& cl = map.lanes[edge.lanes.front()];
@@ -253,8 +253,7 @@ RoadMap ReadSumoNet(const std::string& net_file) {
       con.control = ParseLinkState(state.empty() ? 'M' : state[0], !tl.empty());
       con.dir = ParseDir(c.attribute("dir").as_string("s"));
       Lane& lane = map.lanes[from_lane];
-      const bool stop_controlled = con.control == LinkControl::Signal ||
-                                   con.control == LinkControl::Stop ||
+      const bool stop_controlled = con.control == LinkControl::Signal || con.control == LinkControl::Stop ||
                                    con.control == LinkControl::AllWayStop;
       if (stop_controlled && lane.drivable && map.edges[lane.edge].kind == EdgeKind::Normal) {
         StopLine sl;
@@ -285,13 +284,15 @@ RoadMap ReadSumoNet(const std::string& net_file) {
     throw ConfigError(net_file, "network", std::string("cannot read the network: ") + ex.what(),
                       "check that the file is a SUMO .net.xml written by netconvert");
   }
-  if (map.lanes.empty())
-    throw ConfigError(net_file, "network", "the network has no lanes", "is this a SUMO .net.xml?");
+  if (map.lanes.empty()) throw ConfigError(net_file, "network", "the network has no lanes", "is this a SUMO .net.xml?");
 
   bool first = true;
   for (const Lane& lane : map.lanes)
     for (const Vec2& p : lane.shape) {
-      if (first) { map.bounds.min = map.bounds.max = p; first = false; }
+      if (first) {
+        map.bounds.min = map.bounds.max = p;
+        first = false;
+      }
       map.bounds.Extend(p);
     }
   AddMarkings(map);

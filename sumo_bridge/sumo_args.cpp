@@ -11,22 +11,53 @@ namespace sd {
 
 SignalState SumoSignalChar(char c) {
   switch (c) {
-    case 'G': case 'g': case 's': return SignalState::Green;
-    case 'y': case 'Y': return SignalState::Yellow;
-    case 'r': case 'R': case 'u': return SignalState::Red;
-    default: return SignalState::None;  // 'o', 'O': off or blinking
+    case 'G':
+    case 'g':
+    case 's':
+      return SignalState::Green;
+    case 'y':
+    case 'Y':
+      return SignalState::Yellow;
+    case 'r':
+    case 'R':
+    case 'u':
+      return SignalState::Red;
+    default:
+      return SignalState::None;  // 'o', 'O': off or blinking
   }
 }
 
-std::vector<std::string> SumoArgs(const std::string& net_file, const TrafficConfig& config,
-                                  std::uint64_t seed, const std::string& additional_file) {
-  std::vector<std::string> args = {
-      "sumo", "-n", net_file, "--step-length", "0.1", "--seed", std::to_string(seed % 2147483647),
-      "--collision.action", "warn", "--collision.check-junctions", "true",
-      "--collision.mingap-factor", "0", "--ignore-junction-blocker", "-1",
-      "--pedestrian.striping.jamtime.crossing", "-1", "--time-to-teleport", "120",
-      "--xml-validation", "never", "--no-step-log", "true", "--duration-log.disable", "true",
-      "--default.action-step-length", "0.1", "--begin", "0"};
+std::vector<std::string> SumoArgs(const std::string& net_file, const TrafficConfig& config, std::uint64_t seed,
+                                  const std::string& additional_file) {
+  std::vector<std::string> args = {"sumo",
+                                   "-n",
+                                   net_file,
+                                   "--step-length",
+                                   "0.1",
+                                   "--seed",
+                                   std::to_string(seed % 2147483647),
+                                   "--collision.action",
+                                   "warn",
+                                   "--collision.check-junctions",
+                                   "true",
+                                   "--collision.mingap-factor",
+                                   "0",
+                                   "--ignore-junction-blocker",
+                                   "-1",
+                                   "--pedestrian.striping.jamtime.crossing",
+                                   "-1",
+                                   "--time-to-teleport",
+                                   "120",
+                                   "--xml-validation",
+                                   "never",
+                                   "--no-step-log",
+                                   "true",
+                                   "--duration-log.disable",
+                                   "true",
+                                   "--default.action-step-length",
+                                   "0.1",
+                                   "--begin",
+                                   "0"};
   if (!config.sumo_warnings) {
     args.push_back("--no-warnings");
     args.push_back("true");

@@ -22,8 +22,8 @@ inline double YawToSumoAngle(double yaw) {
 
 SignalState SumoSignalChar(char c);
 
-std::vector<std::string> SumoArgs(const std::string& net_file, const TrafficConfig& config,
-                                  std::uint64_t seed, const std::string& additional_file);
+std::vector<std::string> SumoArgs(const std::string& net_file, const TrafficConfig& config, std::uint64_t seed,
+                                  const std::string& additional_file);
 
 // Writes a SUMO additional file with the signal programmes changed per config.signal_mode
 // (scaled / actuated); returns its path, or "" when the net's programmes are used as is.

@@ -79,8 +79,8 @@ class SumoBackend final : public TrafficSim {
     Api::VehicleType::setWidth("sd_ego_type", ego.width);
     Api::VehicleType::setMinGap("sd_ego_type", config_.ego_min_gap);
     const Lane& first = map_.lanes[route.waypoints.front().lane];
-    Api::Vehicle::add(kEgo, "sd_ego_route", "sd_ego_type", "now",
-                      std::to_string(first.index_in_edge), "0", "0", "current", "max");
+    Api::Vehicle::add(kEgo, "sd_ego_route", "sd_ego_type", "now", std::to_string(first.index_in_edge), "0", "0",
+                      "current", "max");
     Api::Vehicle::setSpeedMode(kEgo, 0);
     Api::Vehicle::setLaneChangeMode(kEgo, 0);
 
@@ -90,7 +90,7 @@ class SumoBackend final : public TrafficSim {
     Api::Simulation::step();
 
     const std::vector<int> veh_vars = {libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_LENGTH,
-                                       libsumo::VAR_WIDTH, libsumo::VAR_SPEED, libsumo::VAR_SIGNALS};
+                                       libsumo::VAR_WIDTH,    libsumo::VAR_SPEED, libsumo::VAR_SIGNALS};
     const std::vector<int> ped_vars = {libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_LENGTH,
                                        libsumo::VAR_WIDTH, libsumo::VAR_SPEED};
     Api::Vehicle::subscribeContext(kEgo, libsumo::CMD_GET_VEHICLE_VARIABLE, config_.sense_radius, veh_vars);
@@ -107,7 +107,8 @@ class SumoBackend final : public TrafficSim {
     int lane = -1;
     if (route_ && !route_->waypoints.empty()) {
       const auto& wps = route_->waypoints;
-      const std::size_t k = std::min(wps.size() - 1, static_cast<std::size_t>(std::max(0.0, route_s + 0.5 * ego.length)));
+      const std::size_t k =
+          std::min(wps.size() - 1, static_cast<std::size_t>(std::max(0.0, route_s + 0.5 * ego.length)));
       const Lane& l = map_.lanes[wps[k].lane];
       if (!l.internal) {
         edge = map_.edges[l.edge].id;
@@ -265,8 +266,8 @@ class SumoBackend final : public TrafficSim {
       if (from == to) continue;
       std::vector<libsumo::TraCIStage> stages;
       try {
-        stages = Api::Simulation::findIntermodalRoute(map_.edges[from].id, map_.edges[to].id, "", -1.0, 0, -1.0, -1.0, 0.0,
-                                                      libsumo::INVALID_DOUBLE_VALUE, 0.0, "DEFAULT_PEDTYPE");
+        stages = Api::Simulation::findIntermodalRoute(map_.edges[from].id, map_.edges[to].id, "", -1.0, 0, -1.0, -1.0,
+                                                      0.0, libsumo::INVALID_DOUBLE_VALUE, 0.0, "DEFAULT_PEDTYPE");
       } catch (const libsumo::TraCIException&) {
         continue;
       }
@@ -277,7 +278,10 @@ class SumoBackend final : public TrafficSim {
         Api::Person::add(id, map_.edges[from].id, u(rng_) * map_.edges[from].length * 0.9);
         for (const auto& st : stages) Api::Person::appendStage(id, st);
       } catch (const libsumo::TraCIException&) {
-        try { Api::Person::remove(id); } catch (const libsumo::TraCIException&) {}
+        try {
+          Api::Person::remove(id);
+        } catch (const libsumo::TraCIException&) {
+        }
         continue;
       }
       return;

@@ -2,7 +2,6 @@
 // child process, connects once the port listens (no libtraci start() with its 1 s retry
 // sleep), and stops the server on destruction.
 #include <libsumo/libtraci.h>
-
 #include <netinet/in.h>
 #include <signal.h>
 #include <sys/socket.h>
@@ -123,7 +122,10 @@ struct TraciApi {
     }
     if (c.server > 0) {
       for (int i = 0; i < 200; ++i) {
-        if (waitpid(c.server, nullptr, WNOHANG) == c.server) { c.server = -1; return; }
+        if (waitpid(c.server, nullptr, WNOHANG) == c.server) {
+          c.server = -1;
+          return;
+        }
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
       }
       kill(c.server, SIGKILL);

@@ -29,8 +29,7 @@ int Restrictiveness(SignalState s) {
 
 }  // namespace
 
-BevRasterizer::BevRasterizer(const RoadMap& map, BevSpec spec)
-    : map_(map), spec_(spec), tiles_(map, spec) {
+BevRasterizer::BevRasterizer(const RoadMap& map, BevSpec spec) : map_(map), spec_(spec), tiles_(map, spec) {
   ring_.resize(spec_.history_depth());
   buffer_.assign(static_cast<std::size_t>(bev::kNumPlanes) * spec_.plane_size(), 0);
 
@@ -148,8 +147,7 @@ void BevRasterizer::ComputeLights(const TickContext& ctx, Snapshot& snap) {
       }
     if (chosen < 0) {
       for (int k : members)
-        if (chosen < 0 || Restrictiveness(state_of(k)) > Restrictiveness(state_of(chosen)))
-          chosen = k;
+        if (chosen < 0 || Restrictiveness(state_of(k)) > Restrictiveness(state_of(chosen))) chosen = k;
     }
     std::uint8_t value = 0;
     switch (state_of(chosen)) {
@@ -184,9 +182,8 @@ bool BevRasterizer::ComputeRedAffected(const TickContext& ctx) const {
     if (rs.stop_line < 0 || rs.stop_line >= static_cast<int>(map_.stop_lines.size())) continue;
     if (map_.stop_lines[rs.stop_line].control != LinkControl::Signal) continue;
     if (rs.s - s_ego > spec_.red_light_distance) return false;
-    const SignalState st = rs.stop_line < static_cast<int>(world.stop_lines.size())
-                               ? world.stop_lines[rs.stop_line]
-                               : SignalState::None;
+    const SignalState st =
+        rs.stop_line < static_cast<int>(world.stop_lines.size()) ? world.stop_lines[rs.stop_line] : SignalState::None;
     return st == SignalState::Red || st == SignalState::Yellow;
   }
   return false;
@@ -231,14 +228,12 @@ void BevRasterizer::Render(const TickContext& ctx, std::uint8_t* out) {
       route_simple_ = route_px_;
     pts_.clear();
     const float kf = static_cast<float>(1 << kShift);
-    for (const cv::Point2f& q : route_simple_)
-      pts_.emplace_back(cvRound(q.x * kf), cvRound(q.y * kf));
+    for (const cv::Point2f& q : route_simple_) pts_.emplace_back(cvRound(q.x * kf), cvRound(q.y * kf));
     if (pts_.size() >= 2) {
       cv::Mat m(h, w, CV_8UC1, out + bev::kRoute * P);
       const cv::Point* data = pts_.data();
       const int count = static_cast<int>(pts_.size());
-      cv::polylines(m, &data, &count, 1, false, cv::Scalar(255), spec_.route_width_px, cv::LINE_8,
-                    kShift);
+      cv::polylines(m, &data, &count, 1, false, cv::Scalar(255), spec_.route_width_px, cv::LINE_8, kShift);
     }
   }
 
@@ -278,9 +273,9 @@ void BevRasterizer::Render(const TickContext& ctx, std::uint8_t* out) {
 const std::uint8_t* BevRasterizer::Planes(const TickContext& ctx) {
   if (!ctx.world) throw std::invalid_argument("BevRasterizer::Planes: ctx.world is null");
   const Pose2& pose = ctx.world->ego.pose;
-  if (cached_ && cache_generation_ == generation_ && cache_tick_ == ctx.world->tick &&
-      cache_route_ == ctx.route && cache_route_index_ == ctx.route_index &&
-      cache_pose_.x == pose.x && cache_pose_.y == pose.y && cache_pose_.yaw == pose.yaw)
+  if (cached_ && cache_generation_ == generation_ && cache_tick_ == ctx.world->tick && cache_route_ == ctx.route &&
+      cache_route_index_ == ctx.route_index && cache_pose_.x == pose.x && cache_pose_.y == pose.y &&
+      cache_pose_.yaw == pose.yaw)
     return buffer_.data();
   Render(ctx, buffer_.data());
   cached_ = true;

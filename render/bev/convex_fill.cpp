@@ -6,8 +6,7 @@
 
 namespace sd {
 
-void FillConvex(std::uint8_t* plane, int width, int height, const cv::Point2f* pts, int n,
-                std::uint8_t value) {
+void FillConvex(std::uint8_t* plane, int width, int height, const cv::Point2f* pts, int n, std::uint8_t value) {
   if (n < 3 || n > 16) return;
   struct Edge {
     float y0, y1, x0, dxdy;  // y0 <= y1
@@ -47,8 +46,8 @@ void FillConvex(std::uint8_t* plane, int width, int height, const cv::Point2f* p
   }
 }
 
-void FillBand(std::uint8_t* plane, int width, int height, cv::Point2f a, cv::Point2f b,
-              float thickness, std::uint8_t value) {
+void FillBand(std::uint8_t* plane, int width, int height, cv::Point2f a, cv::Point2f b, float thickness,
+              std::uint8_t value) {
   const cv::Point2f d = b - a;
   const float len = std::hypot(d.x, d.y);
   if (len < 1e-6f) return;

@@ -9,11 +9,10 @@
 namespace sd {
 
 // `pts` are float pixel coordinates (x = col, y = row) of a convex polygon in either winding.
-void FillConvex(std::uint8_t* plane, int width, int height, const cv::Point2f* pts, int n,
-                std::uint8_t value);
+void FillConvex(std::uint8_t* plane, int width, int height, const cv::Point2f* pts, int n, std::uint8_t value);
 
 // A straight band of `thickness` px between two pixel points (flat ends), as a quad.
-void FillBand(std::uint8_t* plane, int width, int height, cv::Point2f a, cv::Point2f b,
-              float thickness, std::uint8_t value);
+void FillBand(std::uint8_t* plane, int width, int height, cv::Point2f a, cv::Point2f b, float thickness,
+              std::uint8_t value);
 
 }  // namespace sd

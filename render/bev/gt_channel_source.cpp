@@ -34,12 +34,11 @@ class GtSource final : public ChannelSource {
   void Fill(const TickContext& ctx, std::uint8_t* planes, int height, int width) override {
     const BevSpec& spec = r_->spec();
     if (height != spec.height || width != spec.width)
-      throw std::invalid_argument("GtSource(" + key_ + "): plane size " + std::to_string(height) +
-                                  "x" + std::to_string(width) + " does not match the BEV spec");
+      throw std::invalid_argument("GtSource(" + key_ + "): plane size " + std::to_string(height) + "x" +
+                                  std::to_string(width) + " does not match the BEV spec");
     const std::size_t P = static_cast<std::size_t>(spec.plane_size());
     if (binary_) {
-      for (int k = 0; k < count_; ++k)
-        std::memset(planes + k * P, r_->RedLightAffected(k) ? 255 : 0, P);
+      for (int k = 0; k < count_; ++k) std::memset(planes + k * P, r_->RedLightAffected(k) ? 255 : 0, P);
       return;
     }
     const std::uint8_t* src = r_->Planes(ctx);
@@ -55,19 +54,16 @@ class GtSource final : public ChannelSource {
 
 }  // namespace
 
-std::unique_ptr<ChannelSource> MakeGtChannelSource(const std::string& key,
-                                                   const std::string& source_name,
+std::unique_ptr<ChannelSource> MakeGtChannelSource(const std::string& key, const std::string& source_name,
                                                    std::shared_ptr<BevRasterizer> rasterizer) {
   if (!rasterizer) throw std::invalid_argument("MakeGtChannelSource: rasterizer is null");
   for (const KeyPlanes& k : kKeys) {
     if (key != k.key) continue;
     const bool is_stop = key == "stop_zone";
-    if (source_name == "gt")
-      return std::make_unique<GtSource>(key, k.first, k.count, false, std::move(rasterizer));
+    if (source_name == "gt") return std::make_unique<GtSource>(key, k.first, k.count, false, std::move(rasterizer));
     if (is_stop && source_name == "gt_binary")
       return std::make_unique<GtSource>(key, k.first, k.count, true, std::move(rasterizer));
-    throw ConfigError("", key,
-                      "unknown ground-truth source '" + source_name + "' for channel '" + key + "'",
+    throw ConfigError("", key, "unknown ground-truth source '" + source_name + "' for channel '" + key + "'",
                       is_stop ? "allowed: gt, gt_binary" : "allowed: gt");
   }
   throw ConfigError("", key, "unknown channel key '" + key + "'",

@@ -15,8 +15,7 @@ namespace sd {
 
 // Throws ConfigError naming the key and the allowed values for an unknown key or source.
 // `rasterizer` must not be null.
-std::unique_ptr<ChannelSource> MakeGtChannelSource(const std::string& key,
-                                                   const std::string& source_name,
+std::unique_ptr<ChannelSource> MakeGtChannelSource(const std::string& key, const std::string& source_name,
                                                    std::shared_ptr<BevRasterizer> rasterizer);
 
 }  // namespace sd

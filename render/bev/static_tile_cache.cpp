@@ -22,8 +22,7 @@ void AddPolyline(TileGrid& grid, int item, const Polyline& line, double pad) {
     grid.Add(item, SegmentBounds(line[0], line[0], pad));
     return;
   }
-  for (std::size_t k = 0; k + 1 < line.size(); ++k)
-    grid.Add(item, SegmentBounds(line[k], line[k + 1], pad));
+  for (std::size_t k = 0; k + 1 < line.size(); ++k) grid.Add(item, SegmentBounds(line[k], line[k + 1], pad));
 }
 
 void ExtendBounds(Bounds& b, bool& any, const Polyline& line) {
@@ -66,8 +65,7 @@ StaticTileCache::StaticTileCache(const RoadMap& map, const BevSpec& spec) : map_
     AddPolyline(lanes_, k, lane.shape, 0.75 * lane.width + margin_m);
   }
   const double mpad = spec.marking_width_px / ppm + margin_m;
-  for (int k = 0; k < static_cast<int>(map.markings.size()); ++k)
-    AddPolyline(markings_, k, map.markings[k].line, mpad);
+  for (int k = 0; k < static_cast<int>(map.markings.size()); ++k) AddPolyline(markings_, k, map.markings[k].line, mpad);
   lanes_.Finalize();
   markings_.Finalize();
   tiles_.reserve(capacity_);
@@ -118,8 +116,7 @@ void StaticTileCache::RasteriseTile(int i, int j, cv::Mat& road, cv::Mat& lane) 
       for (const Vec2& p : m.line) pts.push_back(to_px(p));
       const cv::Point* data = pts.data();
       const int count = static_cast<int>(pts.size());
-      cv::polylines(lane, &data, &count, 1, false, cv::Scalar(value), spec_.marking_width_px,
-                    cv::LINE_8, kShift);
+      cv::polylines(lane, &data, &count, 1, false, cv::Scalar(value), spec_.marking_width_px, cv::LINE_8, kShift);
     }
   }
 }
@@ -137,9 +134,8 @@ const StaticTileCache::Tile& StaticTileCache::GetTile(int i, int j) {
     tiles_.emplace_back();
     slot = &tiles_.back();
   } else {
-    slot = &*std::min_element(tiles_.begin(), tiles_.end(), [](const Tile& a, const Tile& b) {
-      return a.last_used < b.last_used;
-    });
+    slot = &*std::min_element(tiles_.begin(), tiles_.end(),
+                              [](const Tile& a, const Tile& b) { return a.last_used < b.last_used; });
   }
   slot->id = id;
   slot->last_used = clock_;
@@ -159,8 +155,7 @@ void StaticTileCache::Render(const Pose2& ego, std::uint8_t* road, std::uint8_t*
   const BevFrame frame(spec_, ego);
   Bounds fp;
   bool any = false;
-  const cv::Point2f corners[4] = {
-      {-0.5f, -0.5f}, {w - 0.5f, -0.5f}, {w - 0.5f, h - 0.5f}, {-0.5f, h - 0.5f}};
+  const cv::Point2f corners[4] = {{-0.5f, -0.5f}, {w - 0.5f, -0.5f}, {w - 0.5f, h - 0.5f}, {-0.5f, h - 0.5f}};
   Polyline world(4);
   for (int k = 0; k < 4; ++k) world[k] = frame.ToWorld(corners[k]);
   ExtendBounds(fp, any, world);
@@ -184,8 +179,8 @@ void StaticTileCache::Render(const Pose2& ego, std::uint8_t* road, std::uint8_t*
                               {-c, s, spec_.ego_row() - ppm * (A * c + B * s) + m * c - m * s}};
       // Destination rectangle covered by this tile.
       float cmin = 1e30f, cmax = -1e30f, rmin = 1e30f, rmax = -1e30f;
-      for (const auto& [u, v] : {std::pair{-0.5, -0.5}, std::pair{n - 0.5, -0.5},
-                                 std::pair{n - 0.5, n - 0.5}, std::pair{-0.5, n - 0.5}}) {
+      for (const auto& [u, v] :
+           {std::pair{-0.5, -0.5}, std::pair{n - 0.5, -0.5}, std::pair{n - 0.5, n - 0.5}, std::pair{-0.5, n - 0.5}}) {
         const float cc = static_cast<float>(M[0][0] * u + M[0][1] * v + M[0][2]);
         const float rr = static_cast<float>(M[1][0] * u + M[1][1] * v + M[1][2]);
         cmin = std::min(cmin, cc);
@@ -204,8 +199,8 @@ void StaticTileCache::Render(const Pose2& ego, std::uint8_t* road, std::uint8_t*
   }
 }
 
-void StaticTileCache::SampleTile(const Tile& t, const double M[2][3], int x0, int y0, int x1,
-                                 int y1, std::uint8_t* road, std::uint8_t* lane) const {
+void StaticTileCache::SampleTile(const Tile& t, const double M[2][3], int x0, int y0, int x1, int y1,
+                                 std::uint8_t* road, std::uint8_t* lane) const {
   // Nearest-neighbour inverse mapping of BEV pixels into the tile (a rotation, so the inverse
   // is the transpose), in 16.16 fixed point along each row. Pixels mapping outside the tile
   // are left untouched. (cv::warpAffine measured 73 us per plane here, this ~10x less.)
@@ -238,8 +233,7 @@ void StaticTileCache::SampleTile(const Tile& t, const double M[2][3], int x0, in
     const std::int32_t dV = static_cast<std::int32_t>(std::lround(c * kOne));
     auto inside = [&](int k) {
       const std::int32_t u = (U + dU * (k - k0)) >> 16, v = (V + dV * (k - k0)) >> 16;
-      return static_cast<unsigned>(u) < static_cast<unsigned>(n) &&
-             static_cast<unsigned>(v) < static_cast<unsigned>(n);
+      return static_cast<unsigned>(u) < static_cast<unsigned>(n) && static_cast<unsigned>(v) < static_cast<unsigned>(n);
     };
     // The samples inside the tile form one run: trim the slack to it exactly.
     int ka = k0, kb = k1;

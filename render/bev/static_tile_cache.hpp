@@ -48,8 +48,8 @@ class StaticTileCache {
   const Tile& GetTile(int i, int j);
   // Copies the tile's pixels into the BEV rectangle [x0, x1) x [y0, y1); M maps tile pixels
   // to BEV pixels.
-  void SampleTile(const Tile& t, const double M[2][3], int x0, int y0, int x1, int y1,
-                  std::uint8_t* road, std::uint8_t* lane) const;
+  void SampleTile(const Tile& t, const double M[2][3], int x0, int y0, int x1, int y1, std::uint8_t* road,
+                  std::uint8_t* lane) const;
 
   const RoadMap& map_;
   BevSpec spec_;

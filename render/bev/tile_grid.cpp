@@ -55,8 +55,6 @@ void TileGrid::Query(const Bounds& b, std::vector<int>& out) const {
   }
 }
 
-std::size_t TileGrid::memory_bytes() const {
-  return (offsets_.capacity() + items_.capacity()) * sizeof(int);
-}
+std::size_t TileGrid::memory_bytes() const { return (offsets_.capacity() + items_.capacity()) * sizeof(int); }
 
 }  // namespace sd

@@ -45,8 +45,7 @@ void VideoWriter::OpenVideo(const cv::Size& size) {
     std::error_code ec;
     fs::remove(temp, ec);
   }
-  throw std::runtime_error("VideoWriter: cannot open a video in " + dir_ +
-                           " (tried mp4v .mp4 and MJPG .avi)");
+  throw std::runtime_error("VideoWriter: cannot open a video in " + dir_ + " (tried mp4v .mp4 and MJPG .avi)");
 }
 
 void VideoWriter::Write(const cv::Mat& frame) {

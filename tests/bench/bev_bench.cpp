@@ -24,15 +24,13 @@ struct Scene {
     // A signal stop line at the end of every lane of the first 400 lanes.
     for (int k = 0; k < 400; ++k) test::AddStopLine(map, k, LinkControl::Signal);
     world.stop_lines.resize(map.stop_lines.size());
-    for (std::size_t k = 0; k < map.stop_lines.size(); ++k)
-      world.stop_lines[k] = static_cast<SignalState>(1 + k % 3);
+    for (std::size_t k = 0; k < map.stop_lines.size(); ++k) world.stop_lines[k] = static_cast<SignalState>(1 + k % 3);
     route = test::StraightRoute({0, -1.6}, 0, 3000);
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> u(-30, 30);
     for (int k = 0; k < 120; ++k) {
-      world.actors.push_back(test::MakeActor(k, k < 60 ? ActorKind::Vehicle : ActorKind::Pedestrian,
-                                             {0, 0}, u(rng), k < 60 ? 4.5 : 0.5,
-                                             k < 60 ? 1.8 : 0.5));
+      world.actors.push_back(test::MakeActor(k, k < 60 ? ActorKind::Vehicle : ActorKind::Pedestrian, {0, 0}, u(rng),
+                                             k < 60 ? 4.5 : 0.5, k < 60 ? 1.8 : 0.5));
       offsets.emplace_back(u(rng), u(rng));
     }
   }
@@ -41,8 +39,7 @@ struct Scene {
     const double x = std::fmod(tick * 1.0, 2500.0);
     world.ego.pose = Pose2{x, -1.6, 0.02 * std::sin(tick * 0.05)};
     for (std::size_t k = 0; k < world.actors.size(); ++k)
-      world.actors[k].center =
-          world.ego.pose.position() + offsets[k] + Vec2(0.5 * std::sin(tick * 0.1 + k), 0);
+      world.actors[k].center = world.ego.pose.position() + offsets[k] + Vec2(0.5 * std::sin(tick * 0.1 + k), 0);
     TickContext c;
     c.map = &map;
     c.route = &route;

@@ -6,14 +6,13 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/core/t_junction_map.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
 
 #include "core/route_builder.hpp"
+#include "tests/core/t_junction_map.hpp"
 
 namespace sd {
 namespace {
@@ -28,8 +27,7 @@ struct Episode {
   WorldState world;
   std::unique_ptr<EpisodeMonitor> monitor;
 
-  Episode(MonitorConfig config, std::vector<std::string> edges = {"A", "B"},
-          LinkControl straight = LinkControl::Signal)
+  Episode(MonitorConfig config, std::vector<std::string> edges = {"A", "B"}, LinkControl straight = LinkControl::Signal)
       : t(MakeTMap(straight)) {
     route = BuildRoute(t.map, edges, "test");
     world.dt = 0.1;

@@ -40,8 +40,8 @@ TEST(GeoReference, RoundTripAndNorthEast) {
     }
   }
   const LatLon o = g.ToGeo({0, 0});
-  EXPECT_GT(g.ToGeo({0, 100}).lat, o.lat);  // +y is north
-  EXPECT_GT(g.ToGeo({100, 0}).lon, o.lon);  // +x is east
+  EXPECT_GT(g.ToGeo({0, 100}).lat, o.lat);                    // +y is north
+  EXPECT_GT(g.ToGeo({100, 0}).lon, o.lon);                    // +x is east
   EXPECT_NEAR(g.ToGeo({0, 111.2}).lat - o.lat, 0.001, 2e-5);  // ~111 km per degree
 }
 

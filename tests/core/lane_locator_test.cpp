@@ -5,10 +5,10 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/core/t_junction_map.hpp"
-
 #include <cmath>
 #include <string>
+
+#include "tests/core/t_junction_map.hpp"
 
 namespace sd {
 namespace {
@@ -20,12 +20,12 @@ TEST(LaneLocator, OnTheLaneInItsDirection) {
   const TMap t = MakeTMap();
   const LaneLocator loc(t.map);
   EXPECT_TRUE(loc.OnDrivableLane({50, 0}, 0.0));
-  EXPECT_TRUE(loc.OnDrivableLane({50, 1.5}, 0.3));     // near the left edge, slightly turned
-  EXPECT_TRUE(loc.OnDrivableLane({20, -1.5}, -1.2));   // within 90 deg of the lane direction
-  EXPECT_TRUE(loc.OnDrivableLane({150, 0}, 0.0));      // B
-  EXPECT_TRUE(loc.OnDrivableLane({100, 60}, kPi / 2)); // C runs north
-  EXPECT_TRUE(loc.OnDrivableLane({100, -60}, -kPi / 2)); // E runs south
-  EXPECT_TRUE(loc.OnDrivableLane({50, 3.2}, kPi));     // Ar runs west
+  EXPECT_TRUE(loc.OnDrivableLane({50, 1.5}, 0.3));        // near the left edge, slightly turned
+  EXPECT_TRUE(loc.OnDrivableLane({20, -1.5}, -1.2));      // within 90 deg of the lane direction
+  EXPECT_TRUE(loc.OnDrivableLane({150, 0}, 0.0));         // B
+  EXPECT_TRUE(loc.OnDrivableLane({100, 60}, kPi / 2));    // C runs north
+  EXPECT_TRUE(loc.OnDrivableLane({100, -60}, -kPi / 2));  // E runs south
+  EXPECT_TRUE(loc.OnDrivableLane({50, 3.2}, kPi));        // Ar runs west
 }
 
 TEST(LaneLocator, OffTheRoad) {
@@ -54,9 +54,9 @@ TEST(LaneLocator, InsideJunctionInternalLanesAnyHeading) {
   t.map.junctions[1].polygon.clear();  // judge the internal lanes alone
   const LaneLocator loc(t.map);
   for (double yaw : {0.0, kPi / 2, kPi, -kPi / 2, 2.5}) {
-    EXPECT_TRUE(loc.OnDrivableLane({100, 0}, yaw)) << yaw;       // straight internal lane
-    EXPECT_TRUE(loc.OnDrivableLane({99.3, 3.2}, yaw)) << yaw;    // on the left-turn arc
-    EXPECT_TRUE(loc.OnDrivableLane({99.3, -3.2}, yaw)) << yaw;   // on the right-turn arc
+    EXPECT_TRUE(loc.OnDrivableLane({100, 0}, yaw)) << yaw;      // straight internal lane
+    EXPECT_TRUE(loc.OnDrivableLane({99.3, 3.2}, yaw)) << yaw;   // on the left-turn arc
+    EXPECT_TRUE(loc.OnDrivableLane({99.3, -3.2}, yaw)) << yaw;  // on the right-turn arc
   }
   // In the junction square but on no lane: off without the polygon.
   EXPECT_FALSE(loc.OnDrivableLane({103.5, -4.5}, 0.0));
@@ -65,8 +65,7 @@ TEST(LaneLocator, InsideJunctionInternalLanesAnyHeading) {
 TEST(LaneLocator, InsideTheJunctionPolygonAnyHeading) {
   TMap t = MakeTMap();
   const LaneLocator with_polygon(t.map);
-  for (double yaw : {0.0, kPi, -kPi / 2})
-    EXPECT_TRUE(with_polygon.OnDrivableLane({103.5, -4.5}, yaw)) << yaw;
+  for (double yaw : {0.0, kPi, -kPi / 2}) EXPECT_TRUE(with_polygon.OnDrivableLane({103.5, -4.5}, yaw)) << yaw;
   EXPECT_FALSE(with_polygon.OnDrivableLane({106, -4.5}, kPi));  // just outside the polygon
   // Dead-end polygons are not junctions cars drive through.
   t.map.junctions[1].type = JunctionType::DeadEnd;

@@ -25,8 +25,7 @@ TEST(Metrics, EventNamesSnakeCase) {
 }
 
 TEST(Metrics, LeaderboardProductOfFactors) {
-  const EventList ev{Ev(EventType::CollisionVehicle), Ev(EventType::RedLight),
-                     Ev(EventType::CollisionVehicle)};
+  const EventList ev{Ev(EventType::CollisionVehicle), Ev(EventType::RedLight), Ev(EventType::CollisionVehicle)};
   const RouteScore s = ScoreRoute(ev, 0.8, 0.0);
   EXPECT_NEAR(s.infraction_score, 0.6 * 0.6 * 0.7, 1e-12);
   EXPECT_NEAR(s.driving_score, 0.8 * 0.6 * 0.6 * 0.7, 1e-12);
@@ -37,11 +36,9 @@ TEST(Metrics, LeaderboardProductOfFactors) {
 }
 
 TEST(Metrics, AllFactorsAndNonPenalisedEvents) {
-  const EventList ev{Ev(EventType::CollisionPedestrian), Ev(EventType::CollisionLayout),
-                     Ev(EventType::StopSign),           Ev(EventType::RouteDeviation),
-                     Ev(EventType::Blocked),            Ev(EventType::Timeout),
-                     Ev(EventType::OutsideLanes),       Ev(EventType::NumericalError),
-                     Ev(EventType::RouteCompleted)};
+  const EventList ev{Ev(EventType::CollisionPedestrian), Ev(EventType::CollisionLayout), Ev(EventType::StopSign),
+                     Ev(EventType::RouteDeviation),      Ev(EventType::Blocked),         Ev(EventType::Timeout),
+                     Ev(EventType::OutsideLanes),        Ev(EventType::NumericalError),  Ev(EventType::RouteCompleted)};
   const RouteScore s = ScoreRoute(ev, 1.0, 0.0);
   EXPECT_NEAR(s.infraction_score, 0.5 * 0.65 * 0.8, 1e-12);
   EXPECT_EQ(s.infractions.at("route_deviation"), 1);

@@ -6,12 +6,11 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/core/t_junction_map.hpp"
-
 #include <cmath>
 #include <string>
 
 #include "core/config_error.hpp"
+#include "tests/core/t_junction_map.hpp"
 
 namespace sd {
 namespace {
@@ -65,8 +64,7 @@ TEST(RouteBuilder, WaypointsOneMetreApartWithIncreasingS) {
 TEST(RouteBuilder, StraightRouteLengthAndYaw) {
   const TMap t = MakeTMap();
   const Route r = BuildRoute(t.map, {"A", "B"}, "straight");
-  const double expected = t.map.lanes[t.a].length + t.map.lanes[t.via_straight].length +
-                          t.map.lanes[t.b].length;
+  const double expected = t.map.lanes[t.a].length + t.map.lanes[t.via_straight].length + t.map.lanes[t.b].length;
   EXPECT_NEAR(expected, 200.0, 1e-9);
   EXPECT_NEAR(r.length, expected, 1e-6);
   EXPECT_EQ(r.name, "straight");
@@ -82,8 +80,7 @@ TEST(RouteBuilder, StraightRouteLengthAndYaw) {
 TEST(RouteBuilder, FollowsTheConnectionsInternalLane) {
   const TMap t = MakeTMap();
   const Route r = BuildRoute(t.map, {"A", "C"}, "left");
-  EXPECT_NEAR(r.length,
-              t.map.lanes[t.a].length + t.map.lanes[t.via_left].length + t.map.lanes[t.c].length, 1e-6);
+  EXPECT_NEAR(r.length, t.map.lanes[t.a].length + t.map.lanes[t.via_left].length + t.map.lanes[t.c].length, 1e-6);
   // Lanes in order A, the left-turn internal lane, C; never the straight or right internal lane.
   std::vector<int> order;
   for (const RouteWaypoint& w : r.waypoints) {
@@ -153,10 +150,9 @@ TEST(RouteBuilder, ErrorNamesTheGivenSourceFile) {
 
 TEST(RouteBuilder, GnssTargetsSpacingAndTurnCommands) {
   const TMap t = MakeTMap();
-  for (const auto& [edges, turn] :
-       {std::pair{std::vector<std::string>{"A", "C"}, RouteCommand::Left},
-        std::pair{std::vector<std::string>{"A", "E"}, RouteCommand::Right},
-        std::pair{std::vector<std::string>{"A", "B"}, RouteCommand::Straight}}) {
+  for (const auto& [edges, turn] : {std::pair{std::vector<std::string>{"A", "C"}, RouteCommand::Left},
+                                    std::pair{std::vector<std::string>{"A", "E"}, RouteCommand::Right},
+                                    std::pair{std::vector<std::string>{"A", "B"}, RouteCommand::Straight}}) {
     const Route r = BuildRoute(t.map, edges, "r");
     ASSERT_GE(r.targets.size(), 3u);
     EXPECT_DOUBLE_EQ(r.targets.front().s, 0.0);
@@ -191,8 +187,7 @@ TEST(RouteBuilder, GnssTargetsSpacingAndTurnCommands) {
   const Route left = BuildRoute(t.map, {"A", "C"}, "left");
   bool exit_target = false;
   for (const GnssTarget& g : left.targets)
-    exit_target = exit_target || (g.command == RouteCommand::LaneFollow &&
-                                  (g.position - Vec2(100, 5)).norm() < 0.5);
+    exit_target = exit_target || (g.command == RouteCommand::LaneFollow && (g.position - Vec2(100, 5)).norm() < 0.5);
   EXPECT_TRUE(exit_target);
 }
 

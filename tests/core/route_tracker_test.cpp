@@ -4,12 +4,11 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/core/t_junction_map.hpp"
-
 #include <cmath>
 #include <string>
 
 #include "core/route_builder.hpp"
+#include "tests/core/t_junction_map.hpp"
 
 namespace sd {
 namespace {

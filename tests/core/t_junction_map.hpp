@@ -22,13 +22,13 @@ inline Polyline Arc(Vec2 centre, double r, double a0, double a1, int n = 9) {
 
 struct TMap {
   RoadMap map;
-  int a = -1, ar = -1, b = -1, c = -1, e = -1, d = -1;  // lanes
+  int a = -1, ar = -1, b = -1, c = -1, e = -1, d = -1;   // lanes
   int via_straight = -1, via_left = -1, via_right = -1;  // internal lanes
   int stop_straight = -1, stop_left = -1, stop_right = -1;
 };
 
 inline int AddEdge(RoadMap& m, const std::string& id, EdgeKind kind, int from, int to, Polyline shape,
-            double speed = 13.89) {
+                   double speed = 13.89) {
   Edge e;
   e.id = id;
   e.kind = kind;
@@ -55,7 +55,10 @@ inline int AddStopLine(RoadMap& m, int from, int to, int via, LinkControl contro
   sl.to_lane = to;
   sl.via_lane = via;
   sl.control = control;
-  if (control == LinkControl::Signal) { sl.tls = 0; sl.link_index = link; }
+  if (control == LinkControl::Signal) {
+    sl.tls = 0;
+    sl.link_index = link;
+  }
   const Lane& lane = m.lanes[from];
   const Vec2 end = lane.shape.back(), dir = (end - lane.shape[lane.shape.size() - 2]).normalized();
   const Vec2 left(-dir.y(), dir.x());

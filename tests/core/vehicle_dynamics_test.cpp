@@ -121,8 +121,7 @@ TEST(VehicleDynamics, HighSpeedRadiusFollowsUndersteerGradient) {
   const EgoState e = HoldSpeed(p, v, steer, 30.0);
   const double L = p.wheelbase, lf = p.cg_to_front, lr = L - lf;
   // delta = L/R + K a_y with K = (m/L)(lr/Cf - lf/Cr)  =>  R = (L + K v^2) / delta.
-  const double K =
-      p.mass / L * (lr / p.cornering_stiffness_front - lf / p.cornering_stiffness_rear);
+  const double K = p.mass / L * (lr / p.cornering_stiffness_front - lf / p.cornering_stiffness_rear);
   const double speed = e.speed();
   const double r = speed / std::abs(e.yaw_rate);
   const double delta = e.steer_angle;
@@ -139,8 +138,7 @@ TEST(VehicleDynamics, ThrottleAcceleratesAndTopSpeedBounded) {
   c.throttle = 1.0;
   for (int i = 0; i < 10; ++i) ASSERT_TRUE(StepVehicle(p, c, kDt, e));
   const double a_max = p.max_engine_force / p.mass;
-  const double a_min = a_max - p.rolling_resistance * kG -
-                       0.5 * p.air_density * p.drag_area * a_max * a_max / p.mass;
+  const double a_min = a_max - p.rolling_resistance * kG - 0.5 * p.air_density * p.drag_area * a_max * a_max / p.mass;
   EXPECT_GT(e.vx, a_min * 1.0 * 0.99);
   EXPECT_LT(e.vx, a_max * 1.0);
   EXPECT_GT(e.ax, 0.0);
@@ -148,8 +146,7 @@ TEST(VehicleDynamics, ThrottleAcceleratesAndTopSpeedBounded) {
   double lo = 1, hi = 200;
   for (int i = 0; i < 100; ++i) {
     const double m = 0.5 * (lo + hi);
-    const double resist =
-        0.5 * p.air_density * p.drag_area * m * m + p.rolling_resistance * p.mass * kG;
+    const double resist = 0.5 * p.air_density * p.drag_area * m * m + p.rolling_resistance * p.mass * kG;
     (p.max_power / m > resist ? lo : hi) = m;
   }
   double prev = e.vx;

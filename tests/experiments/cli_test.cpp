@@ -55,8 +55,8 @@ TEST(Cli, SmokeScenarioDrivesWithoutCollision) {
     EXPECT_EQ(e["infractions"]["collision_vehicle"].get<int>(), 0) << e.dump();
     EXPECT_EQ(e["infractions"]["collision_pedestrian"].get<int>(), 0) << e.dump();
     EXPECT_EQ(e["end"], "completed");
-    for (const char* k : {"route", "seed", "driving_score", "route_completion", "infraction_score", "events",
-                          "sim_seconds", "steps"})
+    for (const char* k :
+         {"route", "seed", "driving_score", "route_completion", "infraction_score", "events", "sim_seconds", "steps"})
       EXPECT_TRUE(e.contains(k)) << k;
   }
   for (const char* k : {"config", "agent", "run", "aggregate", "per_seed"}) EXPECT_TRUE(s.contains(k)) << k;
@@ -66,7 +66,8 @@ TEST(Cli, SmokeScenarioDrivesWithoutCollision) {
   EXPECT_NE(r.output.find("[2/2]"), std::string::npos) << r.output;
 
   // --resume finds both episodes done and runs nothing.
-  const RunResult again = Sumodrive("batch --resume --config " + kSource + "/experiments/configs/smoke.yaml --out " + out.string());
+  const RunResult again =
+      Sumodrive("batch --resume --config " + kSource + "/experiments/configs/smoke.yaml --out " + out.string());
   ASSERT_EQ(again.status, 0) << again.output;
   EXPECT_EQ(again.output.find("[1/2]"), std::string::npos) << again.output;
   std::ifstream in2(out / "summary.json");
@@ -75,10 +76,10 @@ TEST(Cli, SmokeScenarioDrivesWithoutCollision) {
 
 TEST(Cli, MissedExpectBoundExitsOne) {
   const fs::path d = TempDir("expect");
-  const fs::path cfg = Write(d / "c.yaml",
-                             "network: " + kSource + "/networks/town01/town01.net.xml\n"
-                             "routes: [town01_test_05]\ntraffic: {vehicles: 5, pedestrians: 5}\n"
-                             "expect:\n  route_completion: {max: 0.1}\n");
+  const fs::path cfg = Write(d / "c.yaml", "network: " + kSource +
+                                               "/networks/town01/town01.net.xml\n"
+                                               "routes: [town01_test_05]\ntraffic: {vehicles: 5, pedestrians: 5}\n"
+                                               "expect:\n  route_completion: {max: 0.1}\n");
   const RunResult r = Sumodrive("batch --config " + cfg.string() + " --out " + (d / "out").string());
   EXPECT_EQ(r.status, 1) << r.output;
   EXPECT_NE(r.output.find("route_completion"), std::string::npos) << r.output;
@@ -144,7 +145,8 @@ TEST(Cli, BenchPrintsStepsPerSecond) {
 
 TEST(Cli, RenderBevWritesFramesAndVideo) {
   const fs::path out = TempDir("render");
-  const RunResult r = Sumodrive("render-bev --config " + kSource + "/experiments/configs/smoke.yaml --max-frames 30 --out " + out.string());
+  const RunResult r = Sumodrive("render-bev --config " + kSource +
+                                "/experiments/configs/smoke.yaml --max-frames 30 --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(fs::exists(out / "frame_00000.png"));
   EXPECT_TRUE(fs::exists(out / "frame_00029.png"));
@@ -159,11 +161,13 @@ TEST(Cli, RenderBevWritesFramesAndVideo) {
 TEST(Cli, RealNetworkWithRandomRoutes) {
   fs::path net = fs::path(kSource) / "../shared/real-networks/bologna_acosta_peds/bologna_acosta_peds.net.xml";
   if (!fs::exists(net)) net = "/work/shared/real-networks/bologna_acosta_peds/bologna_acosta_peds.net.xml";
-  if (!fs::exists(net)) GTEST_SKIP() << "shared/real-networks/bologna_acosta_peds is absent; skipping the real-network test";
+  if (!fs::exists(net))
+    GTEST_SKIP() << "shared/real-networks/bologna_acosta_peds is absent; skipping the real-network test";
   const fs::path d = TempDir("bologna");
-  const fs::path cfg = Write(d / "c.yaml", "network: " + fs::weakly_canonical(net).string() +
-                                               "\nrandom_routes: {count: 2, min_length: 300, max_length: 700, seed: 3}\n"
-                                               "traffic: {vehicles: 30, pedestrians: 30}\n");
+  const fs::path cfg =
+      Write(d / "c.yaml", "network: " + fs::weakly_canonical(net).string() +
+                              "\nrandom_routes: {count: 2, min_length: 300, max_length: 700, seed: 3}\n"
+                              "traffic: {vehicles: 30, pedestrians: 30}\n");
   const RunResult r = Sumodrive("batch --config " + cfg.string() + " --out " + (d / "out").string());
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream in(d / "out" / "summary.json");
@@ -181,7 +185,8 @@ namespace {
 TEST(Cli, ResumeRecordsTheEpisodeThatDiedAsCrashed) {
   const fs::path out = TempDir("crashed");
   Write(out / "running.json", "{\"route\": \"town01_test_00\", \"seed\": 0}\n");
-  const RunResult r = Sumodrive("batch --resume --config " + kSource + "/experiments/configs/smoke.yaml --out " + out.string());
+  const RunResult r =
+      Sumodrive("batch --resume --config " + kSource + "/experiments/configs/smoke.yaml --out " + out.string());
   ASSERT_EQ(r.status, 1) << r.output;  // the crashed episode scores 0, missing smoke's DS >= 0.9
   EXPECT_NE(r.output.find("recorded as crashed"), std::string::npos) << r.output;
   std::ifstream in(out / "summary.json");

@@ -78,7 +78,7 @@ TEST(BevRasterizer, EgoYawRotatesTheScene) {
   const RoadMap map = test::StraightRoad();
   BevRasterizer r(map);
   WorldState w;
-  w.ego.pose = Pose2{50, 20, kPi / 2};  // facing north
+  w.ego.pose = Pose2{50, 20, kPi / 2};                                                      // facing north
   w.actors.push_back(test::MakeActor(1, ActorKind::Vehicle, {50, 30}, kPi / 2, 4.5, 1.8));  // north
   w.actors.push_back(test::MakeActor(2, ActorKind::Pedestrian, {53, 20}, 0, 0.5, 0.5));     // east
   const TickContext c = Ctx(map, w);
@@ -99,8 +99,7 @@ TEST(BevRasterizer, EgoYawRotatesTheScene) {
 
 TEST(BevRasterizer, ChannelOrder) {
   RoadMap map = test::StraightRoad();
-  const int sl =
-      test::AddStopLine(map, test::AddLane(map, {Vec2(0, 10), Vec2(20, 10)}), LinkControl::Signal);
+  const int sl = test::AddStopLine(map, test::AddLane(map, {Vec2(0, 10), Vec2(20, 10)}), LinkControl::Signal);
   BevRasterizer r(map);
   WorldState w;
   w.stop_lines.assign(map.stop_lines.size(), SignalState::None);
@@ -345,9 +344,8 @@ TEST(BevRasterizer, RedLightAffectedForGtBinary) {
 TEST(GtChannelSource, FactoryKeysPlanesAndErrors) {
   const RoadMap map = test::StraightRoad();
   auto r = std::make_shared<BevRasterizer>(map);
-  const std::pair<const char*, int> keys[] = {{"road", 1},        {"lane", 1},
-                                              {"route", 1},       {"vehicles", 4},
-                                              {"pedestrians", 4}, {"stop_zone", 4}};
+  const std::pair<const char*, int> keys[] = {{"road", 1},     {"lane", 1},        {"route", 1},
+                                              {"vehicles", 4}, {"pedestrians", 4}, {"stop_zone", 4}};
   for (auto [k, n] : keys) {
     auto s = MakeGtChannelSource(k, "gt", r);
     EXPECT_EQ(s->key(), k);

@@ -19,8 +19,7 @@ inline int AddLane(RoadMap& map, Polyline shape, double width = 3.2, bool drivab
   lane.width = width;
   lane.drivable = drivable;
   lane.length = 0;
-  for (std::size_t k = 1; k < lane.shape.size(); ++k)
-    lane.length += (lane.shape[k] - lane.shape[k - 1]).norm();
+  for (std::size_t k = 1; k < lane.shape.size(); ++k) lane.length += (lane.shape[k] - lane.shape[k - 1]).norm();
   map.lanes.push_back(lane);
   return static_cast<int>(map.lanes.size()) - 1;
 }

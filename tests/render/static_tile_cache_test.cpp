@@ -50,8 +50,8 @@ TEST(StaticTileCache, TiledViewMatchesDirectRasterisation) {
   StaticTileCache cache(map, spec);
   std::vector<std::uint8_t> a(kP);
   // Poses straddling tile seams (tiles are 64 m, world-aligned) at several yaws.
-  for (const Pose2& ego : {Pose2{128, 100, 0.0}, Pose2{192.2, 200, 0.77}, Pose2{256, 300, 3.0},
-                           Pose2{300, 128, -1.2}}) {
+  for (const Pose2& ego :
+       {Pose2{128, 100, 0.0}, Pose2{192.2, 200, 0.77}, Pose2{256, 300, 3.0}, Pose2{300, 128, -1.2}}) {
     cache.Render(ego, a.data(), nullptr);
     const cv::Mat tiled(kH, kW, CV_8UC1, a.data());
     cv::Mat diff;

@@ -1,4 +1,6 @@
 // DrivingEnv and the autopilot on the real stack (libsumo, town01).
+#include "rl/driving_env.hpp"
+
 #include <gtest/gtest.h>
 
 #include <functional>
@@ -6,7 +8,6 @@
 #include "core/config_error.hpp"
 #include "core/route_builder.hpp"
 #include "rl/autopilot.hpp"
-#include "rl/driving_env.hpp"
 
 namespace sd {
 namespace {
@@ -114,7 +115,7 @@ TEST(DrivingEnv, MeasurementsReportAppliedControlAndVelocity) {
   const auto& m = env.observation().measurements;
   EXPECT_FLOAT_EQ(m[0], 0.6f);
   EXPECT_FLOAT_EQ(m[2], 0.0f);
-  EXPECT_GT(m[4], 1.0f);                // moving forward
+  EXPECT_GT(m[4], 1.0f);  // moving forward
   EXPECT_NEAR(m[4], env.world().ego.vx, 1e-5);
 }
 

@@ -4,14 +4,14 @@
 #include "sumo_bridge/net_reader.hpp"
 
 #include <gtest/gtest.h>
-#include <pugixml.hpp>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <pugixml.hpp>
 #include <set>
 #include <string>
-#include <unistd.h>
 
 #include "core/config_error.hpp"
 
@@ -44,7 +44,10 @@ FileCounts CountFile(const std::string& path) {
     if (!IsNormal(e)) continue;
     ++c.normal_edges;
     normal.insert(e.attribute("id").as_string());
-    for (const pugi::xml_node l : e.children("lane")) { (void)l; ++c.normal_lanes; }
+    for (const pugi::xml_node l : e.children("lane")) {
+      (void)l;
+      ++c.normal_lanes;
+    }
   }
   for (const pugi::xml_node t : net.children("tlLogic")) tls.insert(t.attribute("id").as_string());
   c.tls = static_cast<int>(tls.size());
@@ -60,13 +63,13 @@ FileCounts CountFile(const std::string& path) {
 }
 
 int CountStopLines(const RoadMap& m, LinkControl control) {
-  return static_cast<int>(std::count_if(m.stop_lines.begin(), m.stop_lines.end(),
-                                        [&](const StopLine& s) { return s.control == control; }));
+  return static_cast<int>(
+      std::count_if(m.stop_lines.begin(), m.stop_lines.end(), [&](const StopLine& s) { return s.control == control; }));
 }
 
 int CountNormalEdges(const RoadMap& m) {
-  return static_cast<int>(std::count_if(m.edges.begin(), m.edges.end(),
-                                        [](const Edge& e) { return e.kind == EdgeKind::Normal; }));
+  return static_cast<int>(
+      std::count_if(m.edges.begin(), m.edges.end(), [](const Edge& e) { return e.kind == EdgeKind::Normal; }));
 }
 
 int CountNormalLanes(const RoadMap& m) {
@@ -89,8 +92,8 @@ std::string ErrorOf(const std::string& path) {
 struct TempFile {
   std::string path;
   TempFile(const std::string& name, const std::string& text) {
-    path = (std::filesystem::temp_directory_path() /
-            ("sd_net_reader_" + std::to_string(::getpid()) + "_" + name)).string();
+    path = (std::filesystem::temp_directory_path() / ("sd_net_reader_" + std::to_string(::getpid()) + "_" + name))
+               .string();
     std::ofstream(path) << text;
   }
   ~TempFile() { std::filesystem::remove(path); }
@@ -199,8 +202,7 @@ TEST(NetReader, Town02HasStopAndAllWayStopLines) {
     // A sign's stop line ends a lane into a stop junction.
     const int j = m.edges[m.lanes[s.from_lane].edge].to_junction;
     ASSERT_GE(j, 0);
-    const JunctionType want =
-        s.control == LinkControl::Stop ? JunctionType::PriorityStop : JunctionType::AllWayStop;
+    const JunctionType want = s.control == LinkControl::Stop ? JunctionType::PriorityStop : JunctionType::AllWayStop;
     EXPECT_EQ(m.junctions[j].type, want) << m.junctions[j].id;
   }
 }
@@ -271,7 +273,10 @@ TEST(NetReader, RealBolognaNetwork) {
   const std::string rel = "/real-networks/bologna_acosta_peds/bologna_acosta_peds.net.xml";
   std::string path;
   for (const std::string& c : {std::string(SD_SOURCE_DIR) + "/../shared" + rel, "/work/shared" + rel})
-    if (std::filesystem::exists(c)) { path = c; break; }
+    if (std::filesystem::exists(c)) {
+      path = c;
+      break;
+    }
   if (path.empty()) GTEST_SKIP() << "bologna_acosta_peds.net.xml not found under ../shared or /work/shared";
   const RoadMap m = ReadSumoNet(path);
   const FileCounts c = CountFile(path);

@@ -46,7 +46,8 @@ EpisodeTrace RunEpisode(TrafficSim& sim, std::uint64_t seed, int ticks, double s
     int v = 0, p = 0;
     for (const Actor& a : world.actors) {
       (a.kind == ActorKind::Vehicle ? v : p)++;
-      trace.log.push_back(std::to_string(t) + " " + std::to_string(a.uid) + " " + std::to_string(a.center.x()) + " " + std::to_string(a.center.y()) + " " + std::to_string(a.length));
+      trace.log.push_back(std::to_string(t) + " " + std::to_string(a.uid) + " " + std::to_string(a.center.x()) + " " +
+                          std::to_string(a.center.y()) + " " + std::to_string(a.length));
       trace.hash = trace.hash * 31 + h(a.center.x()) + 7 * h(a.center.y()) + a.uid;
     }
     trace.max_vehicles = std::max(trace.max_vehicles, v);
@@ -85,7 +86,10 @@ TEST(SumoBackend, LibsumoAndLibtraciGiveTheSameEpisode) {
   EXPECT_GT(a.green, 0);
   EXPECT_GT(a.yellow, 0);
   for (std::size_t i = 0; i < std::min(a.log.size(), b.log.size()); ++i)
-    if (a.log[i] != b.log[i]) { ADD_FAILURE() << a.log[i] << " vs " << b.log[i]; break; }
+    if (a.log[i] != b.log[i]) {
+      ADD_FAILURE() << a.log[i] << " vs " << b.log[i];
+      break;
+    }
   EXPECT_EQ(a.hash, b.hash);
   EXPECT_EQ(a.max_pedestrians, b.max_pedestrians);
   EXPECT_EQ(a.red, b.red);
