@@ -1,6 +1,7 @@
 #include "rl/driving_env.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "core/config_error.hpp"
@@ -85,7 +86,11 @@ const Observation& DrivingEnv::Reset(std::uint64_t seed, const Route& route) {
   return obs_;
 }
 
-StepResult DrivingEnv::Step(const std::array<double, 2>& action) { return StepControl(ActionToControl(action)); }
+StepResult DrivingEnv::Step(const std::array<double, 2>& action) {
+  if (!std::isfinite(action[0]) || !std::isfinite(action[1]))
+    return StepControl({std::nan(""), std::nan(""), std::nan("")});  // reported as a numerical error
+  return StepControl(ActionToControl(action));
+}
 
 StepResult DrivingEnv::StepControl(const EgoControl& control) {
   StepResult result;
@@ -94,8 +99,9 @@ StepResult DrivingEnv::StepControl(const EgoControl& control) {
     result.info.end = monitor_->end();
     return result;
   }
-  // 1-2: apply control, integrate the ego.
-  if (!StepVehicle(config_.vehicle, control, config_.dt, world_.ego)) {
+  // 1-2: apply control, integrate the ego. A non-finite control or state ends the episode.
+  const bool finite = std::isfinite(control.throttle) && std::isfinite(control.steer) && std::isfinite(control.brake);
+  if (!finite || !StepVehicle(config_.vehicle, control, config_.dt, world_.ego)) {
     monitor_->ReportNumericalError(world_);
   } else {
     // 3-5: push the ego into SUMO, step SUMO, read actors and signals.
@@ -105,8 +111,10 @@ StepResult DrivingEnv::StepControl(const EgoControl& control) {
   }
   ++world_.tick;
   // 6: monitors.
-  const EventList& events = monitor_->Update(world_);
-  result.info.events = events;
+  result.info.events = monitor_->Update(world_);
+  if (monitor_->end() == EpisodeEnd::NumericalError && result.info.events.empty())
+    result.info.events.push_back(monitor_->all_events().back());  // reported before Update
+  const EventList& events = result.info.events;
   // 7-8: sensors and the observation.
   BuildObservation();
   // 9: reward and termination.

@@ -223,3 +223,24 @@ TEST(Autopilot, HaltsAtAllWayStopsAndCommitsNoStopSignInfraction) {
 
 }  // namespace
 }  // namespace sd
+
+namespace sd {
+namespace {
+
+// A non-finite action ends the episode with a numerical-error event instead of crashing.
+TEST(DrivingEnv, NonFiniteActionEndsTheEpisodeCleanly) {
+  DrivingEnv& env = SharedEnv();
+  const Route route = BuildRoute(env.map(), kEdges, "r");
+  env.Reset(1, route);
+  const StepResult r = env.Step({std::nan(""), 0.0});
+  EXPECT_TRUE(r.terminated);
+  EXPECT_EQ(r.info.end, EpisodeEnd::NumericalError);
+  ASSERT_EQ(r.info.events.size(), 1u);
+  EXPECT_EQ(r.info.events[0].type, EventType::NumericalError);
+  EXPECT_TRUE(std::isfinite(env.world().ego.pose.x));
+  // Stepping a finished episode does nothing.
+  EXPECT_TRUE(env.Step({0.5, 0.0}).terminated);
+}
+
+}  // namespace
+}  // namespace sd
