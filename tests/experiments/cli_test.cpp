@@ -200,3 +200,28 @@ TEST(Cli, ResumeRecordsTheEpisodeThatDiedAsCrashed) {
 }
 
 }  // namespace
+
+namespace {
+
+// The same config and seed give the same episodes, bit for bit, on either backend.
+TEST(Cli, BatchIsDeterministicAndBackendIndependent) {
+  const fs::path d = TempDir("determinism");
+  const std::string base = "network: " + kSource + "/networks/town01/town01.net.xml\n" +
+                           "routes: [town01_test_05]\nseeds: [4]\n";
+  const fs::path a = Write(d / "a.yaml", base + "traffic: {vehicles: 40, pedestrians: 40}\n");
+  const fs::path b = Write(d / "b.yaml", base + "traffic: {vehicles: 40, pedestrians: 40, backend: libtraci}\n");
+  auto episodes = [&](const fs::path& cfg, const std::string& out) {
+    const RunResult r = Sumodrive("batch --quiet --config " + cfg.string() + " --out " + (d / out).string());
+    EXPECT_EQ(r.status, 0) << r.output;
+    std::ifstream in(d / out / "summary.json");
+    nlohmann::json e = nlohmann::json::parse(in)["episodes"];
+    for (auto& x : e) x.erase("wall_seconds");
+    return e;
+  };
+  const auto first = episodes(a, "a1"), again = episodes(a, "a2"), traci = episodes(b, "b");
+  ASSERT_EQ(first.size(), 1u);
+  EXPECT_EQ(first, again);
+  EXPECT_EQ(first, traci);
+}
+
+}  // namespace
