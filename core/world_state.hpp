@@ -21,6 +21,8 @@ struct Actor {
   double length = 4.5, width = 1.8;  // m
   double speed = 0;                  // m/s along yaw
   bool braking = false;              // brake lights on
+  int lane = -1;                     // vehicles: RoadMap lane the front is on (-1 unknown)
+  double lane_s = 0;                 // vehicles: m of the front along that lane
   OrientedBox Box() const { return {center, yaw, 0.5 * length, 0.5 * width}; }
 };
 

@@ -9,6 +9,28 @@ namespace {
 // Speed from which the car can stop within `d` metres at `decel`.
 double StopSpeed(double d, double decel) { return d <= 0 ? 0.0 : std::sqrt(2.0 * decel * d); }
 
+// Where vehicle `a` (box centre) will be after driving `d` metres: along its lane and, inside
+// a junction, along the internal lane it is on and the lane after it (a junction's internal
+// lanes lead one way only); past a lane whose next link is unknown, straight on.
+Vec2 PredictCentre(const RoadMap& map, const Actor& a, double d) {
+  const Vec2 heading(std::cos(a.yaw), std::sin(a.yaw));
+  if (a.lane < 0 || a.lane >= static_cast<int>(map.lanes.size())) return a.center + heading * d;
+  int lane = a.lane;
+  double s = a.lane_s + d;  // of the front bumper
+  for (int hop = 0; hop < 3; ++hop) {
+    const Lane& l = map.lanes[lane];
+    if (s <= l.length || !l.internal || l.out.empty()) break;
+    s -= l.length;
+    lane = l.out.front().via_lane >= 0 ? l.out.front().via_lane : l.out.front().to_lane;
+  }
+  const Lane& l = map.lanes[lane];
+  const double len = PolylineLength(l.shape);
+  const Pose2 at = PoseAtArcLength(l.shape, std::min(s * len / std::max(1e-6, l.length), len));
+  const Vec2 dir(std::cos(at.yaw), std::sin(at.yaw));
+  const Vec2 front = at.position() + dir * std::max(0.0, s * len / std::max(1e-6, l.length) - len);
+  return front - dir * (0.5 * a.length);
+}
+
 }  // namespace
 
 void Autopilot::FindCrossings(const RoadMap& map, const Route& route) {
@@ -214,7 +236,8 @@ std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
       const double ego_v = std::max(v, 3.0);
       const double horizon_t = in_junction && !ped ? 0.6 * config_.yield_horizon : config_.yield_horizon;
       for (double t = 0.5; t <= horizon_t; t += 0.5) {
-        const Vec2 p = a.center + dir * std::min(a.speed * t + 0.5 * accel * t * t, 14.0 * t);
+        const double travel = std::min(a.speed * t + 0.5 * accel * t * t, 14.0 * t);
+        const Vec2 p = ped ? Vec2(a.center + dir * travel) : PredictCentre(map, a, travel);
         const PolylineProjection q = ProjectOntoPolyline(path, p);
         if (q.distance() > (ped ? corridor : config_.yield_distance)) continue;
         if (q.s <= 1e-3 || q.s >= PolylineLength(path) - 1e-3) continue;

@@ -90,7 +90,8 @@ class SumoBackend final : public TrafficSim {
     Api::Simulation::step();
 
     const std::vector<int> veh_vars = {libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_LENGTH,
-                                       libsumo::VAR_WIDTH,    libsumo::VAR_SPEED, libsumo::VAR_SIGNALS};
+                                       libsumo::VAR_WIDTH,    libsumo::VAR_SPEED, libsumo::VAR_SIGNALS,
+                                       libsumo::VAR_LANE_ID,  libsumo::VAR_LANEPOSITION};
     const std::vector<int> ped_vars = {libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_LENGTH,
                                        libsumo::VAR_WIDTH, libsumo::VAR_SPEED};
     Api::Vehicle::subscribeContext(kEgo, libsumo::CMD_GET_VEHICLE_VARIABLE, config_.sense_radius, veh_vars);
@@ -219,6 +220,10 @@ class SumoBackend final : public TrafficSim {
       if (const auto* spd = dynamic_cast<const libsumo::TraCIDouble*>(get(libsumo::VAR_SPEED))) a.speed = spd->value;
       if (const auto* sig = dynamic_cast<const libsumo::TraCIInt*>(get(libsumo::VAR_SIGNALS)))
         a.braking = (sig->value & kBrakeLightBit) != 0;
+      if (const auto* lane = dynamic_cast<const libsumo::TraCIString*>(get(libsumo::VAR_LANE_ID))) {
+        a.lane = map_.FindLane(lane->value);
+        if (const auto* ls = dynamic_cast<const libsumo::TraCIDouble*>(get(libsumo::VAR_LANEPOSITION))) a.lane_s = ls->value;
+      }
       a.yaw = SumoAngleToYaw(ang->value);
       const Vec2 front(pos->x, pos->y);
       // SUMO positions are the front bumper's (vehicles and persons alike).
