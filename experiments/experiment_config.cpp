@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <initializer_list>
 
 #include "core/config_error.hpp"
 #include "experiments/yaml_reader.hpp"
@@ -35,26 +36,32 @@ std::string ResolveNetwork(const std::string& value, const std::string& base_dir
 
 namespace {
 
+// Reads `section.key` into each number that the config gives.
+void ReadNumbers(YamlReader& y, const std::string& section,
+                 std::initializer_list<std::pair<const char*, double*>> keys) {
+  for (const auto& [key, value] : keys) y.Read(section + "." + key, *value);
+}
+
 void ReadVehicle(YamlReader& y, VehicleParams& v) {
-  const std::pair<const char*, double*> keys[] = {{"mass", &v.mass},
-                                                  {"yaw_inertia", &v.yaw_inertia},
-                                                  {"wheelbase", &v.wheelbase},
-                                                  {"cg_to_front", &v.cg_to_front},
-                                                  {"length", &v.length},
-                                                  {"width", &v.width},
-                                                  {"cornering_stiffness_front", &v.cornering_stiffness_front},
-                                                  {"cornering_stiffness_rear", &v.cornering_stiffness_rear},
-                                                  {"friction", &v.friction},
-                                                  {"max_engine_force", &v.max_engine_force},
-                                                  {"max_power", &v.max_power},
-                                                  {"max_brake_force", &v.max_brake_force},
-                                                  {"drag_area", &v.drag_area},
-                                                  {"rolling_resistance", &v.rolling_resistance},
-                                                  {"max_steer", &v.max_steer},
-                                                  {"max_steer_rate", &v.max_steer_rate},
-                                                  {"blend_speed_low", &v.blend_speed_low},
-                                                  {"blend_speed_high", &v.blend_speed_high}};
-  for (const auto& [k, p] : keys) y.Read(std::string("ego.") + k, *p);
+  ReadNumbers(y, "ego",
+              {{"mass", &v.mass},
+               {"yaw_inertia", &v.yaw_inertia},
+               {"wheelbase", &v.wheelbase},
+               {"cg_to_front", &v.cg_to_front},
+               {"length", &v.length},
+               {"width", &v.width},
+               {"cornering_stiffness_front", &v.cornering_stiffness_front},
+               {"cornering_stiffness_rear", &v.cornering_stiffness_rear},
+               {"friction", &v.friction},
+               {"max_engine_force", &v.max_engine_force},
+               {"max_power", &v.max_power},
+               {"max_brake_force", &v.max_brake_force},
+               {"drag_area", &v.drag_area},
+               {"rolling_resistance", &v.rolling_resistance},
+               {"max_steer", &v.max_steer},
+               {"max_steer_rate", &v.max_steer_rate},
+               {"blend_speed_low", &v.blend_speed_low},
+               {"blend_speed_high", &v.blend_speed_high}});
   double deg = 0;
   if (y.Read("ego.max_steer_deg", deg)) v.max_steer = deg * kPi / 180.0;
   y.Read("ego.substeps", v.substeps);
@@ -67,9 +74,8 @@ void ReadTraffic(YamlReader& y, TrafficConfig& t) {
   y.Read("traffic.pedestrians", t.pedestrians);
   y.Read("traffic.backend", t.backend);
   y.Read("traffic.signal_mode", t.signal_mode);
-  y.Read("traffic.cycle_scale", t.cycle_scale);
-  y.Read("traffic.yellow_scale", t.yellow_scale);
-  y.Read("traffic.sense_radius", t.sense_radius);
+  ReadNumbers(y, "traffic",
+              {{"cycle_scale", &t.cycle_scale}, {"yellow_scale", &t.yellow_scale}, {"sense_radius", &t.sense_radius}});
   y.Read("traffic.sumo_warnings", t.sumo_warnings);
   if (t.vehicles < 0 || t.pedestrians < 0)
     throw ConfigError(y.file(), "traffic", "vehicles and pedestrians must be >= 0");
@@ -83,26 +89,27 @@ void ReadTraffic(YamlReader& y, TrafficConfig& t) {
 }
 
 void ReadSensors(YamlReader& y, SensorNoise& n) {
-  y.Read("sensors.gnss_position_std", n.gnss_position_std);
-  y.Read("sensors.gnss_altitude_std", n.gnss_altitude_std);
-  y.Read("sensors.accel_std", n.accel_std);
-  y.Read("sensors.gyro_std", n.gyro_std);
-  y.Read("sensors.compass_std", n.compass_std);
-  y.Read("sensors.speed_std", n.speed_std);
+  ReadNumbers(y, "sensors",
+              {{"gnss_position_std", &n.gnss_position_std},
+               {"gnss_altitude_std", &n.gnss_altitude_std},
+               {"accel_std", &n.accel_std},
+               {"gyro_std", &n.gyro_std},
+               {"compass_std", &n.compass_std},
+               {"speed_std", &n.speed_std}});
 }
 
 void ReadAutopilot(YamlReader& y, AutopilotConfig& a) {
-  const std::pair<const char*, double*> keys[] = {{"time_gap", &a.time_gap},
-                                                  {"min_gap", &a.min_gap},
-                                                  {"comfort_decel", &a.comfort_decel},
-                                                  {"max_lateral_accel", &a.max_lateral_accel},
-                                                  {"speed_factor", &a.speed_factor},
-                                                  {"max_speed", &a.max_speed},
-                                                  {"perturb_probability", &a.perturb_probability},
-                                                  {"perturb_steer", &a.perturb_steer},
-                                                  {"perturb_acc", &a.perturb_acc},
-                                                  {"perturb_duration", &a.perturb_duration}};
-  for (const auto& [k, p] : keys) y.Read(std::string("autopilot.") + k, *p);
+  ReadNumbers(y, "autopilot",
+              {{"time_gap", &a.time_gap},
+               {"min_gap", &a.min_gap},
+               {"comfort_decel", &a.comfort_decel},
+               {"max_lateral_accel", &a.max_lateral_accel},
+               {"speed_factor", &a.speed_factor},
+               {"max_speed", &a.max_speed},
+               {"perturb_probability", &a.perturb_probability},
+               {"perturb_steer", &a.perturb_steer},
+               {"perturb_acc", &a.perturb_acc},
+               {"perturb_duration", &a.perturb_duration}});
   y.Read("autopilot.perturb", a.perturb);
 }
 

@@ -1,0 +1,93 @@
+// Config assembly: YAML keys land in the owning structs, degrees only in *_deg keys,
+// relative paths against the config's folder, unknown keys rejected by name.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/config_error.hpp"
+#include "experiments/experiment_config.hpp"
+
+namespace sd {
+namespace {
+namespace fs = std::filesystem;
+
+fs::path WriteConfig(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / "sumodrive_config_test";
+  fs::create_directories(dir);
+  const fs::path f = dir / name;
+  std::ofstream(f) << text;
+  return f;
+}
+
+TEST(ExperimentConfig, KeysLandInTheirStructs) {
+  const fs::path f = WriteConfig("full.yaml",
+                                 "name: study\n"
+                                 "scenario: {network: town02, routes: [a, b]}\n"
+                                 "traffic: {vehicles: 7, pedestrians: 9, signal_mode: scaled, cycle_scale: 1.5}\n"
+                                 "ego: {mass: 1200, max_steer_deg: 30}\n"
+                                 "sensors: {gnss_position_std: 0.5}\n"
+                                 "autopilot: {time_gap: 2.0, perturb: true}\n"
+                                 "observation: {road: 'off', stop_zone: gt_binary}\n"
+                                 "seeds: [3, 4]\n"
+                                 "expect: {driving_score: {min: 0.5}}\n");
+  const ExperimentConfig c = LoadExperimentConfig(f.string());
+  EXPECT_EQ(c.name, "study");
+  EXPECT_NE(c.network.find("networks/town02/town02.net.xml"), std::string::npos);
+  EXPECT_EQ(c.routes.ids, (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(c.env.traffic.vehicles, 7);
+  EXPECT_EQ(c.env.traffic.pedestrians, 9);
+  EXPECT_EQ(c.env.traffic.signal_mode, "scaled");
+  EXPECT_DOUBLE_EQ(c.env.traffic.cycle_scale, 1.5);
+  EXPECT_DOUBLE_EQ(c.env.vehicle.mass, 1200);
+  EXPECT_NEAR(c.env.vehicle.max_steer, 30 * kPi / 180, 1e-12);
+  EXPECT_DOUBLE_EQ(c.env.noise.gnss_position_std, 0.5);
+  EXPECT_DOUBLE_EQ(c.autopilot.time_gap, 2.0);
+  EXPECT_TRUE(c.autopilot.perturb);
+  EXPECT_EQ(c.env.observation.sources.at("road"), "off");
+  EXPECT_EQ(c.env.observation.sources.at("stop_zone"), "gt_binary");
+  EXPECT_EQ(c.seeds, (std::vector<int>{3, 4}));
+  ASSERT_EQ(c.expect.size(), 1u);
+  EXPECT_TRUE(c.expect[0].has_min);
+  EXPECT_FALSE(c.expect[0].has_max);
+}
+
+TEST(ExperimentConfig, DefaultsAreTheDocumentedOnes) {
+  const ExperimentConfig c = LoadExperimentConfig(WriteConfig("empty.yaml", "network: town01\n").string());
+  EXPECT_EQ(c.routes.split, "test");
+  EXPECT_EQ(c.env.traffic.backend, "libsumo");
+  EXPECT_EQ(c.env.traffic.signal_mode, "sumo");
+  EXPECT_DOUBLE_EQ(c.env.dt, 0.1);
+  EXPECT_EQ(c.seeds, std::vector<int>{0});
+}
+
+TEST(ExperimentConfig, RelativeNetworkPathsResolveAgainstTheConfigFolder) {
+  const fs::path f = WriteConfig("rel.yaml", "network: ../missing_dir/x.net.xml\n");
+  try {
+    LoadExperimentConfig(f.string());
+    FAIL() << "a missing network was accepted";
+  } catch (const ConfigError& e) {
+    const std::string expected = (f.parent_path() / "../missing_dir/x.net.xml").string();
+    EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+  }
+}
+
+TEST(ExperimentConfig, BadValuesAreNamed) {
+  auto error_of = [](const std::string& text) {
+    try {
+      LoadExperimentConfig(WriteConfig("bad.yaml", text).string());
+    } catch (const ConfigError& e) {
+      return e.key();
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(error_of("network: town01\ntraffic: {backend: carla}\n"), "traffic.backend");
+  EXPECT_EQ(error_of("network: town01\ntraffic: {signal_mode: disco}\n"), "traffic.signal_mode");
+  EXPECT_EQ(error_of("network: town01\nego: {mass: -3}\n"), "ego");
+  EXPECT_EQ(error_of("network: town01\nexpect: {happiness: {min: 1}}\n"), "expect.happiness");
+  EXPECT_EQ(error_of("network: town01\nseeds: []\n"), "seeds");
+  EXPECT_EQ(error_of("network: town01\nautopilot: {time_gapp: 1}\n"), "autopilot.time_gapp");
+}
+
+}  // namespace
+}  // namespace sd
