@@ -37,9 +37,12 @@ int FreePort() {
 
 // True when some socket listens on `port` (read from /proc, without connecting: the
 // server accepts exactly one client, which must be libtraci).
+// Also true when /proc/net cannot be read: libtraci's own connect retries then take over.
 bool Listening(int port) {
+  bool readable = false;
   for (const char* path : {"/proc/net/tcp", "/proc/net/tcp6"}) {
     std::ifstream in(path);
+    readable = readable || in.good();
     std::string line;
     std::getline(in, line);
     while (std::getline(in, line)) {
@@ -50,7 +53,7 @@ bool Listening(int port) {
         return true;
     }
   }
-  return false;
+  return !readable;
 }
 
 struct TraciApi {
