@@ -202,6 +202,7 @@ std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
   Polyline path;
   for (int k = idx; k < n && wps[k].s - ego_s < look_s; ++k) path.push_back(wps[k].position);
   if (path.size() >= 2) {
+    const double path_length = PolylineLength(path);  // once per tick, not per actor and step
     for (const Actor& a : world.actors) {
       const Vec2 rel = ToFrame(ego.pose, a.center);
       if (rel.norm() > look_s + 10) continue;
@@ -216,7 +217,7 @@ std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
       // Standing pedestrians beside the path (kerbs, corners) are passed closely.
       const double corridor =
           ped ? 0.5 * ego.width + (a.speed < 0.2 ? 0.35 : 0.8) : config_.corridor_half_width + 0.5 * a.width;
-      if (pr.distance() < corridor && ahead > 0 && pr.s > 1e-3 && pr.s < PolylineLength(path) - 1e-3) {
+      if (pr.distance() < corridor && ahead > 0 && pr.s > 1e-3 && pr.s < path_length - 1e-3) {
         const double gap = ahead - half - a_half;
         const double lead_v = (!ped && yaw_diff < 0.8) ? a.speed : 0.0;
         const double desired = config_.min_gap + v * config_.time_gap;
@@ -240,7 +241,7 @@ std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
         const Vec2 p = ped ? Vec2(a.center + dir * travel) : PredictCentre(map, a, travel);
         const PolylineProjection q = ProjectOntoPolyline(path, p);
         if (q.distance() > (ped ? corridor : config_.yield_distance)) continue;
-        if (q.s <= 1e-3 || q.s >= PolylineLength(path) - 1e-3) continue;
+        if (q.s <= 1e-3 || q.s >= path_length - 1e-3) continue;
         const double conflict_s = wps[idx].s + q.s - ego_s;  // from the ego centre
         if (conflict_s < half) continue;                     // already beside us
         const double ego_t = (conflict_s - half) / ego_v;
