@@ -1,0 +1,54 @@
+// CameraRenderer: draws the rig's cameras for one tick with OSMesa (CPU, headless): the
+// static scene of the town (built once into a VBO, drawn per camera as the tiles inside its
+// view wedge and draw distance, one multi-draw), the actors as instanced meshes, signal lamps
+// from the tick's stop-line states, then the sky. All cameras go into one framebuffer (stacked
+// vertically, flipped so rows come out top-down) and are read back with one glReadPixels per
+// image kind. Not thread-safe; use from one thread (it binds its own GL context).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/road_map.hpp"
+#include "core/world_state.hpp"
+#include "render/camera/camera_config.hpp"
+#include "render/camera/camera_images.hpp"
+#include "render/camera/static_scene.hpp"
+
+namespace sd {
+
+class GlProgram;
+
+struct CameraRenderStats {
+  std::size_t scene_triangles = 0;               // static scene, whole town
+  std::vector<std::size_t> submitted_triangles;  // last frame, per camera (static + actors)
+};
+
+class CameraRenderer {
+ public:
+  CameraRenderer(const RoadMap& map, CameraConfig config);
+  ~CameraRenderer();
+  CameraRenderer(const CameraRenderer&) = delete;
+  CameraRenderer& operator=(const CameraRenderer&) = delete;
+
+  // Sizes `out` for the rig (once) and renders every camera from the world's ego pose,
+  // actors, signal states and weather.
+  void Render(const WorldState& world, CameraImages& out);
+
+  const CameraConfig& config() const { return config_; }
+  const StaticScene& scene() const { return scene_; }
+  const CameraRenderStats& stats() const { return stats_; }
+  const std::string& gl_version() const;
+
+ private:
+  struct Gl;
+  // The scene (sky = false) or sky program of a shader variant, compiled on first use.
+  GlProgram& Program(bool sky, int variant);
+  CameraConfig config_;
+  StaticScene scene_;
+  CameraRenderStats stats_;
+  std::unique_ptr<Gl> gl_;
+};
+
+}  // namespace sd
