@@ -9,6 +9,7 @@
 
 #include "experiments/experiment_config.hpp"
 #include "experiments/route_set.hpp"
+#include "render/camera/camera_renderer.hpp"
 
 namespace sd {
 namespace {
@@ -65,6 +66,32 @@ int RunBench(const BenchOptions& opt) {
   for (int i = 0; i < bev_steps; ++i) env.bev().Render(ctx, planes.data());
   const double bev_s = Seconds(b0, Clock::now());
 
+  // camera_env: the privileged env plus the camera rig rendered every tick (what DrivingEnv
+  // does in step 7 with cameras enabled), autopilot driving.
+  CameraConfig cam_config = config.env.cameras;
+  cam_config.enabled = true;
+  cam_config.every_ticks = 1;
+  CameraRenderer cameras(env.map(), cam_config);
+  CameraImages images;
+  const int cam_steps = std::min(steps, 2000);
+  reset();
+  cameras.Render(env.world(), images);  // first frame (shader compilation) not timed
+  double cam_env_s = 0, cam_render_s = 0;
+  double submitted = 0;
+  for (int i = 0; i < cam_steps; ++i) {
+    const auto action = autopilot.Act(env);
+    const auto b = Clock::now();
+    const StepResult r = env.Step(action);
+    const auto c = Clock::now();
+    cameras.Render(env.world(), images);
+    const auto d = Clock::now();
+    cam_env_s += Seconds(b, d);
+    cam_render_s += Seconds(c, d);
+    for (std::size_t n : cameras.stats().submitted_triangles) submitted += static_cast<double>(n);
+    if (r.terminated || r.truncated) reset();
+  }
+  const int num_cams = static_cast<int>(cam_config.rig.cameras.size());
+
   // traffic_only
   TrafficSim& sim = env.traffic();
   sim.Reset(1234, routes[0], env.world().ego);
@@ -102,12 +129,28 @@ int RunBench(const BenchOptions& opt) {
        {{"privileged_env", steps / env_s},
         {"traffic_only", steps / traffic_s},
         {"bev_render", bev_steps / bev_s},
-        {"autopilot_act", steps / act_s}}}};
+        {"autopilot_act", steps / act_s},
+        {"camera_env", cam_steps / cam_env_s},
+        {"camera_render", cam_steps / cam_render_s}}},
+      {"cameras",
+       {{"count", num_cams},
+        {"width", cam_config.rig.cameras.front().width},
+        {"height", cam_config.rig.cameras.front().height},
+        {"detail", ToString(cam_config.detail)},
+        {"steps", cam_steps},
+        {"scene_triangles", cameras.stats().scene_triangles},
+        {"mean_submitted_triangles_per_camera", submitted / (static_cast<double>(cam_steps) * num_cams)},
+        {"ms_per_rig_frame", 1e3 * cam_render_s / cam_steps},
+        {"ms_per_camera", 1e3 * cam_render_s / cam_steps / num_cams},
+        {"gl", cameras.gl_version()}}}};
   if (opt.json) {
     std::printf("%s\n", out.dump(2).c_str());
   } else {
-    std::printf("privileged_env %.0f steps/s, traffic_only %.0f, bev_render %.0f, autopilot %.0f; peak RSS %.0f MB\n",
-                steps / env_s, steps / traffic_s, bev_steps / bev_s, steps / act_s, usage.ru_maxrss / 1024.0);
+    std::printf(
+        "privileged_env %.0f steps/s, camera_env %.0f, traffic_only %.0f, bev_render %.0f, autopilot %.0f; "
+        "%.2f ms per camera; peak RSS %.0f MB\n",
+        steps / env_s, cam_steps / cam_env_s, steps / traffic_s, bev_steps / bev_s, steps / act_s,
+        1e3 * cam_render_s / cam_steps / num_cams, usage.ru_maxrss / 1024.0);
   }
   return 0;
 }

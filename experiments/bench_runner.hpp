@@ -3,6 +3,9 @@
 //                   autopilot's own time is excluded and reported as autopilot_act)
 //   traffic_only:   SUMO alone (SetEgo + Step + Read)
 //   bev_render:     the 15-plane BEV from a recorded tick
+//   camera_env:     privileged_env plus the camera rig (default: three 320 x 160) every tick
+//   camera_render:  the camera rig alone (also reported as ms per camera, with the scene's
+//                   triangle count)
 // Prints one JSON object; also the peak RSS, core count, actor counts and the network size.
 #pragma once
 

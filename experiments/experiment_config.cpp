@@ -5,6 +5,7 @@
 #include <initializer_list>
 
 #include "core/config_error.hpp"
+#include "experiments/camera_config_reader.hpp"
 #include "experiments/yaml_reader.hpp"
 
 #ifndef SD_NETWORKS_DIR
@@ -155,6 +156,8 @@ ExperimentConfig LoadExperimentConfig(const std::string& file) {
   ReadVehicle(y, c.env.vehicle);
   ReadSensors(y, c.env.noise);
   ReadAutopilot(y, c.autopilot);
+  ReadCameraConfig(y, c.env.cameras);
+  ReadWeatherConfig(y, c.env.weather);
   y.Read("dt", c.env.dt);
   if (c.env.dt <= 0 || c.env.dt > 1) throw ConfigError(file, "dt", "expected a tick length in (0, 1] s");
   for (const std::string& key : y.Keys("observation")) {

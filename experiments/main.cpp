@@ -9,6 +9,7 @@
 #include "experiments/batch_runner.hpp"
 #include "experiments/bench_runner.hpp"
 #include "experiments/render_bev.hpp"
+#include "experiments/render_cams.hpp"
 
 namespace {
 
@@ -58,6 +59,16 @@ int main(int argc, char** argv) {
   rb->add_option("--route", render.route, "route index in the config")->default_val(0);
   rb->add_option("--max-frames", render.max_frames, "frame limit")->default_val(3000);
 
+  sd::RenderCamsOptions cams;
+  auto* rc = app.add_subcommand("render-cams", "PNG frames and a video of one episode through the cameras, with the BEV");
+  rc->add_option("--config", cams.config_file, "experiment YAML")->required()->check(CLI::ExistingFile);
+  rc->add_option("--out", cams.out_dir, "output folder")->required();
+  rc->add_option("--seed", cams.seed, "episode seed")->default_val(0);
+  rc->add_option("--route", cams.route, "route index in the config")->default_val(0);
+  rc->add_option("--max-frames", cams.max_frames, "frame limit")->default_val(3000);
+  rc->add_option("--weather", cams.weather, "weather preset (ClearNoon, HardRainNoon, ClearNight, ...) or dynamic");
+  rc->add_option("--detail", cams.detail, "low | medium | high (default: the config's)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -75,6 +86,7 @@ int main(int argc, char** argv) {
     }
     if (*be) return sd::RunBench(bench);
     if (*rb) return sd::RunRenderBev(render);
+    if (*rc) return sd::RunRenderCams(cams);
   } catch (const sd::ConfigError& e) {
     std::fprintf(stderr, "sumodrive: error: %s\n", e.what());
     return 2;

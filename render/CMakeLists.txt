@@ -9,3 +9,5 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 file(GLOB SD_CAMERA_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/camera/*.cpp)
 add_library(sd_camera STATIC ${SD_CAMERA_SRC})
 target_link_libraries(sd_camera PUBLIC sd_core PRIVATE PkgConfig::OSMESA opencv_core opencv_imgproc)
+# Whoever links render (rl, experiments, tests) gets the cameras too.
+target_link_libraries(sd_render PUBLIC sd_camera)

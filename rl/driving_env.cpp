@@ -7,6 +7,7 @@
 #include "core/config_error.hpp"
 #include "core/lane_locator.hpp"
 #include "render/bev/gt_channel_source.hpp"
+#include "render/camera/camera_renderer.hpp"
 #include "sumo_bridge/sumo_sim.hpp"
 
 namespace sd {
@@ -45,6 +46,11 @@ DrivingEnv::DrivingEnv(EnvConfig config, std::unique_ptr<TrafficSim> sim)
   for (const auto& s : sources_) obs_.channels += s->num_planes();
   obs_.bev.assign(static_cast<std::size_t>(obs_.channels) * obs_.height * obs_.width, 0);
   world_.dt = config_.dt;
+  WeatherPreset(config_.weather.preset);  // ConfigError for an unknown name, now rather than at Reset
+  if (config_.cameras.enabled) {
+    ValidateCameraConfig(config_.cameras, "");
+    cameras_ = std::make_unique<CameraRenderer>(sim_->map(), config_.cameras);
+  }
 }
 
 DrivingEnv::~DrivingEnv() = default;
@@ -63,6 +69,10 @@ const Observation& DrivingEnv::Reset(std::uint64_t seed, const Route& route) {
   route_ = route;
   world_ = WorldState{};
   world_.dt = config_.dt;
+  world_.weather = WeatherPreset(config_.weather.preset);
+  weather_drift_.reset();
+  if (config_.weather.dynamic)
+    weather_drift_ = std::make_unique<DynamicWeather>(world_.weather, seed, config_.weather.speed);
   EgoState& ego = world_.ego;
   ego.length = config_.vehicle.length;
   ego.width = config_.vehicle.width;
@@ -110,6 +120,7 @@ StepResult DrivingEnv::StepControl(const EgoControl& control) {
     sim_->Read(world_);
   }
   ++world_.tick;
+  if (weather_drift_) world_.weather = weather_drift_->At(world_.time());
   // 6: monitors.
   result.info.events = monitor_->Update(world_);
   if (monitor_->end() == EpisodeEnd::NumericalError && result.info.events.empty())
@@ -148,6 +159,7 @@ void DrivingEnv::BuildObservation() {
   if (sim_->map().geo.valid()) obs_.gnss = ReadGnss(sim_->map().geo, ego, config_.noise, sensor_rng_);
   obs_.imu = ReadImu(ego, config_.noise, sensor_rng_);
   obs_.speed = ReadSpeedometer(ego, config_.noise, sensor_rng_);
+  if (cameras_ && world_.tick % config_.cameras.every_ticks == 0) cameras_->Render(world_, obs_.cameras);
 }
 
 }  // namespace sd

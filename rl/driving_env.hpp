@@ -5,7 +5,8 @@
 //
 // One tick, in this fixed order (Step's body reads as this list):
 //   1 apply control  2 integrate ego dynamics  3 push ego into SUMO  4 step SUMO
-//   5 read actors and signals  6 run monitors  7 read sensors  8 build observation  9 reward
+//   5 read actors and signals (and the weather)  6 run monitors  7 read sensors (GNSS, IMU,
+//   speed; the cameras when due)  8 build observation  9 reward
 #pragma once
 
 #include <array>
@@ -21,10 +22,14 @@
 #include "core/traffic_sim.hpp"
 #include "core/vehicle_dynamics.hpp"
 #include "render/bev/bev_rasterizer.hpp"
+#include "render/camera/camera_config.hpp"
+#include "render/camera/weather_presets.hpp"
 #include "rl/observation.hpp"
 #include "rl/roach_reward.hpp"
 
 namespace sd {
+
+class CameraRenderer;
 
 struct EnvConfig {
   std::string net_file;  // path of the town's .net.xml
@@ -37,6 +42,8 @@ struct EnvConfig {
   BevSpec bev = DefaultBevSpec();
   double dt = 0.1;            // s per tick
   double start_offset = 2.0;  // m: the ego's rear starts this far into the route
+  CameraConfig cameras;       // cameras.enabled = false: no rendering
+  WeatherConfig weather;      // preset (and drift) of WorldState::weather
 };
 
 struct StepInfo {
@@ -74,6 +81,8 @@ class DrivingEnv {
   TrafficSim& traffic() { return *sim_; }
   BevRasterizer& bev() { return *bev_; }
   int observation_channels() const { return obs_.channels; }
+  // The camera renderer (nullptr when cameras are disabled).
+  const CameraRenderer* cameras() const { return cameras_.get(); }
 
  private:
   void BuildObservation();
@@ -85,6 +94,8 @@ class DrivingEnv {
   std::unique_ptr<LaneLocator> roads_;
   std::shared_ptr<BevRasterizer> bev_;
   std::vector<std::unique_ptr<ChannelSource>> sources_;
+  std::unique_ptr<CameraRenderer> cameras_;
+  std::unique_ptr<DynamicWeather> weather_drift_;  // when config.weather.dynamic
   Route route_;
   WorldState world_;
   Observation obs_;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/sensors.hpp"
+#include "render/camera/camera_images.hpp"
 
 namespace sd {
 
@@ -30,6 +31,9 @@ struct Observation {
   GnssReading gnss;
   ImuReading imu;
   double speed = 0;  // m/s, speedometer
+  // Camera images (config `cameras:`; empty when disabled). Rendered on the ticks the
+  // cameras are due (cameras.every_ticks); `cameras.tick` says which tick they show.
+  CameraImages cameras;
 };
 
 }  // namespace sd
