@@ -1,0 +1,81 @@
+// The cameras: and weather: config sections: keys land in CameraConfig / WeatherConfig,
+// angles in *_deg keys, bad values and unknown keys named.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/config_error.hpp"
+#include "experiments/experiment_config.hpp"
+
+namespace sd {
+namespace {
+namespace fs = std::filesystem;
+
+fs::path Write(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / "sumodrive_camera_config_test";
+  fs::create_directories(dir);
+  const fs::path f = dir / name;
+  std::ofstream(f) << text;
+  return f;
+}
+
+TEST(CameraConfigYaml, KeysLandInTheirStructs) {
+  const fs::path f = Write("cams.yaml",
+                           "cameras:\n"
+                           "  detail: low\n"
+                           "  lights: far_side\n"
+                           "  depth: true\n"
+                           "  every_ticks: 2\n"
+                           "  rig:\n"
+                           "    front: {yaw_deg: 0, fov_deg: 90, width: 256, height: 128, z: 1.5}\n"
+                           "    back: {yaw_deg: 180, pitch_deg: -10, width: 256, height: 128}\n"
+                           "weather: {preset: HardRainNoon, dynamic: true, speed: 2}\n");
+  const ExperimentConfig c = LoadExperimentConfig(f.string());
+  const CameraConfig& cam = c.env.cameras;
+  EXPECT_TRUE(cam.enabled);
+  EXPECT_EQ(cam.detail, DetailLevel::Low);
+  EXPECT_EQ(cam.lights, LightPlacement::FarSide);
+  EXPECT_TRUE(cam.depth);
+  EXPECT_FALSE(cam.semantic);
+  EXPECT_EQ(cam.every_ticks, 2);
+  ASSERT_EQ(cam.rig.cameras.size(), 2u);
+  EXPECT_EQ(cam.rig.cameras[0].name, "front");
+  EXPECT_NEAR(cam.rig.cameras[0].fov, kPi / 2, 1e-12);
+  EXPECT_EQ(cam.rig.cameras[0].width, 256);
+  EXPECT_NEAR(cam.rig.cameras[0].z, 1.5, 1e-12);
+  EXPECT_NEAR(cam.rig.cameras[1].yaw, kPi, 1e-12);
+  EXPECT_NEAR(cam.rig.cameras[1].pitch, -10 * kPi / 180, 1e-12);
+  EXPECT_EQ(c.env.weather.preset, "HardRainNoon");
+  EXPECT_TRUE(c.env.weather.dynamic);
+  EXPECT_EQ(c.env.weather.speed, 2);
+}
+
+TEST(CameraConfigYaml, DefaultsAreSpecRigAndOff) {
+  const ExperimentConfig c = LoadExperimentConfig(Write("none.yaml", "seeds: [0]\n").string());
+  EXPECT_FALSE(c.env.cameras.enabled);
+  ASSERT_EQ(c.env.cameras.rig.cameras.size(), 3u);
+  EXPECT_EQ(c.env.weather.preset, "ClearNoon");
+  const ExperimentConfig d = LoadExperimentConfig(Write("on.yaml", "cameras: {enabled: true}\n").string());
+  EXPECT_TRUE(d.env.cameras.enabled);
+}
+
+TEST(CameraConfigYaml, BadValuesAreNamed) {
+  auto key_of = [](const std::string& text) {
+    try {
+      LoadExperimentConfig(Write("bad.yaml", text).string());
+    } catch (const ConfigError& e) {
+      return e.key();
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(key_of("cameras: {detail: ultra}\n"), "cameras.detail");
+  EXPECT_EQ(key_of("cameras: {lights: middle}\n"), "cameras.lights");
+  EXPECT_EQ(key_of("cameras: {every_ticks: 0}\n"), "cameras.every_ticks");
+  EXPECT_EQ(key_of("cameras: {rig: {front: {fov_deg: 200}}}\n"), "cameras.rig.front.fov_deg");
+  EXPECT_EQ(key_of("cameras: {rig: {front: {fov: 100}}}\n"), "cameras.rig.front.fov");  // unknown key
+  EXPECT_EQ(key_of("weather: {preset: Sunny}\n"), "weather.preset");
+}
+
+}  // namespace
+}  // namespace sd
