@@ -44,6 +44,8 @@ class TrafficSim {
   // Reads actors near the ego and every stop line's signal state into `world`.
   virtual void Read(WorldState& world) = 0;
 
+  // Background population for the next Reset (ROACH draws the traffic density per episode).
+  virtual void SetPopulation(int vehicles, int pedestrians) = 0;
   // How many background vehicles and pedestrians live in the whole simulation now.
   virtual void Population(int* vehicles, int* pedestrians) = 0;
 

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "core/config_error.hpp"
+#include "experiments/agent_factory.hpp"
 #include "experiments/atomic_file.hpp"
 #include "experiments/episode_runner.hpp"
 #include "experiments/route_set.hpp"
@@ -122,12 +123,7 @@ std::string Markdown(const json& summary) {
 
 int RunBatch(const BatchOptions& opt) {
   ExperimentConfig config = LoadExperimentConfig(opt.config_file);
-  if (opt.agent != "autopilot") {
-    if (opt.agent.rfind("ppo:", 0) == 0)
-      throw ConfigError("", "--agent", "the PPO agent is not built yet (it arrives with the PPO issue)",
-                        "use --agent autopilot");
-    throw ConfigError("", "--agent", "unknown agent '" + opt.agent + "'", "use autopilot or ppo:CHECKPOINT");
-  }
+  std::unique_ptr<Agent> agent = MakeAgent(opt.agent, config);
   const std::vector<int> seeds = opt.seeds.empty() ? config.seeds : opt.seeds;
   const std::string out = opt.out_dir.empty() ? (fs::path("runs") / config.name).string() : opt.out_dir;
   fs::create_directories(out);
@@ -207,7 +203,7 @@ int RunBatch(const BatchOptions& opt) {
       ++k;
       if (finished(route.name, seed)) continue;
       WriteFileAtomic(running_path, json{{"route", route.name}, {"seed", seed}}.dump() + "\n");
-      EpisodeResult r = RunAutopilotEpisode(env, config.autopilot, route, seed);
+      EpisodeResult r = RunEpisode(env, *agent, route, seed);
       done.push_back(r);
       ++ran;
       write_summary();

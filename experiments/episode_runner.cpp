@@ -6,8 +6,14 @@ namespace sd {
 
 EpisodeResult RunAutopilotEpisode(DrivingEnv& env, const AutopilotConfig& autopilot_config, const Route& route,
                                   int seed, const std::function<void(const DrivingEnv&, const Autopilot&)>& on_tick) {
-  const auto t0 = std::chrono::steady_clock::now();
   Autopilot autopilot(autopilot_config);
+  if (!on_tick) return RunEpisode(env, autopilot, route, seed);
+  return RunEpisode(env, autopilot, route, seed, [&](const DrivingEnv& e, const Agent&) { on_tick(e, autopilot); });
+}
+
+EpisodeResult RunEpisode(DrivingEnv& env, Agent& autopilot, const Route& route, int seed,
+                         const std::function<void(const DrivingEnv&, const Agent&)>& on_tick) {
+  const auto t0 = std::chrono::steady_clock::now();
   autopilot.Reset(static_cast<std::uint64_t>(seed));
   env.Reset(static_cast<std::uint64_t>(seed), route);
   if (on_tick) on_tick(env, autopilot);

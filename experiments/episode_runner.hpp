@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/metrics.hpp"
+#include "rl/agent.hpp"
 #include "rl/autopilot.hpp"
 #include "rl/driving_env.hpp"
 
@@ -25,6 +26,9 @@ struct EpisodeResult {
 };
 
 // `on_tick` (optional) is called after reset and after every step (e.g. to record video).
+EpisodeResult RunEpisode(DrivingEnv& env, Agent& agent, const Route& route, int seed,
+                         const std::function<void(const DrivingEnv&, const Agent&)>& on_tick = {});
+// RunEpisode with a fresh autopilot.
 EpisodeResult RunAutopilotEpisode(DrivingEnv& env, const AutopilotConfig& autopilot, const Route& route, int seed,
                                   const std::function<void(const DrivingEnv&, const Autopilot&)>& on_tick = {});
 

@@ -136,6 +136,69 @@ void ReadRoutes(YamlReader& y, RouteSource& r, const std::string& section) {
     throw ConfigError(y.file(), pre + "random_routes", "need count >= 0 and 0 < min_length <= max_length");
 }
 
+void ReadRange(YamlReader& y, const std::string& key, std::array<int, 2>& range) {
+  std::vector<int> v;
+  if (!y.Read(key, v)) return;
+  if (v.size() != 2 || v[0] < 0 || v[1] < v[0])
+    throw ConfigError(y.file(), key, "expected [min, max] with 0 <= min <= max", "e.g. " + key + ": [20, 80]");
+  range = {v[0], v[1]};
+}
+
+void ReadPpo(YamlReader& y, ExperimentConfig& c) {
+  PpoConfig& p = c.ppo;
+  ReadNumbers(y, "ppo",
+              {{"learning_rate", &p.learning_rate}, {"adam_eps", &p.adam_eps}, {"gamma", &p.gamma},
+               {"gae_lambda", &p.gae_lambda}, {"clip_range", &p.clip_range}, {"value_coef", &p.value_coef},
+               {"entropy_coef", &p.entropy_coef}, {"exploration_coef", &p.exploration_coef},
+               {"max_grad_norm", &p.max_grad_norm}, {"target_kl", &p.target_kl},
+               {"init_concentration", &p.init_concentration}, {"worker_timeout", &p.worker_timeout},
+               {"time_budget", &p.time_budget}});
+  y.Read("ppo.n_steps", p.n_steps);
+  y.Read("ppo.batch_size", p.batch_size);
+  y.Read("ppo.epochs", p.epochs);
+  y.Read("ppo.kl_stops_per_halving", p.kl_stops_per_halving);
+  y.Read("ppo.exploration_horizon", p.exploration_horizon);
+  y.Read("ppo.normalize_advantage", p.normalize_advantage);
+  y.Read("ppo.n_envs", p.n_envs);
+  double total = static_cast<double>(p.total_steps);
+  if (y.Read("ppo.total_steps", total)) p.total_steps = static_cast<std::int64_t>(total);
+  y.Read("ppo.checkpoint_every", p.checkpoint_every);
+  y.Read("ppo.eval_every", p.eval_every);
+  y.Read("ppo.threads", p.threads);
+  int seed = static_cast<int>(p.seed);
+  if (y.Read("ppo.seed", seed)) p.seed = static_cast<std::uint64_t>(seed);
+  ReadRange(y, "ppo.vehicles", p.vehicles);
+  ReadRange(y, "ppo.pedestrians", p.pedestrians);
+  y.Read("ppo.device", c.device);
+  y.Read("ppo.eval.routes", c.train_eval.split);
+  y.Read("ppo.eval.limit", c.train_eval.limit);
+  y.Read("ppo.eval.seeds", c.train_eval.seeds);
+  auto positive = [&](const char* key, double v) {
+    if (!(v > 0)) throw ConfigError(y.file(), std::string("ppo.") + key, "expected a positive number");
+  };
+  positive("learning_rate", p.learning_rate);
+  positive("n_steps", p.n_steps);
+  positive("batch_size", p.batch_size);
+  positive("epochs", p.epochs);
+  positive("n_envs", p.n_envs);
+  positive("checkpoint_every", p.checkpoint_every);
+  positive("threads", p.threads);
+  if (p.gamma <= 0 || p.gamma > 1) throw ConfigError(y.file(), "ppo.gamma", "expected a discount in (0, 1]");
+  if (c.device != "cpu" && c.device != "cuda")
+    throw ConfigError(y.file(), "ppo.device", "expected cpu or cuda, got '" + c.device + "'");
+}
+
+void ReadBev(YamlReader& y, EnvConfig& env) {
+  int size = env.bev.width;
+  double ppm = env.bev.pixels_per_meter;
+  const bool has_size = y.Read("bev.size", size), has_ppm = y.Read("bev.pixels_per_meter", ppm);
+  if (!has_size && !has_ppm) return;
+  if (size < 16 || size > 1024) throw ConfigError(y.file(), "bev.size", "expected 16..1024 px", "e.g. 192 or 96");
+  if (!(ppm > 0)) throw ConfigError(y.file(), "bev.pixels_per_meter", "expected a positive resolution (px/m)");
+  env.bev = ScaledBevSpec(size, ppm);
+  env.observation.width = env.observation.height = size;
+}
+
 }  // namespace
 
 ExperimentConfig LoadExperimentConfig(const std::string& file) {
@@ -167,6 +230,8 @@ ExperimentConfig LoadExperimentConfig(const std::string& file) {
   }
   y.Read("monitors.stop_zone_length", c.env.monitors.stop_zone_length);
   y.Read("monitors.light_distance", c.env.monitors.light_distance);
+  ReadBev(y, c.env);
+  ReadPpo(y, c);
   y.Read("seeds", c.seeds);
   if (c.seeds.empty()) throw ConfigError(file, "seeds", "expected at least one seed");
   for (const std::string& metric : y.Keys("expect")) {

@@ -9,6 +9,7 @@
 
 #include "rl/autopilot.hpp"
 #include "rl/driving_env.hpp"
+#include "rl/ppo_config.hpp"
 
 namespace sd {
 
@@ -30,6 +31,14 @@ struct ExpectBound {
   double min = 0, max = 1;
 };
 
+// How `sumodrive train` evaluates its policy between updates (leaderboard scoring, the
+// config's traffic) to keep the best checkpoint: routes of the town other than the test split.
+struct TrainEvalConfig {
+  std::string split = "train";  // train | test | all (of the town's routes.yaml)
+  int limit = 4;                // routes
+  std::vector<int> seeds = {0};
+};
+
 struct ExperimentConfig {
   std::string file;     // the YAML file
   std::string name;     // config name (file stem unless `name:` is given)
@@ -39,6 +48,9 @@ struct ExperimentConfig {
   AutopilotConfig autopilot;
   std::vector<int> seeds = {0};
   std::vector<ExpectBound> expect;
+  PpoConfig ppo;  // `ppo:` (sumodrive train)
+  TrainEvalConfig train_eval;  // `ppo.eval:`
+  std::string device = "cpu";  // `ppo.device`: cpu | cuda
 };
 
 // Folder of the bundled towns (networks/ of the source tree, or $SUMODRIVE_NETWORKS).

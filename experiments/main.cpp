@@ -1,8 +1,13 @@
-// The sumodrive program: `batch`, `bench`, `render-bev`. Configuration and input errors
+// The sumodrive program: `batch`, `bench`, `render-bev`, `train` (and its internal `ppo-worker`). Configuration and input errors
 // print one message naming the file and key and exit with status 2; a missed `expect:`
 // bound in `batch` exits 1.
 #include <CLI/CLI.hpp>
+#include <malloc.h>
+
 #include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <unistd.h>
 #include <sstream>
 
 #include "core/config_error.hpp"
@@ -10,6 +15,7 @@
 #include "experiments/bench_runner.hpp"
 #include "experiments/render_bev.hpp"
 #include "experiments/render_cams.hpp"
+#include "experiments/train_command.hpp"
 
 namespace {
 
@@ -32,6 +38,19 @@ std::vector<int> ParseSeeds(const std::string& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // LibTorch allocates and frees tensors of tens of MB per minibatch; glibc's default serves
+  // those by mmap/munmap, and the page faults cost 10x the compute on this VM (measured:
+  // 2.4 s vs 0.24 s per 256-sample PPO step). Keep large blocks in the heap instead.
+  mallopt(M_MMAP_THRESHOLD, 512 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1024 << 20);
+  // Training runs LibTorch's OpenMP threads next to env worker processes on few cores: with
+  // libgomp's default active waiting, a preempted thread makes the other spin (measured 10x
+  // slower updates on 2 busy cores). libgomp reads OMP_WAIT_POLICY when it loads, so set it
+  // and restart the program once.
+  if (argc > 1 && std::string(argv[1]) == "train" && !std::getenv("OMP_WAIT_POLICY")) {
+    setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
+    execv("/proc/self/exe", argv);  // returns only on failure: then go on as we are
+  }
   CLI::App app{"sumodrive: sensorimotor RL for urban driving on SUMO"};
   app.require_subcommand(1);
 
@@ -58,6 +77,23 @@ int main(int argc, char** argv) {
   rb->add_option("--seed", render.seed, "episode seed")->default_val(0);
   rb->add_option("--route", render.route, "route index in the config")->default_val(0);
   rb->add_option("--max-frames", render.max_frames, "frame limit")->default_val(3000);
+
+  rb->add_option("--agent", render.agent, "autopilot | ppo:CHECKPOINT")->default_val("autopilot");
+
+  sd::TrainOptions train;
+  auto* tr = app.add_subcommand("train", "train ROACH's PPO expert (checkpoints, CSV logs, resumable)");
+  tr->add_option("--config", train.config_file, "experiment YAML with a ppo: section")->required()->check(CLI::ExistingFile);
+  tr->add_option("--out", train.out_dir, "run folder (last.pt, best.pt, train_log.csv, eval_log.csv)")->required();
+  tr->add_flag("--resume", train.resume, "continue the run in --out from its last.pt");
+  tr->add_option("--updates", train.updates, "stop after this many updates in total (default: ppo.total_steps)");
+  tr->add_flag("--quiet", train.quiet, "no progress lines");
+
+  sd::WorkerOptions worker;
+  auto* wk = app.add_subcommand("ppo-worker", "");  // internal: an env worker of `train` (empty help hides it)
+  wk->add_option("--config", worker.config_file)->required();
+  wk->add_option("--control-fd", worker.control_fd)->required();
+  wk->add_option("--shm-fd", worker.shm_fd)->required();
+  wk->add_option("--slot", worker.slot);
 
   sd::RenderCamsOptions cams;
   auto* rc = app.add_subcommand("render-cams", "PNG frames and a video of one episode through the cameras, with the BEV");
@@ -87,6 +123,8 @@ int main(int argc, char** argv) {
     if (*be) return sd::RunBench(bench);
     if (*rb) return sd::RunRenderBev(render);
     if (*rc) return sd::RunRenderCams(cams);
+    if (*tr) return sd::RunTrain(train);
+    if (*wk) return sd::RunPpoWorker(worker);
   } catch (const sd::ConfigError& e) {
     std::fprintf(stderr, "sumodrive: error: %s\n", e.what());
     return 2;

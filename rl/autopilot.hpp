@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <random>
 
+#include "rl/agent.hpp"
 #include "rl/driving_env.hpp"
 
 namespace sd {
@@ -35,12 +36,12 @@ struct AutopilotConfig {
   double perturb_duration = 2.0;      // s, ramp up then down
 };
 
-class Autopilot {
+class Autopilot final : public Agent {
  public:
   explicit Autopilot(AutopilotConfig config = {}) : config_(config) {}
-  void Reset(std::uint64_t seed);
+  void Reset(std::uint64_t seed) override;
   // ROACH action (acc, steer) for the env's current state.
-  std::array<double, 2> Act(const DrivingEnv& env);
+  std::array<double, 2> Act(const DrivingEnv& env) override;
   double target_speed() const { return target_speed_; }  // m/s, last decision
   // What limited the last target speed (speed_limit, red_light, leader, yield_vehicle, ...).
   const char* reason() const { return reason_; }

@@ -66,6 +66,7 @@ class LibsumoSim final : public TrafficSim {
   void SetEgo(const EgoState& ego, double s) override { impl_->SetEgo(ego, s); }
   void Step() override { impl_->Step(); }
   void Read(WorldState& world) override { impl_->Read(world); }
+  void SetPopulation(int v, int p) override { impl_->SetPopulation(v, p); }
   void Population(int* v, int* p) override { impl_->Population(v, p); }
   std::vector<std::string> FindRoute(const std::string& a, const std::string& b) override {
     return impl_->FindRoute(a, b);

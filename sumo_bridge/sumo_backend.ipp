@@ -158,6 +158,11 @@ class SumoBackend final : public TrafficSim {
     }
   }
 
+  void SetPopulation(int vehicles, int pedestrians) override {
+    config_.vehicles = vehicles;
+    config_.pedestrians = pedestrians;
+  }
+
   void Population(int* vehicles, int* pedestrians) override {
     Api::Activate(conn_);
     *vehicles = Api::Vehicle::getIDCount() - 1;  // without the ego

@@ -58,6 +58,23 @@ struct BevSpec {
 // Default spec (the paper's ROACH numbers).
 inline BevSpec DefaultBevSpec() { return {}; }
 
+// ROACH's layout at another size and resolution: the ego at the same place in metres (8 m
+// above the bottom, centred) and line widths kept in metres (route 3.2 m, stop line 1.2 m,
+// markings 0.4 m), each at least 1 px. E.g. 96 px at 2.5 px/m covers the same 38.4 m.
+inline BevSpec ScaledBevSpec(int size, double pixels_per_meter) {
+  BevSpec s;
+  const double k = pixels_per_meter / s.pixels_per_meter;
+  auto px = [&](int v) { return std::max(1, static_cast<int>(std::lround(v * k))); };
+  s.width = s.height = size;
+  s.pixels_per_meter = pixels_per_meter;
+  s.ego_col = size / 2;
+  s.ego_from_bottom = static_cast<int>(std::lround(8.0 * pixels_per_meter));
+  s.route_width_px = px(s.route_width_px);
+  s.stop_line_width_px = px(s.stop_line_width_px);
+  s.marking_width_px = px(s.marking_width_px);
+  return s;
+}
+
 // Map frame -> BEV pixels for one ego pose (cos/sin computed once).
 class BevFrame {
  public:

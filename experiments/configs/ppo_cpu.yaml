@@ -1,0 +1,30 @@
+# ROACH's PPO expert sized for this 2-core CPU (about two hours of training):
+#   build/sumodrive train --config experiments/configs/ppo_cpu.yaml --out runs/expert [--resume]
+# Changes from the paper (ppo_paper.yaml), and why:
+#  - BEV 96x96 at 2.5 px/m over the same 38.4 m (4x fewer pixels; the convolutions dominate);
+#  - 4 envs x 512 steps per update, 4 epochs, lr 2e-4: 5x fewer gradient passes per sample,
+#    so a higher learning rate; KL stop and lr halving as in ROACH;
+#  - the Beta heads start at Beta(2, 2) (gentle actions around zero) instead of uniform;
+#  - random routes of town01 (the test routes are removed), 0-50 vehicles and 0-50
+#    pedestrians per episode instead of 100-160 / 120-300 (one small town, not six);
+#  - a time budget of 7000 s per invocation (3 M env steps at most) instead of 10 M steps.
+scenario:
+  network: town01
+  random_routes: {count: 200, min_length: 200, max_length: 900, seed: 17}
+traffic: {vehicles: 60, pedestrians: 60}  # evaluation traffic (the demo's)
+bev: {size: 96, pixels_per_meter: 2.5}
+ppo:
+  n_envs: 4
+  n_steps: 512
+  batch_size: 256
+  epochs: 4
+  learning_rate: 2.0e-4
+  init_concentration: 2.0
+  total_steps: 3000000
+  checkpoint_every: 5
+  eval_every: 20
+  threads: 2
+  vehicles: [0, 50]
+  pedestrians: [0, 50]
+  eval: {routes: train, limit: 3, seeds: [0]}
+  time_budget: 7000

@@ -1,0 +1,143 @@
+#include "experiments/train_command.hpp"
+
+#include <torch/torch.h>
+
+#include <filesystem>
+#include <set>
+
+#include "core/config_error.hpp"
+#include "core/metrics.hpp"
+#include "experiments/episode_runner.hpp"
+#include "experiments/route_set.hpp"
+#include "experiments/training_plot.hpp"
+#include "rl/env_worker.hpp"
+#include "rl/ppo_agent.hpp"
+#include "rl/ppo_trainer.hpp"
+
+namespace sd {
+namespace fs = std::filesystem;
+
+EnvConfig TrainingEnvConfig(const ExperimentConfig& config) {
+  EnvConfig env = config.env;
+  const MonitorConfig given = config.env.monitors;
+  env.monitors = DefaultTrainingMonitors();
+  env.monitors.stop_zone_length = given.stop_zone_length;
+  env.monitors.light_distance = given.light_distance;
+  return env;
+}
+
+std::vector<Route> TrainingRoutes(const ExperimentConfig& config, TrafficSim& sim) {
+  std::vector<Route> routes = PlanRoutes(config, sim);
+  std::set<std::vector<std::string>> test;
+  const std::string file =
+      config.routes.file.empty() ? (fs::path(config.network).parent_path() / "routes.yaml").string() : config.routes.file;
+  if (fs::exists(file))
+    for (const RouteSpec& r : ReadRouteFile(file))
+      if (r.split == "test") test.insert(r.edges);
+  std::vector<Route> out;
+  for (Route& r : routes)
+    if (!test.count(r.edges)) out.push_back(std::move(r));
+  return out;
+}
+
+namespace {
+
+// The live policy as an evaluation agent (deterministic action).
+class LivePolicyAgent final : public Agent {
+ public:
+  explicit LivePolicyAgent(RoachPolicy& p) : policy_(p) {}
+  void Reset(std::uint64_t) override {}
+  std::array<double, 2> Act(const DrivingEnv& env) override { return PolicyModeAction(policy_, env.observation()); }
+
+ private:
+  RoachPolicy& policy_;
+};
+
+std::string SelfExe() {
+  std::error_code ec;
+  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) throw std::runtime_error("cannot find this program's path (/proc/self/exe) to start env workers");
+  return p.string();
+}
+
+}  // namespace
+
+int RunTrain(const TrainOptions& opt) {
+  const ExperimentConfig config = LoadExperimentConfig(opt.config_file);
+  torch::Device device = torch::kCPU;
+  if (config.device == "cuda") {
+    if (!torch::cuda::is_available())
+      throw ConfigError(opt.config_file, "ppo.device", "cuda requested but this LibTorch build has no CUDA device",
+                        "use ppo.device: cpu");
+    device = torch::kCUDA;
+  }
+  // The learner's own env: leaderboard scoring for evaluation, and the observation shape.
+  ExperimentConfig eval_config = config;
+  eval_config.env.monitors = DefaultLeaderboardMonitors();
+  eval_config.env.monitors.stop_zone_length = config.env.monitors.stop_zone_length;
+  eval_config.env.monitors.light_distance = config.env.monitors.light_distance;
+  DrivingEnv eval_env(eval_config.env);
+  const std::vector<Route> train_routes = TrainingRoutes(config, eval_env.traffic());
+  if (train_routes.empty())
+    throw ConfigError(opt.config_file, "routes", "no training routes left after removing the town's test routes",
+                      "train on routes: train or random_routes");
+  std::vector<Route> eval_routes;
+  if (config.ppo.eval_every > 0) {
+    eval_config.routes = RouteSource{};
+    eval_config.routes.split = config.train_eval.split;
+    eval_config.routes.limit = config.train_eval.limit;
+    eval_routes = PlanRoutes(eval_config, eval_env.traffic());
+  }
+
+  const Observation& obs = eval_env.observation();
+  TrainerSetup s;
+  s.ppo = config.ppo;
+  s.shape.channels = obs.channels;
+  s.shape.height = obs.height;
+  s.shape.width = obs.width;
+  s.shape.measurements = static_cast<int>(obs.measurements.size());
+  s.device = device;
+  s.out_dir = opt.out_dir;
+  s.resume = opt.resume;
+  s.max_updates = opt.updates;
+  s.quiet = opt.quiet;
+  s.num_routes = static_cast<int>(train_routes.size());
+  s.worker_argv = {SelfExe(), "ppo-worker", "--config", fs::absolute(opt.config_file).string()};
+  s.meta = {{"observation", ObservationMeta(config.env)},
+            {"config", {{"file", fs::absolute(opt.config_file).string()}, {"name", config.name}}},
+            {"training_routes", static_cast<int>(train_routes.size())}};
+  if (!eval_routes.empty())
+    s.evaluate = [&](RoachPolicy& policy) {
+      LivePolicyAgent agent(policy);
+      EvalSummary ev;
+      for (int seed : config.train_eval.seeds)
+        for (const Route& r : eval_routes) {
+          const EpisodeResult e = RunEpisode(eval_env, agent, r, seed);
+          ev.driving_score += e.score.driving_score;
+          ev.route_completion += e.score.route_completion;
+          ev.infraction_score += e.score.infraction_score;
+          ++ev.episodes;
+        }
+      if (ev.episodes > 0) {
+        ev.driving_score /= ev.episodes;
+        ev.route_completion /= ev.episodes;
+        ev.infraction_score /= ev.episodes;
+      }
+      return ev;
+    };
+  s.after_update = [](const std::string& dir) { PlotTrainingCurves(dir); };
+  if (!opt.quiet)
+    std::fprintf(stderr, "sumodrive train: %s, %d training routes, %d eval routes, %d workers, %s, %s\n",
+                 config.name.c_str(), s.num_routes, static_cast<int>(eval_routes.size()), s.ppo.n_envs,
+                 s.shape.Describe().c_str(), device.str().c_str());
+  return TrainPpo(s);
+}
+
+int RunPpoWorker(const WorkerOptions& opt) {
+  const ExperimentConfig config = LoadExperimentConfig(opt.config_file);
+  const EnvConfig env = TrainingEnvConfig(config);
+  return RunEnvWorker(
+      env, [&](TrafficSim& sim) { return TrainingRoutes(config, sim); }, opt.control_fd, opt.shm_fd);
+}
+
+}  // namespace sd

@@ -1,0 +1,35 @@
+// `sumodrive train`: ROACH's PPO on a config's town and routes (rl/ppo_trainer.hpp), with
+// env workers that are this same program (`sumodrive ppo-worker`, one SUMO per process),
+// in-process evaluation between updates (leaderboard scoring on held-out routes, for
+// best.pt) and a learning-curve plot. Training routes never include the town's test routes.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/route.hpp"
+#include "core/traffic_sim.hpp"
+#include "experiments/experiment_config.hpp"
+
+namespace sd {
+
+struct TrainOptions {
+  std::string config_file, out_dir;
+  bool resume = false;
+  long updates = -1;  // stop after this many updates in total (tests); -1: ppo.total_steps
+  bool quiet = false;
+};
+int RunTrain(const TrainOptions& options);
+
+struct WorkerOptions {
+  std::string config_file;
+  int control_fd = -1, shm_fd = -1, slot = 0;
+};
+int RunPpoWorker(const WorkerOptions& options);
+
+// The env a training worker runs: the config's env with ROACH's training terminations.
+EnvConfig TrainingEnvConfig(const ExperimentConfig& config);
+// The config's routes without any route that equals one of the town's test routes.
+std::vector<Route> TrainingRoutes(const ExperimentConfig& config, TrafficSim& sim);
+
+}  // namespace sd

@@ -1,0 +1,63 @@
+#include "rl/ppo_agent.hpp"
+
+#include <torch/torch.h>
+
+#include "core/config_error.hpp"
+#include "rl/policy_checkpoint.hpp"
+
+namespace sd {
+
+struct PpoAgent::Impl {
+  RoachPolicy policy{nullptr};
+  PolicyCheckpoint ckpt;
+};
+
+PpoAgent::PpoAgent(const std::string& checkpoint, int threads) : impl_(std::make_unique<Impl>()), path_(checkpoint) {
+  at::set_num_threads(threads);
+  impl_->policy = LoadPolicyForInference(checkpoint, torch::kCPU, &impl_->ckpt);
+}
+
+PpoAgent::~PpoAgent() = default;
+
+const nlohmann::json& PpoAgent::meta() const { return impl_->ckpt.meta; }
+
+std::array<double, 2> PpoAgent::Act(const DrivingEnv& env) {
+  const Observation& obs = env.observation();
+  const PolicyShape& shape = impl_->policy->shape();
+  if (obs.channels != shape.channels || obs.height != shape.height || obs.width != shape.width ||
+      static_cast<int>(obs.measurements.size()) != shape.measurements)
+    throw ConfigError(path_, "checkpoint shape",
+                      "was trained for " + shape.Describe() + ", the env gives " + std::to_string(obs.channels) + "x" +
+                          std::to_string(obs.height) + "x" + std::to_string(obs.width) + " BEV, " +
+                          std::to_string(obs.measurements.size()) + " measurements",
+                      "evaluate with the observation settings stored in the checkpoint");
+  return PolicyModeAction(impl_->policy, obs);
+}
+
+nlohmann::json ObservationMeta(const EnvConfig& env) {
+  return {{"sources", env.observation.sources},
+          {"bev", {{"width", env.bev.width}, {"height", env.bev.height},
+                   {"pixels_per_meter", env.bev.pixels_per_meter}, {"ego_col", env.bev.ego_col},
+                   {"ego_from_bottom", env.bev.ego_from_bottom}, {"route_width_px", env.bev.route_width_px},
+                   {"stop_line_width_px", env.bev.stop_line_width_px},
+                   {"marking_width_px", env.bev.marking_width_px}}}};
+}
+
+void ApplyCheckpointObservation(const nlohmann::json& meta, EnvConfig& env) {
+  if (!meta.contains("observation")) return;
+  const nlohmann::json& o = meta.at("observation");
+  env.observation.sources = o.at("sources").get<std::map<std::string, std::string>>();
+  const nlohmann::json& b = o.at("bev");
+  env.bev.width = b.at("width").get<int>();
+  env.bev.height = b.at("height").get<int>();
+  env.bev.pixels_per_meter = b.at("pixels_per_meter").get<double>();
+  env.bev.ego_col = b.at("ego_col").get<int>();
+  env.bev.ego_from_bottom = b.at("ego_from_bottom").get<int>();
+  env.bev.route_width_px = b.at("route_width_px").get<int>();
+  env.bev.stop_line_width_px = b.at("stop_line_width_px").get<int>();
+  env.bev.marking_width_px = b.at("marking_width_px").get<int>();
+  env.observation.height = env.bev.height;
+  env.observation.width = env.bev.width;
+}
+
+}  // namespace sd

@@ -1,0 +1,44 @@
+// PpoConfig: every hyperparameter of ROACH's PPO (SPEC.md "PPO") and of the training run
+// around it (env count, rollout length, checkpoints, evaluation, traffic per episode). The
+// defaults are the paper's; experiments/configs/ppo_cpu.yaml sizes them for a 2-core CPU.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+namespace sd {
+
+struct PpoConfig {
+  // Optimisation (ROACH).
+  double learning_rate = 1e-5;
+  double adam_eps = 1e-5;
+  int n_steps = 2048;    // rollout steps per env per update
+  int batch_size = 256;  // minibatch
+  int epochs = 20;
+  double gamma = 0.99;
+  double gae_lambda = 0.9;
+  double clip_range = 0.2;
+  double value_coef = 0.5;
+  double entropy_coef = 0.01;
+  double exploration_coef = 0.05;
+  double max_grad_norm = 0.5;
+  double target_kl = 0.015;    // stop an update's epochs when the mean KL exceeds this
+  int kl_stops_per_halving = 8;  // halve the learning rate after every this many KL stops
+  int exploration_horizon = 100;  // steps before a termination that get exploration suggestions
+  bool normalize_advantage = true;
+  double init_concentration = 1.0;  // initial Beta alpha = beta
+
+  // The run.
+  int n_envs = 6;
+  std::int64_t total_steps = 10'000'000;  // env steps
+  int checkpoint_every = 10;              // updates; episodes restart on these boundaries
+  int eval_every = 20;                    // updates (0 = never)
+  int threads = 2;                        // LibTorch intra-op threads
+  std::uint64_t seed = 0;
+  std::array<int, 2> vehicles = {100, 160};     // background vehicles per episode, uniform [min, max]
+  std::array<int, 2> pedestrians = {120, 300};  // pedestrians per episode
+  double worker_timeout = 120.0;                // s without a reply before a worker is killed and replaced
+  double time_budget = 0;                       // s of training wall time per invocation (0 = none)
+};
+
+}  // namespace sd

@@ -1,0 +1,112 @@
+#include "rl/ppo_update.hpp"
+
+#include <algorithm>
+
+namespace sd {
+
+PpoMinibatch Gather(const RolloutBuffer& r, const torch::Tensor& idx) {
+  auto flat = [&](const torch::Tensor& x) {
+    auto sizes = x.sizes().vec();
+    std::vector<int64_t> shape = {sizes[0] * sizes[1]};
+    shape.insert(shape.end(), sizes.begin() + 2, sizes.end());
+    return x.reshape(shape).index_select(0, idx);
+  };
+  PpoMinibatch mb;
+  mb.bev = flat(r.bev);
+  mb.measurements = flat(r.measurements);
+  mb.actions = flat(r.actions);
+  mb.log_probs = flat(r.log_probs);
+  mb.advantages = flat(r.advantages);
+  mb.returns = flat(r.returns);
+  mb.old_alpha = flat(r.old_alpha);
+  mb.old_beta = flat(r.old_beta);
+  mb.explore_alpha = flat(r.explore_alpha);
+  mb.explore_beta = flat(r.explore_beta);
+  mb.explore_mask = flat(r.explore_mask);
+  return mb;
+}
+
+PpoLossTerms PpoLoss(RoachPolicy& policy, const PpoMinibatch& mb, const PpoConfig& c) {
+  const PolicyOutput out = policy->Forward(mb.bev, mb.measurements);
+  const torch::Tensor log_prob = out.dist.LogProb(mb.actions).sum(1);
+  torch::Tensor adv = mb.advantages;
+  if (c.normalize_advantage && adv.numel() > 1) adv = (adv - adv.mean()) / (adv.std() + 1e-8);
+  const torch::Tensor ratio = torch::exp(log_prob - mb.log_probs);
+  const torch::Tensor s1 = ratio * adv;
+  const torch::Tensor s2 = torch::clamp(ratio, 1.0 - c.clip_range, 1.0 + c.clip_range) * adv;
+  PpoLossTerms t;
+  t.policy = -torch::min(s1, s2).mean();
+  t.value = torch::mse_loss(out.value, mb.returns);
+  t.entropy = out.dist.Entropy().sum(1).mean();
+  const BetaDistribution suggested{mb.explore_alpha, mb.explore_beta};
+  t.exploration = (BetaKl(out.dist, suggested) * mb.explore_mask).sum(1).mean();
+  t.total = t.policy + c.value_coef * t.value - c.entropy_coef * t.entropy + c.exploration_coef * t.exploration;
+  {
+    torch::NoGradGuard no_grad;
+    const BetaDistribution old{mb.old_alpha, mb.old_beta};
+    t.kl = BetaKl(old, BetaDistribution{out.dist.alpha.detach(), out.dist.beta.detach()}).sum(1).mean();
+    t.clip_fraction = ((ratio.detach() - 1).abs() > c.clip_range).to(torch::kFloat32).mean();
+  }
+  return t;
+}
+
+PpoUpdateStats PpoUpdate(RoachPolicy& policy, torch::optim::Adam& optimizer, RolloutBuffer& rollout,
+                         const PpoConfig& c, at::Generator& gen) {
+  PpoUpdateStats st;
+  const torch::Tensor valid_idx =
+      rollout.valid.reshape({-1}).nonzero().squeeze(1).to(torch::kCPU, torch::kLong);
+  const int64_t n = valid_idx.size(0);
+  if (n == 0) return st;
+  const int64_t bs = std::max<int64_t>(1, std::min<int64_t>(c.batch_size, n));
+  const torch::Device device = rollout.values.device();
+  int batches = 0;
+  for (int epoch = 0; epoch < c.epochs; ++epoch) {
+    const torch::Tensor perm = valid_idx.index_select(0, torch::randperm(n, gen, torch::kLong));
+    double kl_sum = 0;
+    int kl_count = 0;
+    for (int64_t start = 0; start + bs <= n; start += bs) {
+      const torch::Tensor idx = perm.slice(0, start, std::min(start + bs, n)).to(device);
+      const PpoMinibatch mb = Gather(rollout, idx);
+      PpoLossTerms t = PpoLoss(policy, mb, c);
+      optimizer.zero_grad();
+      t.total.backward();
+      torch::nn::utils::clip_grad_norm_(policy->parameters(), c.max_grad_norm);
+      optimizer.step();
+      st.policy_loss += t.policy.item<double>();
+      st.value_loss += t.value.item<double>();
+      st.entropy += t.entropy.item<double>();
+      st.exploration_loss += t.exploration.item<double>();
+      st.clip_fraction += t.clip_fraction.item<double>();
+      const double kl = t.kl.item<double>();
+      st.kl += kl;
+      kl_sum += kl;
+      ++kl_count;
+      ++batches;
+      st.samples += idx.size(0);
+    }
+    st.epochs = epoch + 1;
+    if (c.target_kl > 0 && kl_count > 0 && kl_sum / kl_count > c.target_kl) {
+      st.kl_stop = true;
+      break;
+    }
+  }
+  if (batches > 0) {
+    st.policy_loss /= batches;
+    st.value_loss /= batches;
+    st.entropy /= batches;
+    st.exploration_loss /= batches;
+    st.kl /= batches;
+    st.clip_fraction /= batches;
+  }
+  {
+    torch::NoGradGuard no_grad;
+    const torch::Tensor mask = rollout.valid.reshape({-1}) > 0;
+    const torch::Tensor v = rollout.values.reshape({-1}).masked_select(mask);
+    const torch::Tensor r = rollout.returns.reshape({-1}).masked_select(mask);
+    const double var_r = r.var().item<double>();
+    st.explained_variance = var_r > 0 ? 1.0 - (r - v).var().item<double>() / var_r : 0.0;
+  }
+  return st;
+}
+
+}  // namespace sd

@@ -1,0 +1,41 @@
+// One PPO update (SPEC.md "PPO"): `epochs` passes of shuffled minibatches over a rollout,
+// clipped surrogate + value loss + entropy bonus + ROACH's exploration loss, gradient-norm
+// clipping, and an early stop of the remaining epochs when the mean KL(old || new) of an
+// epoch exceeds target_kl. Minibatch order comes from `gen`, so an update is reproducible.
+#pragma once
+
+#include <torch/torch.h>
+
+#include "rl/policy_network.hpp"
+#include "rl/ppo_config.hpp"
+#include "rl/rollout_buffer.hpp"
+
+namespace sd {
+
+struct PpoLossTerms {
+  torch::Tensor total, policy, value, entropy, exploration;  // scalars; entropy is the mean entropy
+  torch::Tensor kl;                                           // mean KL(old || new), no grad
+  torch::Tensor clip_fraction;
+};
+
+struct PpoMinibatch {
+  torch::Tensor bev, measurements, actions, log_probs, advantages, returns, old_alpha, old_beta;
+  torch::Tensor explore_alpha, explore_beta, explore_mask;
+};
+
+// The minibatch of `rollout` at flat indices `idx` (into T x N).
+PpoMinibatch Gather(const RolloutBuffer& rollout, const torch::Tensor& idx);
+PpoLossTerms PpoLoss(RoachPolicy& policy, const PpoMinibatch& mb, const PpoConfig& config);
+
+struct PpoUpdateStats {
+  double policy_loss = 0, value_loss = 0, entropy = 0, exploration_loss = 0, kl = 0, clip_fraction = 0;
+  double explained_variance = 0;
+  int epochs = 0;          // epochs run
+  bool kl_stop = false;    // stopped early on KL
+  long samples = 0;        // minibatch samples processed (for samples/s)
+};
+
+PpoUpdateStats PpoUpdate(RoachPolicy& policy, torch::optim::Adam& optimizer, RolloutBuffer& rollout,
+                         const PpoConfig& config, at::Generator& gen);
+
+}  // namespace sd

@@ -1,0 +1,206 @@
+#include "rl/vec_env.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/mman.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <new>
+#include <stdexcept>
+
+namespace sd {
+
+VecEnv::VecEnv(std::vector<std::string> worker_argv, int n, ObservationShape shape, double timeout)
+    : argv_(std::move(worker_argv)), shape_(shape), timeout_(timeout), workers_(static_cast<std::size_t>(n)) {
+  signal(SIGPIPE, SIG_IGN);  // a dead worker's socket must give EPIPE, not kill the learner
+  for (int i = 0; i < n; ++i) Spawn(i);
+  std::vector<int> all;
+  for (int i = 0; i < n; ++i) all.push_back(i);
+  // Wait for every worker's hello.
+  for (int i : all) {
+    pollfd p{workers_[i].control, POLLIN, 0};
+    char c = 0;
+    const int r = poll(&p, 1, static_cast<int>(timeout_ * 1000));
+    if (r <= 0 || ::read(workers_[i].control, &c, 1) != 1 || c != 'H') {
+      const std::string msg = c == 'E' ? workers_[i].slot->message : "no answer";
+      for (int k = 0; k < n; ++k) Kill(k);
+      throw std::runtime_error("env worker " + std::to_string(i) + " failed to start: " + msg);
+    }
+  }
+}
+
+VecEnv::~VecEnv() {
+  for (int i = 0; i < size(); ++i) {
+    Worker& w = workers_[i];
+    if (w.control >= 0) {
+      const char q = 'Q';
+      (void)!::write(w.control, &q, 1);
+    }
+  }
+  for (int i = 0; i < size(); ++i) Kill(i);
+}
+
+void VecEnv::Spawn(int i) {
+  Worker& w = workers_[i];
+  int sv[2];
+  if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0) throw std::runtime_error("socketpair failed");
+  w.shm = memfd_create("sumodrive-worker", MFD_CLOEXEC);
+  if (w.shm < 0) throw std::runtime_error("memfd_create failed");
+  w.bytes = WorkerSlotBytes(shape_.channels, shape_.height, shape_.width);
+  if (ftruncate(w.shm, static_cast<off_t>(w.bytes)) != 0) throw std::runtime_error("ftruncate failed");
+  void* mem = mmap(nullptr, w.bytes, PROT_READ | PROT_WRITE, MAP_SHARED, w.shm, 0);
+  if (mem == MAP_FAILED) throw std::runtime_error("mmap failed");
+  w.slot = new (mem) WorkerSlot();
+  w.slot->channels = shape_.channels;
+  w.slot->height = shape_.height;
+  w.slot->width = shape_.width;
+  w.slot->measurements = shape_.measurements;
+  w.bev = static_cast<std::uint8_t*>(mem) + WorkerBevOffset();
+
+  std::vector<std::string> args = argv_;
+  args.insert(args.end(), {"--control-fd", "3", "--shm-fd", "4", "--slot", std::to_string(i)});
+  std::vector<char*> cargs;
+  for (auto& a : args) cargs.push_back(a.data());
+  cargs.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    // Child: only async-signal-safe calls until exec.
+    if (dup2(sv[1], 3) < 0 || dup2(w.shm, 4) < 0) _exit(127);
+    execv(cargs[0], cargs.data());
+    _exit(127);
+  }
+  close(sv[1]);
+  w.control = sv[0];
+  w.pid = pid;
+}
+
+void VecEnv::Kill(int i) {
+  Worker& w = workers_[i];
+  if (w.pid > 0) {
+    // Give a quitting worker a moment, then make sure.
+    for (int k = 0; k < 50; ++k) {
+      if (waitpid(w.pid, nullptr, WNOHANG) == w.pid) {
+        w.pid = -1;
+        break;
+      }
+      if (k == 0) continue;
+      if (k == 10) ::kill(w.pid, SIGKILL);
+      usleep(10000);
+    }
+    if (w.pid > 0) {
+      ::kill(w.pid, SIGKILL);
+      waitpid(w.pid, nullptr, 0);
+      w.pid = -1;
+    }
+  }
+  if (w.control >= 0) close(w.control);
+  if (w.slot) munmap(w.slot, w.bytes);
+  if (w.shm >= 0) close(w.shm);
+  w = Worker{};
+}
+
+void VecEnv::Restart(int i, const std::string& why) {
+  std::fprintf(stderr, "sumodrive: env worker %d (pid %d) %s; restarting it, its episode is dropped\n", i,
+               static_cast<int>(workers_[i].pid), why.c_str());
+  if (workers_[i].pid > 0) ::kill(workers_[i].pid, SIGKILL);
+  Kill(i);
+  Spawn(i);
+  ++restarts_;
+  pollfd p{workers_[i].control, POLLIN, 0};
+  char c = 0;
+  if (poll(&p, 1, static_cast<int>(timeout_ * 1000)) <= 0 || ::read(workers_[i].control, &c, 1) != 1 || c != 'H')
+    throw std::runtime_error("env worker " + std::to_string(i) + " could not be restarted: " +
+                             (c == 'E' ? workers_[i].slot->message : "no answer"));
+}
+
+std::vector<char> VecEnv::Exchange(const std::vector<int>& ids, char cmd) {
+  std::vector<char> reply(ids.size(), 0);
+  for (std::size_t k = 0; k < ids.size(); ++k)
+    if (::write(workers_[ids[k]].control, &cmd, 1) != 1) reply[k] = 'D';
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_);
+  while (true) {
+    std::vector<pollfd> fds;
+    std::vector<std::size_t> which;
+    for (std::size_t k = 0; k < ids.size(); ++k)
+      if (reply[k] == 0) {
+        fds.push_back({workers_[ids[k]].control, POLLIN, 0});
+        which.push_back(k);
+      }
+    if (fds.empty()) break;
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) {
+      for (std::size_t k : which) reply[k] = 'D';
+      break;
+    }
+    const int r = poll(fds.data(), fds.size(), static_cast<int>(left.count()));
+    if (r < 0 && errno == EINTR) continue;
+    for (std::size_t j = 0; j < fds.size(); ++j) {
+      if (!(fds[j].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+      char c = 0;
+      const ssize_t n = ::read(fds[j].fd, &c, 1);
+      reply[which[j]] = n == 1 ? c : 'D';
+    }
+  }
+  return reply;
+}
+
+std::vector<bool> VecEnv::Reset(const std::vector<int>& envs, const std::vector<EpisodeSpec>& specs) {
+  std::vector<bool> restarted(envs.size(), false);
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    std::vector<int> todo;
+    std::vector<std::size_t> pos;
+    for (std::size_t k = 0; k < envs.size(); ++k) {
+      if (attempt == 1 && !restarted[k]) continue;
+      WorkerSlot& s = *workers_[envs[k]].slot;
+      s.seed = specs[k].seed;
+      s.route = specs[k].route;
+      s.vehicles = specs[k].vehicles;
+      s.pedestrians = specs[k].pedestrians;
+      todo.push_back(envs[k]);
+      pos.push_back(k);
+    }
+    if (todo.empty()) break;
+    const std::vector<char> reply = Exchange(todo, 'R');
+    bool again = false;
+    for (std::size_t j = 0; j < todo.size(); ++j) {
+      if (reply[j] == 'K') continue;
+      if (reply[j] == 'E') throw std::runtime_error("env worker " + std::to_string(todo[j]) +
+                                                    " failed to reset: " + workers_[todo[j]].slot->message);
+      if (attempt == 1) throw std::runtime_error("env worker " + std::to_string(todo[j]) + " died twice in a reset");
+      Restart(todo[j], "died during a reset");
+      restarted[pos[j]] = true;
+      again = true;
+    }
+    if (!again) break;
+  }
+  return restarted;
+}
+
+std::vector<bool> VecEnv::Step(const std::vector<std::array<float, 2>>& actions) {
+  std::vector<int> ids;
+  for (int i = 0; i < size(); ++i) {
+    workers_[i].slot->action[0] = actions[i][0];
+    workers_[i].slot->action[1] = actions[i][1];
+    ids.push_back(i);
+  }
+  const std::vector<char> reply = Exchange(ids, 'S');
+  std::vector<bool> died(ids.size(), false);
+  for (int i = 0; i < size(); ++i) {
+    if (reply[i] == 'K') continue;
+    if (reply[i] == 'E')
+      throw std::runtime_error("env worker " + std::to_string(i) + " failed to step: " + workers_[i].slot->message);
+    Restart(i, "died or stopped answering during a step");
+    died[i] = true;
+  }
+  return died;
+}
+
+}  // namespace sd

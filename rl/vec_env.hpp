@@ -1,0 +1,72 @@
+// VecEnv: N env worker processes (see env_worker.hpp) stepped in lock-step by the learner.
+// Each worker is a fresh process (fork + exec of `worker_argv`, plus "--control-fd 3
+// --shm-fd 4"); its observation lives in a shared-memory slot the learner reads in place. A
+// worker that dies or stops answering within `timeout` seconds is killed and restarted; the
+// call reports it so the learner can drop that worker's episode.
+#pragma once
+
+#include <sys/types.h>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "rl/env_worker.hpp"
+
+namespace sd {
+
+struct EpisodeSpec {
+  std::uint64_t seed = 0;
+  int route = 0;
+  int vehicles = 0, pedestrians = 0;
+};
+
+struct ObservationShape {
+  int channels = 15, height = 192, width = 192, measurements = 6;
+};
+
+class VecEnv {
+ public:
+  VecEnv(std::vector<std::string> worker_argv, int n, ObservationShape shape, double timeout = 120.0);
+  ~VecEnv();
+  VecEnv(const VecEnv&) = delete;
+  VecEnv& operator=(const VecEnv&) = delete;
+
+  int size() const { return static_cast<int>(workers_.size()); }
+  // Resets the listed envs (in parallel). Returns, per listed env, whether its worker was
+  // restarted on the way (the reset is then retried on the fresh worker).
+  std::vector<bool> Reset(const std::vector<int>& envs, const std::vector<EpisodeSpec>& specs);
+  // Steps every env with its action (acc, steer in [-1, 1]). Returns per env true when its
+  // worker died during the step and was restarted (its slot then holds no valid result).
+  std::vector<bool> Step(const std::vector<std::array<float, 2>>& actions);
+
+  const WorkerSlot& slot(int i) const { return *workers_[i].slot; }
+  const std::uint8_t* bev(int i) const { return workers_[i].bev; }
+  pid_t pid(int i) const { return workers_[i].pid; }
+  int restarts() const { return restarts_; }
+
+ private:
+  struct Worker {
+    pid_t pid = -1;
+    int control = -1;  // learner's end of the socket pair
+    int shm = -1;      // memfd
+    WorkerSlot* slot = nullptr;
+    std::uint8_t* bev = nullptr;
+    std::size_t bytes = 0;
+  };
+  void Spawn(int i);
+  void Kill(int i);
+  void Restart(int i, const std::string& why);
+  // Sends `cmd` to the listed workers and waits for each answer; returns per listed worker
+  // 'K', 'E' (error: message in the slot) or 'D' (died / timed out).
+  std::vector<char> Exchange(const std::vector<int>& ids, char cmd);
+
+  std::vector<std::string> argv_;
+  ObservationShape shape_;
+  double timeout_;
+  std::vector<Worker> workers_;
+  int restarts_ = 0;
+};
+
+}  // namespace sd
