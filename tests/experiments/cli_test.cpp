@@ -10,36 +10,15 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli_run.hpp"
+
 namespace {
 namespace fs = std::filesystem;
 
-struct RunResult {
-  int status = -1;
-  std::string output;  // stdout + stderr
-};
-
-RunResult Sumodrive(const std::string& args) {
-  const std::string cmd = std::string(SD_BINARY_DIR) + "/sumodrive " + args + " 2>&1";
-  RunResult r;
-  std::FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) r.output += buf.data();
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
-
-fs::path TempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("sumodrive_cli_test_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-fs::path Write(const fs::path& file, const std::string& text) {
-  std::ofstream(file) << text;
-  return file;
-}
+using sd_test::RunResult;
+using sd_test::Sumodrive;
+using sd_test::TempDir;
+using sd_test::Write;
 
 const std::string kSource = SD_SOURCE_DIR;
 

@@ -1,0 +1,43 @@
+// Helpers of the end-to-end tests: run the built sumodrive program, fresh temp folders.
+#pragma once
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace sd_test {
+namespace fs = std::filesystem;
+
+struct RunResult {
+  int status = -1;
+  std::string output;  // stdout + stderr
+};
+
+inline RunResult Sumodrive(const std::string& args) {
+  const std::string cmd = std::string(SD_BINARY_DIR) + "/sumodrive " + args + " 2>&1";
+  RunResult r;
+  std::FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p)) r.output += buf.data();
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+inline fs::path TempDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("sumodrive_cli_test_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+inline fs::path Write(const fs::path& file, const std::string& text) {
+  std::ofstream(file) << text;
+  return file;
+}
+
+}  // namespace sd_test

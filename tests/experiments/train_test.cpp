@@ -1,0 +1,132 @@
+// End-to-end tests of `sumodrive train` on the real stack (worker processes with libsumo on
+// town01, LibTorch): resume equivalence, refusal of mismatched runs, the PPO agent in
+// `batch`, and a worker killed mid-rollout being replaced.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <vector>
+
+#include "cli_run.hpp"
+#include "rl/vec_env.hpp"
+
+namespace {
+namespace fs = std::filesystem;
+using sd_test::Sumodrive;
+using sd_test::TempDir;
+using sd_test::Write;
+
+const std::string kTiny = std::string(SD_SOURCE_DIR) + "/tests/rl/data/ppo_tiny.yaml";
+
+std::vector<std::vector<std::string>> ReadCsv(const fs::path& p) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(p);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+std::string Column(const std::vector<std::vector<std::string>>& rows, std::size_t row, const std::string& name) {
+  for (std::size_t k = 0; k < rows[0].size(); ++k)
+    if (rows[0][k] == name) return rows.at(row).at(k);
+  return "?";
+}
+
+TEST(Train, StopAndResumeGivesTheSameParametersAsOneRun) {
+  const fs::path a = TempDir("train_a"), b = TempDir("train_b");
+  auto r = Sumodrive("train --quiet --config " + kTiny + " --out " + (a / "run").string() + " --updates 3");
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = Sumodrive("train --quiet --config " + kTiny + " --out " + (b / "run").string() + " --updates 2");
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = Sumodrive("train --quiet --config " + kTiny + " --out " + (b / "run").string() + " --updates 3 --resume");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto ra = ReadCsv(a / "run" / "train_log.csv"), rb = ReadCsv(b / "run" / "train_log.csv");
+  ASSERT_EQ(ra.size(), 4u);  // header + 3 updates
+  ASSERT_EQ(rb.size(), 4u);
+  for (std::size_t u = 1; u <= 3; ++u) {
+    EXPECT_EQ(Column(ra, u, "params_hash"), Column(rb, u, "params_hash")) << "update " << u;
+    EXPECT_EQ(Column(ra, u, "env_steps"), Column(rb, u, "env_steps"));
+  }
+  EXPECT_NE(Column(ra, 1, "params_hash"), Column(ra, 3, "params_hash"));  // it did learn something
+  for (const char* f : {"last.pt", "best.pt", "learning_curve.png"}) EXPECT_TRUE(fs::exists(a / "run" / f)) << f;
+  // A second run into the same folder without --resume is refused.
+  r = Sumodrive("train --quiet --config " + kTiny + " --out " + (a / "run").string() + " --updates 1");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("--resume"), std::string::npos) << r.output;
+}
+
+TEST(Train, ResumeWithAnotherObservationIsRefusedWithTheDifference) {
+  const fs::path d = TempDir("train_mismatch");
+  auto r = Sumodrive("train --quiet --config " + kTiny + " --out " + (d / "run").string() + " --updates 1");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(kTiny);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  text += "observation: {stop_zone: off}\n";
+  const fs::path other = Write(d / "other.yaml", text);
+  r = Sumodrive("train --quiet --config " + other.string() + " --out " + (d / "run").string() + " --updates 2 --resume");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("15x48x48"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("11x48x48"), std::string::npos) << r.output;
+}
+
+TEST(Train, BatchEvaluatesAPpoCheckpointWithItsObservation) {
+  const fs::path d = TempDir("train_batch");
+  auto r = Sumodrive("train --quiet --config " + kTiny + " --out " + (d / "run").string() + " --updates 1");
+  ASSERT_EQ(r.status, 0) << r.output;
+  // A short route and a low timeout keep the untrained policy's episode short.
+  const fs::path cfg = Write(d / "eval.yaml",
+                             "scenario: {network: town01, routes: test, route_limit: 1}\n"
+                             "traffic: {vehicles: 5, pedestrians: 5}\nseeds: [0]\n");
+  r = Sumodrive("batch --quiet --config " + cfg.string() + " --agent ppo:" + (d / "run" / "last.pt").string() +
+                " --out " + (d / "eval").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(d / "eval" / "summary.json");
+  const auto s = nlohmann::json::parse(in);
+  EXPECT_EQ(s["agent"].get<std::string>().rfind("ppo:", 0), 0u);
+  ASSERT_EQ(s["episodes"].size(), 1u);
+  EXPECT_GT(s["episodes"][0]["steps"].get<long>(), 0);
+  // A damaged checkpoint is refused before any episode.
+  const fs::path cut = d / "cut.pt";
+  {
+    std::ifstream f(d / "run" / "last.pt", std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(f)), {});
+    std::ofstream(cut, std::ios::binary) << bytes.substr(0, 4000);
+  }
+  r = Sumodrive("batch --quiet --config " + cfg.string() + " --agent ppo:" + cut.string() + " --out " +
+                (d / "eval2").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("cut.pt"), std::string::npos) << r.output;
+}
+
+TEST(VecEnv, AWorkerKilledMidRolloutIsReplaced) {
+  sd::ObservationShape shape{15, 48, 48, 6};
+  sd::VecEnv venv({std::string(SD_BINARY_DIR) + "/sumodrive", "ppo-worker", "--config", kTiny}, 2, shape, 60.0);
+  venv.Reset({0, 1}, {{1, 0, 2, 2}, {2, 1, 2, 2}});
+  std::vector<std::array<float, 2>> go = {{{0.5f, 0.f}}, {{0.5f, 0.f}}};
+  for (int k = 0; k < 5; ++k) {
+    const auto died = venv.Step(go);
+    EXPECT_FALSE(died[0] || died[1]);
+  }
+  const long tick1 = venv.slot(1).tick;
+  const pid_t old = venv.pid(0);
+  ASSERT_EQ(::kill(old, SIGKILL), 0);
+  const auto died = venv.Step(go);
+  EXPECT_TRUE(died[0]);
+  EXPECT_FALSE(died[1]);
+  EXPECT_EQ(venv.restarts(), 1);
+  EXPECT_NE(venv.pid(0), old);
+  EXPECT_EQ(venv.slot(1).tick, tick1 + 1);  // the other worker went on
+  venv.Reset({0}, {{3, 2, 2, 2}});
+  EXPECT_EQ(venv.slot(0).tick, 0);
+  EXPECT_FALSE(venv.Step(go)[0]);
+  EXPECT_EQ(venv.slot(0).tick, 1);
+}
+
+}  // namespace
