@@ -88,6 +88,11 @@ int main(int argc, char** argv) {
   tr->add_option("--updates", train.updates, "stop after this many updates in total (default: ppo.total_steps)");
   tr->add_flag("--quiet", train.quiet, "no progress lines");
 
+  std::string export_in, export_out;
+  auto* ex = app.add_subcommand("export-policy", "copy a PPO checkpoint without its optimiser state (a few MB)");
+  ex->add_option("--ckpt", export_in, "checkpoint (last.pt or best.pt)")->required()->check(CLI::ExistingFile);
+  ex->add_option("--out", export_out, "output .pt")->required();
+
   sd::WorkerOptions worker;
   auto* wk = app.add_subcommand("ppo-worker", "");  // internal: an env worker of `train` (empty help hides it)
   wk->add_option("--config", worker.config_file)->required();
@@ -125,6 +130,7 @@ int main(int argc, char** argv) {
     if (*rc) return sd::RunRenderCams(cams);
     if (*tr) return sd::RunTrain(train);
     if (*wk) return sd::RunPpoWorker(worker);
+    if (*ex) return sd::RunExportPolicy(export_in, export_out);
   } catch (const sd::ConfigError& e) {
     std::fprintf(stderr, "sumodrive: error: %s\n", e.what());
     return 2;

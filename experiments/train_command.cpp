@@ -11,6 +11,7 @@
 #include "experiments/route_set.hpp"
 #include "experiments/training_plot.hpp"
 #include "rl/env_worker.hpp"
+#include "rl/policy_checkpoint.hpp"
 #include "rl/ppo_agent.hpp"
 #include "rl/ppo_trainer.hpp"
 
@@ -131,6 +132,12 @@ int RunTrain(const TrainOptions& opt) {
                  config.name.c_str(), s.num_routes, static_cast<int>(eval_routes.size()), s.ppo.n_envs,
                  s.shape.Describe().c_str(), device.str().c_str());
   return TrainPpo(s);
+}
+
+int RunExportPolicy(const std::string& in, const std::string& out) {
+  ExportPolicy(in, out);
+  std::fprintf(stderr, "%s -> %s (%.1f MB)\n", in.c_str(), out.c_str(), fs::file_size(out) / 1e6);
+  return 0;
 }
 
 int RunPpoWorker(const WorkerOptions& opt) {

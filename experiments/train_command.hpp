@@ -21,6 +21,9 @@ struct TrainOptions {
 };
 int RunTrain(const TrainOptions& options);
 
+// `sumodrive export-policy`: a checkpoint without its optimiser state.
+int RunExportPolicy(const std::string& in, const std::string& out);
+
 struct WorkerOptions {
   std::string config_file;
   int control_fd = -1, shm_fd = -1, slot = 0;

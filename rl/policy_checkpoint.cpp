@@ -148,4 +148,11 @@ RoachPolicy LoadPolicyForInference(const std::string& path, torch::Device device
   return policy;
 }
 
+void ExportPolicy(const std::string& in, const std::string& out) {
+  PolicyCheckpoint c;
+  RoachPolicy policy = LoadPolicyForInference(in, torch::kCPU, &c);
+  c.torch_rng = torch::Tensor();
+  SavePolicyCheckpoint(out, policy, nullptr, c);
+}
+
 }  // namespace sd

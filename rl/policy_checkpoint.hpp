@@ -38,6 +38,9 @@ PolicyCheckpoint ReadCheckpointMeta(const std::string& path);
 PolicyCheckpoint LoadPolicyCheckpoint(const std::string& path, RoachPolicy& policy,
                                       torch::optim::Optimizer* optimizer = nullptr);
 
+// Writes `in`'s policy and metadata without the optimiser state (a shippable model).
+void ExportPolicy(const std::string& in, const std::string& out);
+
 // Builds the policy a checkpoint describes and loads it (for evaluation).
 RoachPolicy LoadPolicyForInference(const std::string& path, torch::Device device, PolicyCheckpoint* out = nullptr);
 

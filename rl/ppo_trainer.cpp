@@ -148,6 +148,7 @@ int TrainPpo(const TrainerSetup& s) {
     fs::remove(eval_path);
   }
 
+  // last.pt carries the optimiser for resuming; best.pt is the policy alone (for evaluation).
   auto save = [&](const std::string& path) {
     PolicyCheckpoint ck;
     ck.meta = s.meta;
@@ -157,7 +158,7 @@ int TrainPpo(const TrainerSetup& s) {
     r << rng;
     ck.meta["rng"] = {{"learner", r.str()}};
     ck.torch_rng = gen.get_state();
-    SavePolicyCheckpoint(path, policy, &optimizer, ck);
+    SavePolicyCheckpoint(path, policy, path == best_path ? nullptr : &optimizer, ck);
   };
 
   const int N = c.n_envs, T = c.n_steps;

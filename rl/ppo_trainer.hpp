@@ -1,8 +1,9 @@
 // PpoTrainer: ROACH's PPO training run. Rollouts from a VecEnv of worker processes (one
 // batched forward pass per tick for all workers), GAE, PPO updates, the KL-stop learning-rate
 // schedule, a CSV row per update, periodic evaluation (a callback: leaderboard DS on
-// held-out routes), and checkpoints in `out_dir`: last.pt every `checkpoint_every` updates
-// and at the end, best.pt at the best evaluation DS. Episodes restart on checkpoint
+// held-out routes), and checkpoints in `out_dir`: last.pt (with the optimiser, for resuming)
+// every `checkpoint_every` updates and at the end, best.pt (the policy alone) at the best
+// evaluation DS. Episodes restart on checkpoint
 // boundaries and at every (re)start, so "train 2 updates, stop, resume for 1" gives the same
 // parameters as "train 3 updates" (checkpoint_every 1 or 2). Every random draw (episode
 // routes, seeds, traffic; action samples; minibatch order) comes from generators seeded by
