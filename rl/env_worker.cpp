@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -47,6 +48,9 @@ void CopyObservation(const Observation& obs, WorkerSlot* slot, std::uint8_t* bev
 
 int RunEnvWorker(const EnvConfig& env_config, const std::function<std::vector<Route>(TrafficSim&)>& plan_routes,
                  int control_fd, int shm_fd) {
+  // Ctrl-C reaches the whole process group: the learner decides when workers stop (they
+  // also end when its socket closes).
+  std::signal(SIGINT, SIG_IGN);
   struct stat st {};
   if (fstat(shm_fd, &st) != 0) return 3;
   void* mem = mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ | PROT_WRITE, MAP_SHARED, shm_fd, 0);

@@ -3,6 +3,7 @@
 #include <ATen/CPUGeneratorImpl.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <deque>
 #include <filesystem>
@@ -21,6 +22,11 @@ using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
 namespace {
+
+// Set by SIGINT / SIGTERM: the run finishes its update, saves last.pt and stops. The one
+// piece of process-wide state here; a signal handler can reach nothing else.
+volatile std::sig_atomic_t g_stop_requested = 0;
+extern "C" void RequestStop(int) { g_stop_requested = 1; }
 
 double Seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
@@ -161,6 +167,9 @@ int TrainPpo(const TrainerSetup& s) {
     SavePolicyCheckpoint(path, policy, path == best_path ? nullptr : &optimizer, ck);
   };
 
+  g_stop_requested = 0;
+  std::signal(SIGINT, RequestStop);
+  std::signal(SIGTERM, RequestStop);
   const int N = c.n_envs, T = c.n_steps;
   const ObservationShape oshape{shape.channels, shape.height, shape.width, shape.measurements};
   VecEnv venv(s.worker_argv, N, oshape, c.worker_timeout);
@@ -221,6 +230,11 @@ int TrainPpo(const TrainerSetup& s) {
   while (n.update < target_updates) {
     if (c.time_budget > 0 && Seconds(started, Clock::now()) > c.time_budget) {
       status = 3;
+      break;
+    }
+    if (g_stop_requested) {
+      status = 3;
+      if (!s.quiet) std::fprintf(stderr, "sumodrive train: stop requested; saving update %ld\n", n.update);
       break;
     }
     if (first || n.update % c.checkpoint_every == 0) {
@@ -365,8 +379,11 @@ int TrainPpo(const TrainerSetup& s) {
   }
   n.train_seconds = seconds_before + Seconds(started, Clock::now());
   save(last_path);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
   if (!s.quiet && status == 3)
-    std::fprintf(stderr, "sumodrive train: time budget reached at update %ld; run again with --resume\n", n.update);
+    std::fprintf(stderr, "sumodrive train: stopped at update %ld (time budget or signal); run again with --resume\n",
+                 n.update);
   if (!fs::exists(best_path)) save(best_path);  // no evaluation ran yet: the latest policy
   return status;
 }

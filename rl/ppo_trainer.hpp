@@ -44,7 +44,8 @@ struct TrainerSetup {
 };
 
 // Runs (or resumes) training; returns 0 when it reached its step or update target, 3 when it
-// stopped at its time budget (resume to continue).
+// stopped at its time budget or on SIGINT / SIGTERM (after finishing the update in progress
+// and saving last.pt; resume to continue).
 int TrainPpo(const TrainerSetup& setup);
 
 }  // namespace sd

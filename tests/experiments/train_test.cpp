@@ -130,3 +130,41 @@ TEST(VecEnv, AWorkerKilledMidRolloutIsReplaced) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Train, SigintFinishesTheUpdateSavesAndResumes) {
+  const fs::path d = TempDir("train_sigint");
+  const std::string run = (d / "run").string();
+  const std::string cmd = std::string(SD_BINARY_DIR) + "/sumodrive train --quiet --config " + kTiny + " --out " + run +
+                          " --updates 1000 > " + (d / "log.txt").string() + " 2>&1 & echo $!";
+  std::FILE* p = popen(cmd.c_str(), "r");
+  char buf[64] = {0};
+  ASSERT_TRUE(std::fgets(buf, sizeof(buf), p));
+  pclose(p);
+  const pid_t pid = std::atoi(buf);
+  // Wait for the first update's row, then interrupt.
+  const fs::path csv = fs::path(run) / "train_log.csv";
+  for (int k = 0; k < 600 && ReadCsv(csv).size() < 2; ++k) usleep(100000);
+  ASSERT_GE(ReadCsv(csv).size(), 2u);
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  int st = 0;
+  for (int k = 0; k < 300; ++k) {  // not our child: poll until it is gone
+    if (::kill(pid, 0) != 0) break;
+    usleep(100000);
+  }
+  EXPECT_NE(::kill(pid, 0), 0) << "train did not stop on SIGINT";
+  (void)st;
+  const auto rows = ReadCsv(csv);
+  ASSERT_GE(rows.size(), 2u);
+  EXPECT_LT(rows.size(), 1001u);
+  const long updates = std::stol(Column(rows, rows.size() - 1, "update"));
+  // last.pt holds the last finished update: resuming continues from it.
+  auto r = Sumodrive("train --config " + kTiny + " --out " + run + " --updates " + std::to_string(updates + 1) +
+                     " --resume");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("resuming"), std::string::npos) << r.output;
+  EXPECT_EQ(ReadCsv(csv).size(), static_cast<std::size_t>(updates + 2));
+}
+
+}  // namespace
