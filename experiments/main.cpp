@@ -86,6 +86,7 @@ int main(int argc, char** argv) {
   tr->add_option("--out", train.out_dir, "run folder (last.pt, best.pt, train_log.csv, eval_log.csv)")->required();
   tr->add_flag("--resume", train.resume, "continue the run in --out from its last.pt");
   tr->add_option("--updates", train.updates, "stop after this many updates in total (default: ppo.total_steps)");
+  tr->add_option("--time-budget", train.time_budget, "seconds of training in this invocation (default: ppo.time_budget)");
   tr->add_flag("--quiet", train.quiet, "no progress lines");
 
   std::string export_in, export_out;

@@ -93,6 +93,7 @@ int RunTrain(const TrainOptions& opt) {
   const Observation& obs = eval_env.observation();
   TrainerSetup s;
   s.ppo = config.ppo;
+  if (opt.time_budget >= 0) s.ppo.time_budget = opt.time_budget;
   s.shape.channels = obs.channels;
   s.shape.height = obs.height;
   s.shape.width = obs.width;

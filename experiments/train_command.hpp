@@ -17,6 +17,7 @@ struct TrainOptions {
   std::string config_file, out_dir;
   bool resume = false;
   long updates = -1;  // stop after this many updates in total (tests); -1: ppo.total_steps
+  double time_budget = -1;  // s of training in this invocation (-1: ppo.time_budget)
   bool quiet = false;
 };
 int RunTrain(const TrainOptions& options);

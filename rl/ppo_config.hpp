@@ -23,7 +23,8 @@ struct PpoConfig {
   double exploration_coef = 0.05;
   double max_grad_norm = 0.5;
   double target_kl = 0.015;    // stop an update's epochs when the mean KL exceeds this
-  int kl_stops_per_halving = 8;  // halve the learning rate after every this many KL stops
+  int kl_stops_per_halving = 8;  // halve the learning rate after every this many KL stops; 0 = constant
+                                 // learning rate (the config's, also on resume)
   int exploration_horizon = 100;  // steps before a termination that get exploration suggestions
   bool normalize_advantage = true;
   double init_concentration = 1.0;  // initial Beta alpha = beta

@@ -143,6 +143,7 @@ int TrainPpo(const TrainerSetup& s) {
     n = CountersFromJson(ck.meta.at("counters"));
     std::istringstream(ck.meta.at("rng").at("learner").get<std::string>()) >> rng;
     if (ck.torch_rng.defined()) gen.set_state(ck.torch_rng);
+    if (c.kl_stops_per_halving <= 0) n.learning_rate = c.learning_rate;  // constant schedule: the config's
     SetLearningRate(optimizer, n.learning_rate);
     TruncateCsv(csv_path, n.update);
     TruncateCsv(eval_path, n.update);

@@ -2,8 +2,9 @@
 #   build/sumodrive train --config experiments/configs/ppo_cpu.yaml --out runs/expert [--resume]
 # Changes from the paper (ppo_paper.yaml), and why:
 #  - BEV 96x96 at 2.5 px/m over the same 38.4 m (4x fewer pixels; the convolutions dominate);
-#  - 4 envs x 512 steps per update, 4 epochs, lr 2e-4: 5x fewer gradient passes per sample,
-#    so a higher learning rate; KL stop and lr halving as in ROACH;
+#  - 4 envs x 512 steps per update, 4 epochs: 5x fewer gradient passes per sample, so a
+#    higher, constant learning rate of 1e-4 (ROACH's KL stop kept; its lr halving after every
+#    8 KL stops had cut a 2e-4 start to 2.5e-5 within 350 k steps and the return stalled);
 #  - the Beta heads start at Beta(2, 2) (gentle actions around zero) instead of uniform;
 #  - random routes of town01 (the test routes are removed), 0-50 vehicles and 0-50
 #    pedestrians per episode instead of 100-160 / 120-300 (one small town, not six);
@@ -18,7 +19,8 @@ ppo:
   n_steps: 512
   batch_size: 256
   epochs: 4
-  learning_rate: 2.0e-4
+  learning_rate: 1.0e-4
+  kl_stops_per_halving: 0  # constant learning rate (see the README: ROACH's halving stalled it)
   init_concentration: 2.0
   total_steps: 3000000
   checkpoint_every: 5
