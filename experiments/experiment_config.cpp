@@ -169,6 +169,7 @@ void ReadPpo(YamlReader& y, ExperimentConfig& c) {
   if (y.Read("ppo.seed", seed)) p.seed = static_cast<std::uint64_t>(seed);
   ReadRange(y, "ppo.vehicles", p.vehicles);
   ReadRange(y, "ppo.pedestrians", p.pedestrians);
+  ReadRange(y, "ppo.start_offset", p.start_offset);
   y.Read("ppo.device", c.device);
   y.Read("ppo.eval.routes", c.train_eval.split);
   y.Read("ppo.eval.limit", c.train_eval.limit);

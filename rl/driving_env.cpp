@@ -66,6 +66,10 @@ TickContext DrivingEnv::Context() const {
 }
 
 const Observation& DrivingEnv::Reset(std::uint64_t seed, const Route& route) {
+  return Reset(seed, route, config_.start_offset);
+}
+
+const Observation& DrivingEnv::Reset(std::uint64_t seed, const Route& route, double start_offset) {
   route_ = route;
   world_ = WorldState{};
   world_.dt = config_.dt;
@@ -76,7 +80,7 @@ const Observation& DrivingEnv::Reset(std::uint64_t seed, const Route& route) {
   EgoState& ego = world_.ego;
   ego.length = config_.vehicle.length;
   ego.width = config_.vehicle.width;
-  const double s0 = std::min(route_.length, config_.start_offset + 0.5 * ego.length);
+  const double s0 = std::min(route_.length, std::max(0.0, start_offset) + 0.5 * ego.length);
   const Pose2 start = PoseAtArcLength(
       [&] {
         Polyline p;

@@ -68,6 +68,8 @@ class DrivingEnv {
   ~DrivingEnv();
 
   const Observation& Reset(std::uint64_t seed, const Route& route);
+  // The same with the ego's rear `start_offset` m into the route (instead of the config's).
+  const Observation& Reset(std::uint64_t seed, const Route& route, double start_offset);
   // ROACH action: acc in [-1, 1] (>= 0 throttle, < 0 brake), steer in [-1, 1] (+ = left).
   StepResult Step(const std::array<double, 2>& action);
   StepResult StepControl(const EgoControl& control);

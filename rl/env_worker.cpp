@@ -95,7 +95,9 @@ int RunEnvWorker(const EnvConfig& env_config, const std::function<std::vector<Ro
           continue;
         }
         env->traffic().SetPopulation(slot->vehicles, slot->pedestrians);
-        const Observation& obs = env->Reset(slot->seed, routes[static_cast<std::size_t>(slot->route)]);
+        const Route& route = routes[static_cast<std::size_t>(slot->route)];
+        const Observation& obs = slot->start_offset >= 0 ? env->Reset(slot->seed, route, slot->start_offset)
+                                                         : env->Reset(slot->seed, route);
         CopyObservation(obs, slot, bev);
         slot->reward = 0;
         slot->terminated = slot->truncated = 0;

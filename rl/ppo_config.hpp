@@ -38,6 +38,9 @@ struct PpoConfig {
   std::uint64_t seed = 0;
   std::array<int, 2> vehicles = {100, 160};     // background vehicles per episode, uniform [min, max]
   std::array<int, 2> pedestrians = {120, 300};  // pedestrians per episode
+  // m into the route where a training episode starts, uniform [min, max] (clamped to the route;
+  // {0, 0}: the env's start). Starting part-way sees more junctions per step.
+  std::array<int, 2> start_offset = {0, 0};
   double worker_timeout = 120.0;                // s without a reply before a worker is killed and replaced
   double time_budget = 0;                       // s of training wall time per invocation (0 = none)
 };

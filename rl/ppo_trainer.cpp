@@ -183,6 +183,8 @@ int TrainPpo(const TrainerSetup& s) {
     e.vehicles = std::uniform_int_distribution<int>(c.vehicles[0], std::max(c.vehicles[0], c.vehicles[1]))(rng);
     e.pedestrians =
         std::uniform_int_distribution<int>(c.pedestrians[0], std::max(c.pedestrians[0], c.pedestrians[1]))(rng);
+    if (c.start_offset[1] > 0)
+      e.start_offset = std::uniform_real_distribution<double>(c.start_offset[0], c.start_offset[1])(rng);
     return e;
   };
   std::vector<EpisodeStat> running(static_cast<std::size_t>(N));

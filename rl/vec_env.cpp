@@ -164,6 +164,7 @@ std::vector<bool> VecEnv::Reset(const std::vector<int>& envs, const std::vector<
       s.route = specs[k].route;
       s.vehicles = specs[k].vehicles;
       s.pedestrians = specs[k].pedestrians;
+      s.start_offset = static_cast<float>(specs[k].start_offset);
       todo.push_back(envs[k]);
       pos.push_back(k);
     }

@@ -20,6 +20,7 @@ struct EpisodeSpec {
   std::uint64_t seed = 0;
   int route = 0;
   int vehicles = 0, pedestrians = 0;
+  double start_offset = -1;  // m into the route (< 0: the env's default)
 };
 
 struct ObservationShape {

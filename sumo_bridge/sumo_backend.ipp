@@ -86,7 +86,13 @@ class SumoBackend final : public TrafficSim {
 
     for (int i = 0; i < config_.vehicles; ++i) SpawnVehicle(true);
     for (int i = 0; i < config_.pedestrians; ++i) SpawnPedestrian();
-    SetEgo(ego, 0.0);
+    // The ego's arc length along its route (it may start some way in): the nearest waypoint.
+    double s0 = 0, best = 1e18;
+    for (std::size_t i = 0; i < route.waypoints.size(); ++i) {
+      const double d = (route.waypoints[i].position - ego.pose.position()).squaredNorm();
+      if (d < best) best = d, s0 = static_cast<double>(i) - 0.5 * ego.length;
+    }
+    SetEgo(ego, std::max(0.0, s0));
     Api::Simulation::step();
 
     const std::vector<int> veh_vars = {libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_LENGTH,

@@ -7,7 +7,8 @@
 #    8 KL stops had cut a 2e-4 start to 2.5e-5 within 350 k steps and the return stalled);
 #  - the Beta heads start at Beta(2, 2) (gentle actions around zero) instead of uniform;
 #  - random routes of town01 (the test routes are removed), 0-50 vehicles and 0-50
-#    pedestrians per episode instead of 100-160 / 120-300 (one small town, not six);
+#    pedestrians per episode instead of 100-160 / 120-300 (one small town, not six); episodes
+#    start 0-150 m into their route, so more of the driving is at junctions;
 #  - a time budget of 7000 s per invocation (3 M env steps at most) instead of 10 M steps.
 scenario:
   network: town01
@@ -28,5 +29,6 @@ ppo:
   threads: 2
   vehicles: [0, 50]
   pedestrians: [0, 50]
+  start_offset: [0, 150]  # start part-way along the route: more junctions per step
   eval: {routes: train, limit: 3, seeds: [0]}
   time_budget: 7000
