@@ -244,3 +244,31 @@ TEST(DrivingEnv, NonFiniteActionEndsTheEpisodeCleanly) {
 
 }  // namespace
 }  // namespace sd
+
+namespace sd {
+namespace {
+
+TEST(DrivingEnv, ResetCanStartPartWayAlongTheRoute) {
+  DrivingEnv& env = SharedEnv();
+  const Route route = BuildRoute(env.map(), kEdges, "r");
+  env.Reset(2, route, 60.0);
+  const Vec2 at = env.world().ego.pose.position();
+  // The ego's centre is 60 m + half its length along the route, on the route.
+  const double s = 60.0 + 0.5 * env.world().ego.length;
+  const Vec2 want = route.waypoints[static_cast<std::size_t>(std::lround(s))].position;
+  EXPECT_LT((at - want).norm(), 1.0);
+  EXPECT_GT(env.monitor().progress().s, 55.0);
+  // SUMO has the ego where we put it, and it drives on from there.
+  Autopilot ap;
+  ap.Reset(2);
+  bool ended_early = false;
+  for (int k = 0; k < 50; ++k) {
+    const StepResult r = env.Step(ap.Act(env));
+    ended_early = ended_early || r.terminated;
+  }
+  EXPECT_FALSE(ended_early);
+  EXPECT_GT(env.monitor().progress().s, 60.0);
+}
+
+}  // namespace
+}  // namespace sd
