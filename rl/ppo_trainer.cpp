@@ -123,6 +123,7 @@ int TrainPpo(const TrainerSetup& s) {
   const std::string best_path = (fs::path(s.out_dir) / "best.pt").string();
   const std::string csv_path = (fs::path(s.out_dir) / "train_log.csv").string();
   const std::string eval_path = (fs::path(s.out_dir) / "eval_log.csv").string();
+  const std::string episodes_path = (fs::path(s.out_dir) / "episodes.csv").string();
 
   torch::manual_seed(c.seed);
   PolicyShape shape = s.shape;
@@ -147,12 +148,14 @@ int TrainPpo(const TrainerSetup& s) {
     SetLearningRate(optimizer, n.learning_rate);
     TruncateCsv(csv_path, n.update);
     TruncateCsv(eval_path, n.update);
+    TruncateCsv(episodes_path, n.update);
     if (!s.quiet)
       std::fprintf(stderr, "sumodrive train: resuming %s at update %ld (%lld env steps)\n", s.out_dir.c_str(), n.update,
                    static_cast<long long>(n.env_steps));
   } else {
     fs::remove(csv_path);
     fs::remove(eval_path);
+    fs::remove(episodes_path);
   }
 
   // last.pt carries the optimiser for resuming; best.pt is the policy alone (for evaluation).
@@ -190,13 +193,26 @@ int TrainPpo(const TrainerSetup& s) {
   std::vector<EpisodeStat> running(static_cast<std::size_t>(N));
   std::vector<int> ep_start(static_cast<std::size_t>(N), 0);
   std::deque<EpisodeStat> window;
-  std::map<std::string, long> ends;
+  std::vector<EpisodeSpec> spec_now(static_cast<std::size_t>(N));
   auto reset_envs = [&](const std::vector<int>& ids) {
     if (ids.empty()) return;
     std::vector<EpisodeSpec> specs;
     for (std::size_t k = 0; k < ids.size(); ++k) specs.push_back(new_spec());
     venv.Reset(ids, specs);
-    for (int i : ids) running[i] = {};
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      running[ids[k]] = {};
+      spec_now[ids[k]] = specs[k];
+    }
+  };
+  // One row per finished episode (what ended it, where), for plots of the ending mix.
+  auto log_episode = [&](int env, const EpisodeStat& e, const char* end) {
+    const EpisodeSpec& sp = spec_now[env];
+    char row[256];
+    std::snprintf(row, sizeof(row), "%ld,%d,%d,%llu,%d,%d,%.1f,%ld,%.3f,%.4f,%s", n.update + 1, env, sp.route,
+                  static_cast<unsigned long long>(sp.seed), sp.vehicles, sp.pedestrians, sp.start_offset, e.length,
+                  e.ret, e.route_completion, end);
+    AppendCsv(episodes_path, "update,env,route,seed,vehicles,pedestrians,start_offset,length,return,route_completion,end",
+              row);
   };
   auto obs_to = [&](int t, const std::vector<int>& ids) {
     for (int i : ids) {
@@ -276,6 +292,7 @@ int TrainPpo(const TrainerSetup& s) {
           buf.valid.slice(0, ep_start[i], t + 1).select(1, i).fill_(0);
           buf.dones[t][i] = 1;
           ++n.dropped_episodes;
+          log_episode(i, running[i], "dropped_worker_died");
           to_reset.push_back(i);
           continue;
         }
@@ -289,7 +306,7 @@ int TrainPpo(const TrainerSetup& s) {
           const auto end = static_cast<EpisodeEnd>(sl.end);
           if (sl.terminated) buf.MarkExploration(i, t, ep_start[i], end, c.exploration_horizon);
           if (sl.truncated) truncated.push_back(i);
-          ++ends[EpisodeEndName(end)];
+          log_episode(i, running[i], EpisodeEndName(end));
           window.push_back(running[i]);
           if (window.size() > 100) window.pop_front();
           ++n.episodes;

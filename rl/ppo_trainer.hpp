@@ -5,7 +5,9 @@
 // every `checkpoint_every` updates and at the end, best.pt (the policy alone) at the best
 // evaluation DS. Episodes restart on checkpoint
 // boundaries and at every (re)start, so "train 2 updates, stop, resume for 1" gives the same
-// parameters as "train 3 updates" (checkpoint_every 1 or 2). Every random draw (episode
+// parameters as "train 3 updates" (checkpoint_every 1 or 2). Besides train_log.csv (one row
+// per update) and eval_log.csv, episodes.csv has one row per finished episode (its route,
+// traffic, length, return and what ended it). Every random draw (episode
 // routes, seeds, traffic; action samples; minibatch order) comes from generators seeded by
 // `ppo.seed` and saved in the checkpoint.
 #pragma once

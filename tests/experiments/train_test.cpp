@@ -56,6 +56,9 @@ TEST(Train, StopAndResumeGivesTheSameParametersAsOneRun) {
   }
   EXPECT_NE(Column(ra, 1, "params_hash"), Column(ra, 3, "params_hash"));  // it did learn something
   for (const char* f : {"last.pt", "best.pt", "learning_curve.png"}) EXPECT_TRUE(fs::exists(a / "run" / f)) << f;
+  const auto ea = ReadCsv(a / "run" / "episodes.csv");
+  EXPECT_GT(ea.size(), 3u);  // episodes ended (and restarted) inside the rollouts
+  EXPECT_EQ(ea, ReadCsv(b / "run" / "episodes.csv"));  // the same episodes, in the same order
   // A second run into the same folder without --resume is refused.
   r = Sumodrive("train --quiet --config " + kTiny + " --out " + (a / "run").string() + " --updates 1");
   EXPECT_EQ(r.status, 2);

@@ -16,3 +16,4 @@ ppo:
   vehicles: [0, 5]
   pedestrians: [0, 5]
   seed: 3
+  start_offset: [0, 1500]  # many starts clamp to the route end: episodes end within the tiny rollouts
