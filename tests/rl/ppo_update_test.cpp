@@ -91,11 +91,16 @@ RolloutBuffer FixedBatch(RoachPolicy& policy, int T, int N) {
   return b;
 }
 
-TEST(PpoUpdate, LowersTheLossOnAFixedBatch) {
+// A small policy (32x32 BEV) with a fixed seed.
+RoachPolicy SmallPolicy() {
   torch::manual_seed(0);
   PolicyShape shape;
   shape.height = shape.width = 32;
-  RoachPolicy policy(shape);
+  return RoachPolicy(shape);
+}
+
+TEST(PpoUpdate, LowersTheLossOnAFixedBatch) {
+  RoachPolicy policy = SmallPolicy();
   RolloutBuffer b = FixedBatch(policy, 16, 4);
   PpoConfig c;
   c.learning_rate = 3e-4;
@@ -114,10 +119,7 @@ TEST(PpoUpdate, LowersTheLossOnAFixedBatch) {
 }
 
 TEST(PpoUpdate, StopsEpochsWhenKlExceedsTheTarget) {
-  torch::manual_seed(0);
-  PolicyShape shape;
-  shape.height = shape.width = 32;
-  RoachPolicy policy(shape);
+  RoachPolicy policy = SmallPolicy();
   RolloutBuffer b = FixedBatch(policy, 16, 4);
   PpoConfig c;
   c.learning_rate = 5e-3;  // large steps: the policy moves far in one epoch
@@ -132,10 +134,7 @@ TEST(PpoUpdate, StopsEpochsWhenKlExceedsTheTarget) {
 }
 
 TEST(PpoUpdate, IgnoresInvalidTransitions) {
-  torch::manual_seed(0);
-  PolicyShape shape;
-  shape.height = shape.width = 32;
-  RoachPolicy policy(shape);
+  RoachPolicy policy = SmallPolicy();
   RolloutBuffer b = FixedBatch(policy, 8, 2);
   b.valid.select(1, 1).fill_(0);  // env 1's episode was dropped
   PpoConfig c;
