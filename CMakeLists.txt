@@ -32,6 +32,7 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 add_subdirectory(core)
 add_subdirectory(sumo_bridge)
 add_subdirectory(render)
+add_subdirectory(perception)
 add_subdirectory(rl)
 add_subdirectory(experiments)
 

@@ -202,8 +202,8 @@ void ReadBev(YamlReader& y, EnvConfig& env) {
 
 }  // namespace
 
-ExperimentConfig LoadExperimentConfig(const std::string& file) {
-  YamlReader y(file);
+ExperimentConfig ReadExperimentConfig(YamlReader& y) {
+  const std::string file = y.file();
   ExperimentConfig c;
   c.file = file;
   c.name = fs::path(file).stem().string();
@@ -245,6 +245,12 @@ ExperimentConfig LoadExperimentConfig(const std::string& file) {
     b.has_max = y.Read("expect." + metric + ".max", b.max);
     c.expect.push_back(b);
   }
+  return c;
+}
+
+ExperimentConfig LoadExperimentConfig(const std::string& file) {
+  YamlReader y(file);
+  ExperimentConfig c = ReadExperimentConfig(y);
   y.RejectUnused();
   return c;
 }

@@ -13,6 +13,8 @@
 
 namespace sd {
 
+class YamlReader;
+
 // Where the routes come from: a split of the town's routes.yaml, listed ids, another
 // routes file, or random routes planned by SUMO's router.
 struct RouteSource {
@@ -59,5 +61,8 @@ std::string NetworksDir();
 std::string ResolveNetwork(const std::string& value, const std::string& base_dir, const std::string& config_file);
 
 ExperimentConfig LoadExperimentConfig(const std::string& file);
+// The same from an open reader, without rejecting unread keys: for commands whose config has
+// sections of their own (e.g. `collect:`), which read those and then call y.RejectUnused().
+ExperimentConfig ReadExperimentConfig(YamlReader& y);
 
 }  // namespace sd

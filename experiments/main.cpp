@@ -1,4 +1,5 @@
-// The sumodrive program: `batch`, `bench`, `render-bev`, `train` (and its internal `ppo-worker`). Configuration and input errors
+// The sumodrive program: `batch`, `bench`, `render-bev`, `render-cams`, `train` (and its internal
+// `ppo-worker`), `export-policy`, `collect`, `dataset-info`. Configuration and input errors
 // print one message naming the file and key and exit with status 2; a missed `expect:`
 // bound in `batch` exits 1.
 #include <CLI/CLI.hpp>
@@ -13,9 +14,12 @@
 #include "core/config_error.hpp"
 #include "experiments/batch_runner.hpp"
 #include "experiments/bench_runner.hpp"
+#include "experiments/collect_command.hpp"
+#include "experiments/dataset_info_command.hpp"
 #include "experiments/render_bev.hpp"
 #include "experiments/render_cams.hpp"
 #include "experiments/train_command.hpp"
+#include "perception/dataset_error.hpp"
 
 namespace {
 
@@ -111,6 +115,27 @@ int main(int argc, char** argv) {
   rc->add_option("--weather", cams.weather, "weather preset (ClearNoon, HardRainNoon, ClearNight, ...) or dynamic");
   rc->add_option("--detail", cams.detail, "low | medium | high (default: the config's)");
 
+  sd::CollectCommandOptions collect;
+  auto* co = app.add_subcommand("collect", "driving dataset: the perturbed autopilot over the config's towns (HDF5, resumable)");
+  co->add_option("--config", collect.config_file, "collect YAML (default experiments/configs/collect.yaml)")
+      ->check(CLI::ExistingFile);
+  co->add_option("--out", collect.out_dir, "dataset folder (episode_*.h5, index.json)")->required();
+  auto* co_frames = co->add_option("--frames", collect.frames, "dataset size in frames (10 Hz)")->check(CLI::PositiveNumber);
+  co->add_option("--hours", collect.hours, "dataset size in hours of driving")->check(CLI::PositiveNumber)->excludes(co_frames);
+  co->add_option("--seed", collect.seed, "collection seed (default: collect.seed of the config)")->check(CLI::NonNegativeNumber);
+  co->add_flag("--resume", collect.resume, "continue the dataset in --out after an interruption");
+  co->add_flag("--quiet", collect.quiet, "no progress lines");
+
+  sd::DatasetInfoOptions info;
+  auto* di = app.add_subcommand("dataset-info", "counts, class balance and a sample sheet PNG of a driving dataset");
+  di->add_option("dir", info.dir, "dataset folder")->required();
+  di->add_option("--sheet", info.sheet, "sample sheet PNG (default DIR/sample_sheet.png)");
+  di->add_option("--samples", info.samples, "frames on the sample sheet")->default_val(6)->check(CLI::PositiveNumber);
+  di->add_option("--pixel-frames", info.pixel_frames, "frames sampled for the pixel balance (0 = all)")
+      ->default_val(2000)->check(CLI::NonNegativeNumber);
+  di->add_option("--seed", info.seed, "seed of the sampled frames")->default_val(0);
+  di->add_flag("--json", info.json, "print one JSON object");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -132,7 +157,12 @@ int main(int argc, char** argv) {
     if (*tr) return sd::RunTrain(train);
     if (*wk) return sd::RunPpoWorker(worker);
     if (*ex) return sd::RunExportPolicy(export_in, export_out);
+    if (*co) return sd::RunCollect(collect);
+    if (*di) return sd::RunDatasetInfo(info);
   } catch (const sd::ConfigError& e) {
+    std::fprintf(stderr, "sumodrive: error: %s\n", e.what());
+    return 2;
+  } catch (const sd::DatasetError& e) {
     std::fprintf(stderr, "sumodrive: error: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {

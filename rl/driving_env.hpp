@@ -80,6 +80,8 @@ class DrivingEnv {
   const RoadMap& map() const { return sim_->map(); }
   const EpisodeMonitor& monitor() const { return *monitor_; }
   const EnvConfig& config() const { return config_; }
+  // Weather (preset and drift) from the next Reset on; an unknown preset is a ConfigError there.
+  void set_weather(const WeatherConfig& weather) { config_.weather = weather; }
   TrafficSim& traffic() { return *sim_; }
   BevRasterizer& bev() { return *bev_; }
   int observation_channels() const { return obs_.channels; }

@@ -1,0 +1,162 @@
+#include "experiments/collect_command.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/config_error.hpp"
+#include "experiments/experiment_config.hpp"
+#include "experiments/route_set.hpp"
+#include "experiments/yaml_reader.hpp"
+#include "render/camera/weather_presets.hpp"
+
+#ifndef SD_SOURCE_DIR
+#define SD_SOURCE_DIR "."
+#endif
+
+namespace sd {
+namespace fs = std::filesystem;
+
+std::string DefaultCollectConfig() { return std::string(SD_SOURCE_DIR) + "/experiments/configs/collect.yaml"; }
+
+namespace {
+
+// `key: [min, max]` of numbers; false when absent.
+bool ReadRange(YamlReader& y, const std::string& key, double& lo, double& hi) {
+  std::vector<std::string> v;
+  if (!y.Read(key, v)) return false;
+  try {
+    if (v.size() != 2) throw std::invalid_argument("size");
+    lo = std::stod(v[0]);
+    hi = std::stod(v[1]);
+  } catch (const std::exception&) {
+    throw ConfigError(y.file(), key, "expected [min, max] (two numbers)", "e.g. " + key + ": [0.1, 0.4]");
+  }
+  if (!(lo >= 0) || !(hi >= lo)) throw ConfigError(y.file(), key, "expected 0 <= min <= max");
+  return true;
+}
+
+void ReadIntRange(YamlReader& y, const std::string& key, std::array<int, 2>& range) {
+  std::vector<int> v;
+  if (!y.Read(key, v)) return;
+  if (v.size() != 2 || v[0] < 0 || v[1] < v[0])
+    throw ConfigError(y.file(), key, "expected [min, max] with 0 <= min <= max", "e.g. " + key + ": [20, 80]");
+  range = {v[0], v[1]};
+}
+
+std::string ReadText(const std::string& file) {
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+CollectConfig LoadCollectConfig(const std::string& file, std::int64_t* default_frames) {
+  YamlReader y(file);
+  ExperimentConfig base = ReadExperimentConfig(y);
+  CollectConfig c;
+  c.config_name = base.name;
+  c.config_text = ReadText(file);
+  c.autopilot = base.autopilot;
+  std::vector<std::string> towns = {"town01", "town02", "town03"};
+  y.Read("collect.towns", towns);
+  ReadIntRange(y, "collect.vehicles", c.vehicles);
+  ReadIntRange(y, "collect.pedestrians", c.pedestrians);
+  c.weather_presets = WeatherPresetNames();
+  y.Read("collect.weather_presets", c.weather_presets);
+  for (const auto& w : c.weather_presets) WeatherPreset(w, file, "collect.weather_presets");
+  y.Read("collect.validation_every", c.validation_every);
+  if (c.validation_every < 0)
+    throw ConfigError(file, "collect.validation_every", "expected >= 0", "10 holds out one episode in ten; 0 none");
+  y.Read("collect.max_episode_seconds", c.max_episode_seconds);
+  if (!(c.max_episode_seconds > 0))
+    throw ConfigError(file, "collect.max_episode_seconds", "expected a positive duration (s)");
+  y.Read("collect.jpeg_quality", c.jpeg_quality);
+  if (c.jpeg_quality < 1 || c.jpeg_quality > 100)
+    throw ConfigError(file, "collect.jpeg_quality", "expected 1..100", "e.g. 90");
+  y.Read("collect.bev_deflate", c.writer.bev_deflate);
+  if (c.writer.bev_deflate < 0 || c.writer.bev_deflate > 9)
+    throw ConfigError(file, "collect.bev_deflate", "expected a deflate level 0..9", "e.g. 4");
+  int seed = 0;
+  y.Read("collect.seed", seed);
+  if (seed < 0) throw ConfigError(file, "collect.seed", "expected a seed >= 0");
+  c.seed = static_cast<std::uint64_t>(seed);
+  double frames = 0;
+  if (y.Read("collect.frames", frames) && !(frames > 0))
+    throw ConfigError(file, "collect.frames", "expected a positive number of frames");
+  if (default_frames) *default_frames = static_cast<std::int64_t>(frames);
+  PerturbationConfig& p = c.perturbation;
+  y.Read("collect.perturbation.enabled", p.enabled);
+  y.Read("collect.perturbation.probability", p.probability);
+  y.Read("collect.perturbation.steer_share", p.steer_share);
+  y.Read("collect.perturbation.cooldown", p.cooldown);
+  ReadRange(y, "collect.perturbation.steer", p.steer_min, p.steer_max);
+  ReadRange(y, "collect.perturbation.acc", p.acc_min, p.acc_max);
+  ReadRange(y, "collect.perturbation.duration", p.duration_min, p.duration_max);
+  if (p.probability < 0 || p.probability > 1 || p.steer_share < 0 || p.steer_share > 1)
+    throw ConfigError(file, "collect.perturbation", "probability and steer_share must be in [0, 1]");
+  if (p.duration_max <= 0 || p.cooldown < 0)
+    throw ConfigError(file, "collect.perturbation.duration", "expected a positive duration and cooldown >= 0 (s)");
+  if (base.autopilot.perturb)
+    throw ConfigError(file, "autopilot.perturb", "the collector perturbs the actions itself",
+                      "remove autopilot.perturb and use collect.perturbation");
+  y.RejectUnused();
+
+  if (towns.empty()) throw ConfigError(file, "collect.towns", "expected at least one town", "e.g. [town01, town02]");
+  // The dataset stores the full privileged BEV and every sensor.
+  for (auto& [key, source] : base.env.observation.sources) source = "gt";
+  base.env.cameras.enabled = true;
+  for (const std::string& town : towns) {
+    ExperimentConfig tc = base;
+    tc.network = ResolveNetwork(town, y.dir(), file);
+    tc.env.net_file = tc.network;
+    CollectTown t;
+    t.name = fs::path(tc.network).stem().stem().string();
+    t.env = tc.env;
+    t.plan_routes = [tc](TrafficSim& sim) { return PlanRoutes(tc, sim); };
+    c.towns.push_back(std::move(t));
+  }
+  return c;
+}
+
+int RunCollect(const CollectCommandOptions& opt) {
+  const std::string file = opt.config_file.empty() ? DefaultCollectConfig() : opt.config_file;
+  if (!fs::exists(file))
+    throw ConfigError(file, "--config", "no such config file", "give --config FILE or restore collect.yaml");
+  std::int64_t config_frames = 0;
+  CollectConfig config = LoadCollectConfig(file, &config_frames);
+  if (opt.seed >= 0) config.seed = static_cast<std::uint64_t>(opt.seed);
+  CollectOptions co;
+  co.out_dir = opt.out_dir;
+  co.resume = opt.resume;
+  co.quiet = opt.quiet;
+  const double dt = config.towns.front().env.dt;
+  if (opt.frames > 0 && opt.hours > 0)
+    throw ConfigError("", "--frames", "give the size in frames or in hours, not both");
+  if (opt.frames > 0)
+    co.frames = opt.frames;
+  else if (opt.hours > 0)
+    co.frames = static_cast<std::int64_t>(std::llround(opt.hours * 3600.0 / dt));
+  else
+    co.frames = config_frames;
+  if (co.frames <= 0)
+    throw ConfigError(file, "collect.frames", "no dataset size given", "pass --frames N or --hours H");
+  if (!opt.quiet)
+    std::fprintf(stderr, "collect: %s, seed %llu, %lld frames (%.2f h of driving at %.0f Hz) into %s\n", file.c_str(),
+                 static_cast<unsigned long long>(config.seed), static_cast<long long>(co.frames),
+                 co.frames * dt / 3600.0, 1.0 / dt, co.out_dir.c_str());
+  const CollectSummary s = CollectDataset(config, co);
+  std::printf(
+      "{\"frames\": %lld, \"episodes\": %d, \"frames_this_run\": %lld, \"episodes_this_run\": %d, \"seconds\": %.1f, "
+      "\"frames_per_second\": %.1f, \"bytes\": %llu, \"bytes_per_frame\": %.0f, \"complete\": %s}\n",
+      static_cast<long long>(s.frames), s.episodes, static_cast<long long>(s.frames_this_run), s.episodes_this_run,
+      s.seconds, s.frames_per_second, static_cast<unsigned long long>(s.bytes),
+      s.frames > 0 ? static_cast<double>(s.bytes) / s.frames : 0.0, s.complete ? "true" : "false");
+  return 0;
+}
+
+}  // namespace sd

@@ -1,0 +1,31 @@
+// `sumodrive collect`: builds the driving dataset (rl/dataset_collector) from a config whose
+// `collect:` section names the towns, traffic ranges, weather presets, perturbation, split and
+// compression (keys in experiments/configs/README.md), the rest being the usual experiment
+// keys (routes, traffic, cameras, weather, autopilot, sensors). Size in frames or hours of
+// driving; --resume continues an interrupted collection. Returns the exit status.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "rl/dataset_collector.hpp"
+
+namespace sd {
+
+struct CollectCommandOptions {
+  std::string config_file;  // "" = experiments/configs/collect.yaml
+  std::string out_dir;
+  std::int64_t frames = 0;  // 0 = from --hours or the config's collect.frames
+  double hours = 0;         // hours of driving (x 3600 / dt frames)
+  int seed = -1;            // -1 = the config's collect.seed
+  bool resume = false;
+  bool quiet = false;
+};
+
+// Reads the collect config (ConfigError naming file and key on bad input).
+CollectConfig LoadCollectConfig(const std::string& file, std::int64_t* default_frames);
+int RunCollect(const CollectCommandOptions& options);
+// The default config file (experiments/configs/collect.yaml of the source tree).
+std::string DefaultCollectConfig();
+
+}  // namespace sd

@@ -1,0 +1,24 @@
+// `sumodrive dataset-info DIR`: what a driving dataset holds: frames, episodes, hours, bytes,
+// the split, frames per town, truncated episodes and skipped (unreadable) files; the class
+// balance (red-light frames over all frames; road, lane, vehicle and pedestrian pixels of the
+// current-tick BEV planes over a seeded sample of frames); and a sample sheet PNG (cameras and
+// colour BEV of a few random frames). Text, or one JSON object with --json.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace sd {
+
+struct DatasetInfoOptions {
+  std::string dir;
+  std::string sheet;           // "" = DIR/sample_sheet.png
+  int samples = 6;             // frames on the sample sheet
+  std::int64_t pixel_frames = 2000;  // frames sampled for the pixel balance (0 = all)
+  int seed = 0;
+  bool json = false;
+};
+
+int RunDatasetInfo(const DatasetInfoOptions& options);
+
+}  // namespace sd
