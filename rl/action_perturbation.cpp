@@ -27,12 +27,12 @@ std::array<double, 2> TriangularPerturbation::Apply(const std::array<double, 2>&
     const double lo = steer ? config_.steer_min : config_.acc_min, hi = steer ? config_.steer_max : config_.acc_max;
     peak_ = (lo + (hi - lo) * u(rng_)) * (u(rng_) < 0.5 ? -1.0 : 1.0);
     const double duration = config_.duration_min + (config_.duration_max - config_.duration_min) * u(rng_);
-    length_ = std::max(2, static_cast<int>(std::lround(duration / dt)));
+    length_ = std::max(1, static_cast<int>(std::lround(duration / dt)));
     tick_ = 0;
   }
-  // Triangle over ticks 1..length-1 of the window (0 at both ends).
+  // Triangle over ticks 1..length of the window, zero just outside it at 0 and length + 1.
   ++tick_;
-  const double phase = static_cast<double>(tick_) / length_;
+  const double phase = static_cast<double>(tick_) / (length_ + 1);
   const double offset = peak_ * (1.0 - std::abs(2.0 * phase - 1.0));
   std::array<double, 2> a = expert;
   const int axis = kind_ == PerturbationKind::Steer ? 1 : 0;
