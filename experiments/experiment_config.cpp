@@ -152,7 +152,9 @@ void ReadPpo(YamlReader& y, ExperimentConfig& c) {
                {"entropy_coef", &p.entropy_coef}, {"exploration_coef", &p.exploration_coef},
                {"max_grad_norm", &p.max_grad_norm}, {"target_kl", &p.target_kl},
                {"init_concentration", &p.init_concentration}, {"worker_timeout", &p.worker_timeout},
-               {"time_budget", &p.time_budget}});
+               {"time_budget", &p.time_budget}, {"imitation_coef", &p.imitation_coef}});
+  double decay = static_cast<double>(p.imitation_decay_steps);
+  if (y.Read("ppo.imitation_decay_steps", decay)) p.imitation_decay_steps = static_cast<std::int64_t>(decay);
   y.Read("ppo.n_steps", p.n_steps);
   y.Read("ppo.batch_size", p.batch_size);
   y.Read("ppo.epochs", p.epochs);
@@ -185,6 +187,9 @@ void ReadPpo(YamlReader& y, ExperimentConfig& c) {
   positive("checkpoint_every", p.checkpoint_every);
   positive("threads", p.threads);
   if (p.gamma <= 0 || p.gamma > 1) throw ConfigError(y.file(), "ppo.gamma", "expected a discount in (0, 1]");
+  if (p.imitation_coef < 0 || p.imitation_decay_steps < 0)
+    throw ConfigError(y.file(), p.imitation_coef < 0 ? "ppo.imitation_coef" : "ppo.imitation_decay_steps",
+                      "expected a number >= 0", "0 turns the imitation loss off (ROACH)");
   if (c.device != "cpu" && c.device != "cuda")
     throw ConfigError(y.file(), "ppo.device", "expected cpu or cuda, got '" + c.device + "'");
 }

@@ -10,6 +10,8 @@
 #include <cstring>
 #include <exception>
 
+#include "rl/autopilot.hpp"
+
 namespace sd {
 
 std::size_t WorkerBevOffset() { return (sizeof(WorkerSlot) + 63) / 64 * 64; }
@@ -62,6 +64,18 @@ int RunEnvWorker(const EnvConfig& env_config, const std::function<std::vector<Ro
     return WriteByte(control_fd, 'E');
   };
   std::unique_ptr<DrivingEnv> env;
+  // The imitation teacher drives to the reward's speed cap (ROACH's 6 m/s desired speed), not
+  // to the lane limit: a faster teacher would contradict the reward it is trained with.
+  AutopilotConfig teacher;
+  teacher.max_speed = env_config.reward.max_speed;
+  Autopilot expert(teacher);
+  auto label = [&](bool done) {
+    slot->expert_action[0] = slot->expert_action[1] = 0;
+    if (!slot->want_expert || done) return;
+    const std::array<double, 2> a = expert.Act(*env);
+    slot->expert_action[0] = static_cast<float>(a[0]);
+    slot->expert_action[1] = static_cast<float>(a[1]);
+  };
   std::vector<Route> routes;
   try {
     env = std::make_unique<DrivingEnv>(env_config);
@@ -104,6 +118,8 @@ int RunEnvWorker(const EnvConfig& env_config, const std::function<std::vector<Ro
         slot->end = 0;
         slot->route_completion = 0;
         slot->tick = env->world().tick;
+        expert.Reset(slot->seed);
+        label(false);
       } else if (cmd == 'S') {
         const StepResult r = env->Step({slot->action[0], slot->action[1]});
         CopyObservation(env->observation(), slot, bev);
@@ -113,6 +129,7 @@ int RunEnvWorker(const EnvConfig& env_config, const std::function<std::vector<Ro
         slot->end = static_cast<std::int32_t>(r.info.end);
         slot->route_completion = static_cast<float>(r.info.route_completion);
         slot->tick = env->world().tick;
+        label(r.terminated || r.truncated);
       } else {
         fail(std::string("unknown command byte ") + std::to_string(static_cast<int>(cmd)));
         continue;

@@ -5,7 +5,8 @@
 // Protocol: the worker maps the slot, builds its env, writes the observation shape and
 // answers 'H'. Then per command byte from the learner: 'R' reset (seed, route, traffic in the
 // slot), 'S' step (action in the slot), 'Q' quit; the worker answers 'K' when the slot holds
-// the new observation, or 'E' with a message in the slot.
+// the new observation (with `want_expert`, also the autopilot's action for the new state, for
+// the imitation loss), or 'E' with a message in the slot.
 #pragma once
 
 #include <cstdint>
@@ -26,6 +27,7 @@ struct WorkerSlot {
   std::int32_t vehicles = 0, pedestrians = 0;
   float action[2] = {0, 0};
   float start_offset = -1;  // m into the route (< 0: the env's default)
+  std::int32_t want_expert = 0;  // 1: also answer the autopilot's action for each new state
   // worker -> learner
   std::int32_t channels = 0, height = 0, width = 0, measurements = 0;
   float reward = 0;
@@ -33,6 +35,7 @@ struct WorkerSlot {
   float route_completion = 0;
   std::int64_t tick = 0;
   float obs_measurements[kMaxWorkerMeasurements] = {};
+  float expert_action[2] = {0, 0};  // the autopilot's (acc, steer) in [-1, 1] for this state
   char message[512] = {};
   // followed by the BEV: channels x height x width uint8 at offset sizeof(WorkerSlot) rounded to 64
 };

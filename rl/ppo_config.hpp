@@ -28,6 +28,11 @@ struct PpoConfig {
   int exploration_horizon = 100;  // steps before a termination that get exploration suggestions
   bool normalize_advantage = true;
   double init_concentration = 1.0;  // initial Beta alpha = beta
+  // Imitation of the autopilot on the states the policy visits (DAgger-style auxiliary
+  // loss: -log pi(a_autopilot | s)), weight `imitation_coef` decaying linearly to 0 over
+  // `imitation_decay_steps` env steps (0 = constant). Not in ROACH; 0 = off (the paper).
+  double imitation_coef = 0.0;
+  std::int64_t imitation_decay_steps = 0;
 
   // The run.
   int n_envs = 6;
@@ -44,5 +49,13 @@ struct PpoConfig {
   double worker_timeout = 120.0;                // s without a reply before a worker is killed and replaced
   double time_budget = 0;                       // s of training wall time per invocation (0 = none)
 };
+
+// The imitation weight after `env_steps` steps of training.
+inline double ImitationCoef(const PpoConfig& c, std::int64_t env_steps) {
+  if (c.imitation_coef <= 0) return 0.0;
+  if (c.imitation_decay_steps <= 0) return c.imitation_coef;
+  const double left = 1.0 - static_cast<double>(env_steps) / static_cast<double>(c.imitation_decay_steps);
+  return left > 0 ? c.imitation_coef * left : 0.0;
+}
 
 }  // namespace sd

@@ -2,6 +2,7 @@
 
 #include <ATen/CPUGeneratorImpl.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -177,6 +178,8 @@ int TrainPpo(const TrainerSetup& s) {
   const int N = c.n_envs, T = c.n_steps;
   const ObservationShape oshape{shape.channels, shape.height, shape.width, shape.measurements};
   VecEnv venv(s.worker_argv, N, oshape, c.worker_timeout);
+  const bool imitate = c.imitation_coef > 0;
+  venv.RequestExpertActions(imitate);
   RolloutBuffer buf(T, N, shape.channels, shape.height, shape.width, shape.measurements, s.device);
 
   auto new_spec = [&] {
@@ -220,6 +223,13 @@ int TrainPpo(const TrainerSetup& s) {
                                            {shape.channels, shape.height, shape.width}, torch::kUInt8));
       buf.measurements[t][i].copy_(torch::from_blob(const_cast<float*>(venv.slot(i).obs_measurements),
                                                     {shape.measurements}, torch::kFloat32));
+      if (imitate) {
+        // The autopilot's action as a point of the Beta's support, kept off its edges (full
+        // brake would otherwise pull the policy towards a U-shaped Beta).
+        const float* e = venv.slot(i).expert_action;
+        for (int d = 0; d < 2; ++d) buf.expert_actions[t][i][d] = std::clamp((e[d] + 1.0f) / 2.0f, 0.02f, 0.98f);
+        buf.expert_mask[t][i] = 1.0f;
+      }
     }
   };
   std::vector<int> all;
@@ -245,7 +255,8 @@ int TrainPpo(const TrainerSetup& s) {
   const std::string header =
       "update,env_steps,episodes,episode_return,episode_length,route_completion,policy_loss,value_loss,entropy,"
       "exploration_loss,kl,clip_fraction,explained_variance,epochs,learning_rate,collect_steps_per_s,"
-      "learn_samples_per_s,steps_per_s,wall_seconds,worker_restarts,dropped_episodes,params_hash";
+      "learn_samples_per_s,steps_per_s,wall_seconds,worker_restarts,dropped_episodes,imitation_loss,imitation_coef,"
+      "params_hash";
   while (n.update < target_updates) {
     if (c.time_budget > 0 && Seconds(started, Clock::now()) > c.time_budget) {
       status = 3;
@@ -266,6 +277,7 @@ int TrainPpo(const TrainerSetup& s) {
     buf.explore_mask.fill_(0);
     buf.explore_alpha.fill_(1);
     buf.explore_beta.fill_(1);
+    buf.expert_mask.fill_(0);
     long finished_now = 0;
     const auto t_collect = Clock::now();
     for (int t = 0; t < T; ++t) {
@@ -336,7 +348,8 @@ int TrainPpo(const TrainerSetup& s) {
     const double collect_s = Seconds(t_collect, Clock::now());
     buf.ComputeGae(last_values, c.gamma, c.gae_lambda);
     const auto t_learn = Clock::now();
-    const PpoUpdateStats st = PpoUpdate(policy, optimizer, buf, c, gen);
+    const double imitation_coef = ImitationCoef(c, n.env_steps);
+    const PpoUpdateStats st = PpoUpdate(policy, optimizer, buf, c, gen, imitation_coef);
     const double learn_s = Seconds(t_learn, Clock::now());
     if (st.kl_stop) {
       ++n.kl_stops;
@@ -360,12 +373,12 @@ int TrainPpo(const TrainerSetup& s) {
     char row[1024];
     const std::string hash = ParameterHash(*policy);
     std::snprintf(row, sizeof(row),
-                  "%ld,%lld,%ld,%.4f,%.1f,%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f,%d,%.3g,%.1f,%.1f,%.1f,%.1f,%ld,%ld,%s",
+                  "%ld,%lld,%ld,%.4f,%.1f,%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f,%d,%.3g,%.1f,%.1f,%.1f,%.1f,%ld,%ld,%.6f,%.4g,%s",
                   n.update, static_cast<long long>(n.env_steps), n.episodes, mean.ret, mean_len,
                   mean.route_completion, st.policy_loss, st.value_loss, st.entropy, st.exploration_loss, st.kl,
                   st.clip_fraction, st.explained_variance, st.epochs, n.learning_rate, T * N / collect_s,
                   st.samples / std::max(learn_s, 1e-9), T * N / (collect_s + learn_s), n.train_seconds,
-                  n.worker_restarts, n.dropped_episodes, hash.c_str());
+                  n.worker_restarts, n.dropped_episodes, st.imitation_loss, imitation_coef, hash.c_str());
     AppendCsv(csv_path, header, row);
 
     std::string eval_note;

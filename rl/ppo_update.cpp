@@ -23,10 +23,12 @@ PpoMinibatch Gather(const RolloutBuffer& r, const torch::Tensor& idx) {
   mb.explore_alpha = flat(r.explore_alpha);
   mb.explore_beta = flat(r.explore_beta);
   mb.explore_mask = flat(r.explore_mask);
+  mb.expert_actions = flat(r.expert_actions);
+  mb.expert_mask = flat(r.expert_mask);
   return mb;
 }
 
-PpoLossTerms PpoLoss(RoachPolicy& policy, const PpoMinibatch& mb, const PpoConfig& c) {
+PpoLossTerms PpoLoss(RoachPolicy& policy, const PpoMinibatch& mb, const PpoConfig& c, double imitation_coef) {
   const PolicyOutput out = policy->Forward(mb.bev, mb.measurements);
   const torch::Tensor log_prob = out.dist.LogProb(mb.actions).sum(1);
   torch::Tensor adv = mb.advantages;
@@ -41,6 +43,13 @@ PpoLossTerms PpoLoss(RoachPolicy& policy, const PpoMinibatch& mb, const PpoConfi
   const BetaDistribution suggested{mb.explore_alpha, mb.explore_beta};
   t.exploration = (BetaKl(out.dist, suggested) * mb.explore_mask).sum(1).mean();
   t.total = t.policy + c.value_coef * t.value - c.entropy_coef * t.entropy + c.exploration_coef * t.exploration;
+  if (mb.expert_mask.defined() && mb.expert_mask.numel() > 0) {
+    const torch::Tensor labelled = mb.expert_mask.sum().clamp_min(1.0);
+    t.imitation = -(out.dist.LogProb(mb.expert_actions).sum(1) * mb.expert_mask).sum() / labelled;
+    if (imitation_coef > 0) t.total = t.total + imitation_coef * t.imitation;
+  } else {
+    t.imitation = torch::zeros({}, t.total.options());
+  }
   {
     torch::NoGradGuard no_grad;
     const BetaDistribution old{mb.old_alpha, mb.old_beta};
@@ -51,7 +60,7 @@ PpoLossTerms PpoLoss(RoachPolicy& policy, const PpoMinibatch& mb, const PpoConfi
 }
 
 PpoUpdateStats PpoUpdate(RoachPolicy& policy, torch::optim::Adam& optimizer, RolloutBuffer& rollout,
-                         const PpoConfig& c, at::Generator& gen) {
+                         const PpoConfig& c, at::Generator& gen, double imitation_coef) {
   PpoUpdateStats st;
   const torch::Tensor valid_idx =
       rollout.valid.reshape({-1}).nonzero().squeeze(1).to(torch::kCPU, torch::kLong);
@@ -67,7 +76,7 @@ PpoUpdateStats PpoUpdate(RoachPolicy& policy, torch::optim::Adam& optimizer, Rol
     for (int64_t start = 0; start + bs <= n; start += bs) {
       const torch::Tensor idx = perm.slice(0, start, std::min(start + bs, n)).to(device);
       const PpoMinibatch mb = Gather(rollout, idx);
-      PpoLossTerms t = PpoLoss(policy, mb, c);
+      PpoLossTerms t = PpoLoss(policy, mb, c, imitation_coef);
       optimizer.zero_grad();
       t.total.backward();
       torch::nn::utils::clip_grad_norm_(policy->parameters(), c.max_grad_norm);
@@ -76,6 +85,7 @@ PpoUpdateStats PpoUpdate(RoachPolicy& policy, torch::optim::Adam& optimizer, Rol
       st.value_loss += t.value.item<double>();
       st.entropy += t.entropy.item<double>();
       st.exploration_loss += t.exploration.item<double>();
+      st.imitation_loss += t.imitation.item<double>();
       st.clip_fraction += t.clip_fraction.item<double>();
       const double kl = t.kl.item<double>();
       st.kl += kl;
@@ -95,6 +105,7 @@ PpoUpdateStats PpoUpdate(RoachPolicy& policy, torch::optim::Adam& optimizer, Rol
     st.value_loss /= batches;
     st.entropy /= batches;
     st.exploration_loss /= batches;
+    st.imitation_loss /= batches;
     st.kl /= batches;
     st.clip_fraction /= batches;
   }

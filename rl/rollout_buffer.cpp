@@ -19,6 +19,8 @@ RolloutBuffer::RolloutBuffer(int t, int n, int c, int h, int w, int m, torch::De
   explore_alpha = torch::ones({t, n, 2}, f);
   explore_beta = torch::ones({t, n, 2}, f);
   explore_mask = torch::zeros({t, n, 2}, f);
+  expert_actions = torch::full({t, n, 2}, 0.5, f);
+  expert_mask = torch::zeros({t, n}, f);
   advantages = torch::zeros({t, n}, f);
   returns = torch::zeros({t, n}, f);
 }

@@ -165,6 +165,7 @@ std::vector<bool> VecEnv::Reset(const std::vector<int>& envs, const std::vector<
       s.vehicles = specs[k].vehicles;
       s.pedestrians = specs[k].pedestrians;
       s.start_offset = static_cast<float>(specs[k].start_offset);
+      s.want_expert = expert_ ? 1 : 0;
       todo.push_back(envs[k]);
       pos.push_back(k);
     }

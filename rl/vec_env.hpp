@@ -42,6 +42,10 @@ class VecEnv {
   // worker died during the step and was restarted (its slot then holds no valid result).
   std::vector<bool> Step(const std::vector<std::array<float, 2>>& actions);
 
+  // With `on`, every reset and step also returns the autopilot's action for the new state
+  // (WorkerSlot::expert_action); applied from the next Reset on.
+  void RequestExpertActions(bool on) { expert_ = on; }
+
   const WorkerSlot& slot(int i) const { return *workers_[i].slot; }
   const std::uint8_t* bev(int i) const { return workers_[i].bev; }
   pid_t pid(int i) const { return workers_[i].pid; }
@@ -68,6 +72,7 @@ class VecEnv {
   double timeout_;
   std::vector<Worker> workers_;
   int restarts_ = 0;
+  bool expert_ = false;
 };
 
 }  // namespace sd

@@ -9,6 +9,10 @@
 #  - random routes of town01 (the test routes are removed), 0-50 vehicles and 0-50
 #    pedestrians per episode instead of 100-160 / 120-300 (one small town, not six); episodes
 #    start 0-150 m into their route, so more of the driving is at junctions;
+#  - an imitation term (not in ROACH): on the states the policy visits, -log pi(autopilot's
+#    action), weight 1 decaying linearly to 0 over the first 1.2 M steps, then pure PPO. Pure
+#    PPO from scratch reached DS 0.23 in two hours here (README); the autopilot's labels on
+#    the policy's own states (DAgger-style) teach turns and stops within minutes;
 #  - a time budget of 7000 s per invocation (3 M env steps at most) instead of 10 M steps.
 scenario:
   network: town01
@@ -30,5 +34,7 @@ ppo:
   vehicles: [0, 50]
   pedestrians: [0, 50]
   start_offset: [0, 150]  # start part-way along the route: more junctions per step
-  eval: {routes: train, limit: 3, seeds: [0]}
+  imitation_coef: 1.0
+  imitation_decay_steps: 1200000
+  eval: {routes: train, limit: 5, seeds: [0]}
   time_budget: 7000

@@ -79,6 +79,30 @@ TEST(Train, ResumeWithAnotherObservationIsRefusedWithTheDifference) {
   EXPECT_NE(r.output.find("11x48x48"), std::string::npos) << r.output;
 }
 
+TEST(Train, ImitationLabelsComeFromTheWorkersAutopilotAndDecay) {
+  const fs::path d = TempDir("train_imitation");
+  std::ifstream in(kTiny);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  text += "  imitation_coef: 2.0\n  imitation_decay_steps: 64\n";  // 2 updates of 2 x 16 steps
+  const fs::path cfg = Write(d / "imitate.yaml", text);
+  auto r = Sumodrive("train --quiet --config " + cfg.string() + " --out " + (d / "im").string() + " --updates 3");
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = Sumodrive("train --quiet --config " + kTiny + " --out " + (d / "plain").string() + " --updates 1");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto im = ReadCsv(d / "im" / "train_log.csv"), plain = ReadCsv(d / "plain" / "train_log.csv");
+  ASSERT_EQ(im.size(), 4u);
+  EXPECT_DOUBLE_EQ(std::stod(Column(im, 1, "imitation_coef")), 2.0);
+  EXPECT_DOUBLE_EQ(std::stod(Column(im, 2, "imitation_coef")), 1.0);
+  EXPECT_DOUBLE_EQ(std::stod(Column(im, 3, "imitation_coef")), 0.0);
+  // Labels arrived (a finite, non-zero negative log-likelihood) and the policy moved towards
+  // them; without imitation no labels are requested.
+  const double first = std::stod(Column(im, 1, "imitation_loss")), second = std::stod(Column(im, 2, "imitation_loss"));
+  EXPECT_NE(first, 0.0);
+  EXPECT_LT(second, first);
+  EXPECT_DOUBLE_EQ(std::stod(Column(plain, 1, "imitation_loss")), 0.0);
+  EXPECT_NE(Column(im, 1, "params_hash"), Column(plain, 1, "params_hash"));
+}
+
 TEST(Train, BatchEvaluatesAPpoCheckpointWithItsObservation) {
   const fs::path d = TempDir("train_batch");
   auto r = Sumodrive("train --quiet --config " + kTiny + " --out " + (d / "run").string() + " --updates 1");

@@ -118,6 +118,57 @@ TEST(PpoUpdate, LowersTheLossOnAFixedBatch) {
   EXPECT_LT(after, before - 0.05 * std::abs(before));
 }
 
+TEST(PpoUpdate, ImitationPullsTheModeTowardsTheLabelsOnlyWhereLabelled) {
+  RoachPolicy policy = SmallPolicy();
+  RolloutBuffer b = FixedBatch(policy, 16, 4);
+  b.expert_actions.select(2, 0).fill_(0.9);  // hard throttle
+  b.expert_actions.select(2, 1).fill_(0.3);  // steer left of centre
+  b.expert_mask.fill_(1);
+  PpoConfig c;
+  c.learning_rate = 1e-3;
+  c.batch_size = 64;
+  c.epochs = 8;
+  c.target_kl = 0;
+  const torch::Tensor all = torch::arange(64, torch::kLong);
+  const PpoMinibatch mb = Gather(b, all);
+  auto mode_error = [&](RoachPolicy& p) {
+    torch::NoGradGuard ng;
+    return (p->Forward(mb.bev, mb.measurements).dist.Mode() - mb.expert_actions).abs().mean().item<double>();
+  };
+  const double loss_before = PpoLoss(policy, mb, c, 1.0).imitation.item<double>();
+  const double error_before = mode_error(policy);
+  torch::optim::Adam opt(policy->parameters(), torch::optim::AdamOptions(c.learning_rate).eps(c.adam_eps));
+  at::Generator gen = at::make_generator<at::CPUGeneratorImpl>(3);
+  const PpoUpdateStats st = PpoUpdate(policy, opt, b, c, gen, 1.0);
+  EXPECT_LT(st.imitation_loss, loss_before);  // the mean over the update's minibatches
+  EXPECT_LT(PpoLoss(policy, mb, c, 1.0).imitation.item<double>(), loss_before - 0.5);
+  EXPECT_LT(mode_error(policy), 0.5 * error_before);
+
+  // Unlabelled samples (mask 0) give no imitation term: the update equals one without it.
+  RoachPolicy p1 = SmallPolicy(), p2 = SmallPolicy();
+  RolloutBuffer b1 = FixedBatch(p1, 16, 4);
+  b1.expert_actions.fill_(0.9);  // labels present but masked out
+  torch::optim::Adam o1(p1->parameters()), o2(p2->parameters());
+  at::Generator g1 = at::make_generator<at::CPUGeneratorImpl>(5), g2 = at::make_generator<at::CPUGeneratorImpl>(5);
+  c.epochs = 1;
+  const PpoUpdateStats s1 = PpoUpdate(p1, o1, b1, c, g1, 1.0);
+  PpoUpdate(p2, o2, b1, c, g2, 0.0);
+  EXPECT_EQ(s1.imitation_loss, 0.0);
+  EXPECT_EQ(ParameterHash(*p1), ParameterHash(*p2));
+}
+
+TEST(PpoUpdate, ImitationWeightDecaysLinearlyToZero) {
+  PpoConfig c;
+  EXPECT_EQ(ImitationCoef(c, 0), 0.0);  // off by default (ROACH)
+  c.imitation_coef = 2.0;
+  EXPECT_EQ(ImitationCoef(c, 1'000'000), 2.0);  // no decay: constant
+  c.imitation_decay_steps = 1000;
+  EXPECT_DOUBLE_EQ(ImitationCoef(c, 0), 2.0);
+  EXPECT_DOUBLE_EQ(ImitationCoef(c, 250), 1.5);
+  EXPECT_DOUBLE_EQ(ImitationCoef(c, 1000), 0.0);
+  EXPECT_DOUBLE_EQ(ImitationCoef(c, 5000), 0.0);
+}
+
 TEST(PpoUpdate, StopsEpochsWhenKlExceedsTheTarget) {
   RoachPolicy policy = SmallPolicy();
   RolloutBuffer b = FixedBatch(policy, 16, 4);
