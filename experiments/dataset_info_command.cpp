@@ -43,7 +43,7 @@ cv::Mat SheetRow(const DatasetFrame& f, const EpisodeMeta& m) {
       if (m.camera_names[k] == name) order.push_back(k);
   for (int k = 0; k < static_cast<int>(m.camera_names.size()); ++k)
     if (std::find(order.begin(), order.end(), k) == order.end()) order.push_back(k);
-  const int bev_side = 2 * h;
+  const int bev_side = h + 28;  // the cameras, then a line of text
   cv::Mat row(bev_side, w * static_cast<int>(order.size()) + bev_side, CV_8UC3, cv::Scalar(0, 0, 0));
   std::vector<std::uint8_t> rgb(static_cast<std::size_t>(w) * h * 3);
   for (std::size_t slot = 0; slot < order.size(); ++slot) {
@@ -58,7 +58,7 @@ cv::Mat SheetRow(const DatasetFrame& f, const EpisodeMeta& m) {
   BevSpec spec = m.bev_width == 192 && m.bev_pixels_per_meter == 5.0 ? DefaultBevSpec()
                                                                        : ScaledBevSpec(m.bev_width, m.bev_pixels_per_meter);
   cv::Mat bev = ColorBev(f.bev.data(), spec, 1), bev_big;
-  cv::resize(bev, bev_big, {bev_side, bev_side}, 0, 0, cv::INTER_NEAREST);
+  cv::resize(bev, bev_big, {bev_side, bev_side}, 0, 0, cv::INTER_AREA);
   bev_big.copyTo(row(cv::Rect(w * static_cast<int>(order.size()), 0, bev_side, bev_side)));
   char text[200];
   std::snprintf(text, sizeof(text), "%s ep %d tick %lld  v %.1f m/s  red light %d  light %d  %s", f.town.c_str(),

@@ -207,7 +207,9 @@ void Reconcile(const std::string& dir, DatasetIndex& index, bool quiet) {
     if (!fs::exists(file)) break;
     try {
       EpisodeReader r(file.string());
-      if (r.meta().episode != e || r.meta().collection_seed != index.seed) break;
+      if (r.meta().episode != e || r.meta().collection_seed != index.seed ||
+          TextHash(r.meta().config) != index.config_hash)
+        break;
       index.episodes.push_back(ToIndexEntry(r.meta()));
       if (!quiet) std::fprintf(stderr, "collect: resume: adopted finished %s\n", file.c_str());
     } catch (const DatasetError&) {
