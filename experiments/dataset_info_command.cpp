@@ -55,8 +55,9 @@ cv::Mat SheetRow(const DatasetFrame& f, const EpisodeMeta& m) {
     cv::putText(row, m.camera_names[k], {static_cast<int>(slot) * w + 6, h - 8}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
                 {255, 255, 255}, 1, cv::LINE_AA);
   }
-  BevSpec spec = m.bev_width == 192 && m.bev_pixels_per_meter == 5.0 ? DefaultBevSpec()
-                                                                       : ScaledBevSpec(m.bev_width, m.bev_pixels_per_meter);
+  BevSpec spec = m.bev_width == 192 && m.bev_pixels_per_meter == 5.0
+                     ? DefaultBevSpec()
+                     : ScaledBevSpec(m.bev_width, m.bev_pixels_per_meter);
   cv::Mat bev = ColorBev(f.bev.data(), spec, 1), bev_big;
   cv::resize(bev, bev_big, {bev_side, bev_side}, 0, 0, cv::INTER_AREA);
   bev_big.copyTo(row(cv::Rect(w * static_cast<int>(order.size()), 0, bev_side, bev_side)));

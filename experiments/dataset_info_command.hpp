@@ -12,8 +12,8 @@ namespace sd {
 
 struct DatasetInfoOptions {
   std::string dir;
-  std::string sheet;           // "" = DIR/sample_sheet.png
-  int samples = 6;             // frames on the sample sheet
+  std::string sheet;                 // "" = DIR/sample_sheet.png
+  int samples = 6;                   // frames on the sample sheet
   std::int64_t pixel_frames = 2000;  // frames sampled for the pixel balance (0 = all)
   int seed = 0;
   bool json = false;

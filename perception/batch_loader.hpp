@@ -20,22 +20,22 @@ struct BatchLoaderOptions {
   int batch_size = 32;
   bool shuffle = true;
   std::uint64_t seed = 0;
-  bool drop_last = false;       // drop an epoch's last, smaller batch
-  bool with_bev = true;         // fill Batch::bev
-  bool decode_cameras = true;   // fill Batch::rgb (JPEG decoded)
-  int prefetch = 2;             // batches assembled ahead
+  bool drop_last = false;      // drop an epoch's last, smaller batch
+  bool with_bev = true;        // fill Batch::bev
+  bool decode_cameras = true;  // fill Batch::rgb (JPEG decoded)
+  int prefetch = 2;            // batches assembled ahead
 };
 
 struct Batch {
   int size = 0;
-  std::vector<std::int64_t> index;         // (B) global frame indices
-  std::vector<std::uint8_t> bev;           // (B, planes, height, width)
-  std::vector<std::uint8_t> rgb;           // (B, cameras, height, width, 3)
-  std::vector<float> measurements;         // (B, 6)
-  std::vector<float> target_ego;           // (B, 5, 2) m, ego frame
+  std::vector<std::int64_t> index;           // (B) global frame indices
+  std::vector<std::uint8_t> bev;             // (B, planes, height, width)
+  std::vector<std::uint8_t> rgb;             // (B, cameras, height, width, 3)
+  std::vector<float> measurements;           // (B, 6)
+  std::vector<float> target_ego;             // (B, 5, 2) m, ego frame
   std::vector<float> action, expert_action;  // (B, 2)
-  std::vector<std::uint8_t> red_light;     // (B)
-  std::vector<DatasetFrame> frames;        // (B) every field, images still JPEG
+  std::vector<std::uint8_t> red_light;       // (B)
+  std::vector<DatasetFrame> frames;          // (B) every field, images still JPEG
 };
 
 class BatchLoader {

@@ -40,25 +40,25 @@ struct DatasetFrame {
   std::array<double, 2 * kDatasetTargets> target_gnss{};
   std::array<float, 2 * kDatasetTargets> target_ego{};
   std::array<std::uint8_t, kDatasetTargets> target_command{};  // RouteCommand: 0 follow, 1 left, 2 right, 3 straight
-  std::uint8_t red_light = 0;       // 1: the ego is affected by a red light (SPEC.md; the stop classifier's label)
-  std::uint8_t light_state = 0;     // DatasetLight of the next signal on the route
-  float light_distance = -1;        // m from the front bumper to that signal's stop line, -1 none
-  std::array<float, 6> weather{};   // sun altitude, sun azimuth (rad), cloudiness, precipitation, wetness, fog [0, 1]
-  std::array<float, 2> action{};         // applied (acc, steer) in [-1, 1] (expert + perturbation)
+  std::uint8_t red_light = 0;      // 1: the ego is affected by a red light (SPEC.md; the stop classifier's label)
+  std::uint8_t light_state = 0;    // DatasetLight of the next signal on the route
+  float light_distance = -1;       // m from the front bumper to that signal's stop line, -1 none
+  std::array<float, 6> weather{};  // sun altitude, sun azimuth (rad), cloudiness, precipitation, wetness, fog [0, 1]
+  std::array<float, 2> action{};   // applied (acc, steer) in [-1, 1] (expert + perturbation)
   std::array<float, 2> expert_action{};  // the autopilot's own (acc, steer)
   std::uint8_t perturbation = 0;         // PerturbationKind active on this frame
 };
 
 struct EpisodeMeta {
   int format_version = 1;
-  int episode = -1;                // index in the collection, from 0
-  std::string town;                // e.g. town01
-  std::string network;             // .net.xml file name
+  int episode = -1;     // index in the collection, from 0
+  std::string town;     // e.g. town01
+  std::string network;  // .net.xml file name
   std::uint64_t collection_seed = 0;
-  std::uint64_t episode_seed = 0;  // seed of the env, traffic, sensors, autopilot and weather
-  std::string split = "train";     // train | validation
-  std::string route;               // route id
-  std::string route_edges;         // SUMO edge ids, space separated
+  std::uint64_t episode_seed = 0;     // seed of the env, traffic, sensors, autopilot and weather
+  std::string split = "train";        // train | validation
+  std::string route;                  // route id
+  std::string route_edges;            // SUMO edge ids, space separated
   int vehicles = 0, pedestrians = 0;  // background population of the episode
   std::string weather_preset;         // start of the dynamic weather
   std::string config;                 // the collect config file's text

@@ -35,8 +35,9 @@ DatasetReader::DatasetReader(const std::string& dir, const std::string& split, b
   for (const auto& entry : fs::directory_iterator(dir)) {
     const std::string name = entry.path().filename().string();
     if (name.ends_with(".h5.tmp"))
-      Report(entry.path().string() + ": unfinished episode file (the collection was interrupted; `collect --resume` "
-                                     "rewrites it)");
+      Report(entry.path().string() +
+             ": unfinished episode file (the collection was interrupted; `collect --resume` "
+             "rewrites it)");
   }
   for (const Candidate& c : files) {
     try {
@@ -56,8 +57,8 @@ DatasetReader::DatasetReader(const std::string& dir, const std::string& split, b
 
 std::pair<int, std::int64_t> DatasetReader::Locate(std::int64_t global) const {
   if (global < 0 || global >= total_)
-    throw DatasetError(dir_, "frame " + std::to_string(global) + " out of range (" + std::to_string(total_) +
-                                 " frames)");
+    throw DatasetError(dir_,
+                       "frame " + std::to_string(global) + " out of range (" + std::to_string(total_) + " frames)");
   const auto it = std::upper_bound(first_.begin(), first_.end(), global);
   const int slot = static_cast<int>(it - first_.begin()) - 1;
   return {slot, global - first_[slot]};

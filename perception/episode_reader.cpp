@@ -169,8 +169,8 @@ EpisodeReader::~EpisodeReader() {
 
 void EpisodeReader::Read(std::int64_t i, DatasetFrame& fr, bool with_bev, bool with_cameras) const {
   if (i < 0 || i >= meta_.frames)
-    throw DatasetError(path_, "frame " + std::to_string(i) + " out of range (" + std::to_string(meta_.frames) +
-                                  " frames)");
+    throw DatasetError(path_,
+                       "frame " + std::to_string(i) + " out of range (" + std::to_string(meta_.frames) + " frames)");
   std::lock_guard<std::recursive_mutex> lock(Hdf5Mutex());
   const hsize_t r = static_cast<hsize_t>(i);
   try {

@@ -71,9 +71,10 @@ struct EpisodeWriter::Impl {
   std::vector<std::uint32_t> sizes;
 
   void CloseSeries() {
-    for (auto* s : {&bev, &jpeg, &jpeg_offset, &jpeg_size, &measurements, &gnss, &imu, &speed, &pose, &velocity, &tick,
-                    &target_index, &target_gnss, &target_ego, &target_command, &red_light, &light_state,
-                    &light_distance, &weather, &action, &expert_action, &perturbation})
+    for (auto* s : {&bev,         &jpeg,       &jpeg_offset,    &jpeg_size,   &measurements, &gnss,
+                    &imu,         &speed,      &pose,           &velocity,    &tick,         &target_index,
+                    &target_gnss, &target_ego, &target_command, &red_light,   &light_state,  &light_distance,
+                    &weather,     &action,     &expert_action,  &perturbation})
       if (*s) (*s)->Close();
   }
 };
@@ -86,7 +87,8 @@ EpisodeWriter::EpisodeWriter(std::string path, const EpisodeMeta& meta, EpisodeW
   std::remove(tmp.c_str());
   H5Handle fcpl = NoTimesCreateProperties(H5P_FILE_CREATE);
   impl_->file = H5Handle(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT));
-  if (!impl_->file.valid()) throw std::runtime_error(tmp + ": cannot create the episode file (is the folder writable?)");
+  if (!impl_->file.valid())
+    throw std::runtime_error(tmp + ": cannot create the episode file (is the folder writable?)");
   const hid_t f = impl_->file.get();
   WriteStaticAttrs(f, meta);
   WriteRoute(f, meta);
@@ -95,11 +97,11 @@ EpisodeWriter::EpisodeWriter(std::string path, const EpisodeMeta& meta, EpisodeW
   const hsize_t c = static_cast<hsize_t>(s.cameras), k = opt.small_chunk;
   const int z = opt.small_deflate;
   s.bev_bytes = static_cast<std::size_t>(meta.bev_planes) * meta.bev_height * meta.bev_width;
-  s.bev = std::make_unique<H5Series>(f, "bev", H5T_NATIVE_UINT8,
-                                     std::vector<hsize_t>{static_cast<hsize_t>(meta.bev_planes),
-                                                          static_cast<hsize_t>(meta.bev_height),
-                                                          static_cast<hsize_t>(meta.bev_width)},
-                                     1, opt.bev_deflate);
+  s.bev = std::make_unique<H5Series>(
+      f, "bev", H5T_NATIVE_UINT8,
+      std::vector<hsize_t>{static_cast<hsize_t>(meta.bev_planes), static_cast<hsize_t>(meta.bev_height),
+                           static_cast<hsize_t>(meta.bev_width)},
+      1, opt.bev_deflate);
   s.jpeg = std::make_unique<H5Series>(f, "camera_jpeg", H5T_NATIVE_UINT8, std::vector<hsize_t>{}, opt.jpeg_chunk, 0);
   s.jpeg_offset = std::make_unique<H5Series>(f, "camera_offset", H5T_NATIVE_UINT64, std::vector<hsize_t>{c}, k, z);
   s.jpeg_size = std::make_unique<H5Series>(f, "camera_size", H5T_NATIVE_UINT32, std::vector<hsize_t>{c}, k, z);

@@ -14,9 +14,9 @@
 namespace sd {
 
 struct EpisodeWriterOptions {
-  int bev_deflate = 4;              // deflate level of the BEV (0-9; 0 = uncompressed)
-  int small_deflate = 4;            // deflate level of the small per-frame series
-  std::uint64_t small_chunk = 256;  // rows per chunk of the small series
+  int bev_deflate = 4;                 // deflate level of the BEV (0-9; 0 = uncompressed)
+  int small_deflate = 4;               // deflate level of the small per-frame series
+  std::uint64_t small_chunk = 256;     // rows per chunk of the small series
   std::uint64_t jpeg_chunk = 1 << 16;  // bytes per chunk of the concatenated JPEGs
 };
 

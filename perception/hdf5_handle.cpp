@@ -31,14 +31,30 @@ bool H5Handle::Close() {
   std::lock_guard<std::recursive_mutex> lock(Hdf5Mutex());
   herr_t st = 0;
   switch (H5Iget_type(id_)) {
-    case H5I_FILE: st = H5Fclose(id_); break;
-    case H5I_GROUP: st = H5Gclose(id_); break;
-    case H5I_DATASET: st = H5Dclose(id_); break;
-    case H5I_DATASPACE: st = H5Sclose(id_); break;
-    case H5I_DATATYPE: st = H5Tclose(id_); break;
-    case H5I_GENPROP_LST: st = H5Pclose(id_); break;
-    case H5I_ATTR: st = H5Aclose(id_); break;
-    default: st = H5Idec_ref(id_) < 0 ? -1 : 0; break;
+    case H5I_FILE:
+      st = H5Fclose(id_);
+      break;
+    case H5I_GROUP:
+      st = H5Gclose(id_);
+      break;
+    case H5I_DATASET:
+      st = H5Dclose(id_);
+      break;
+    case H5I_DATASPACE:
+      st = H5Sclose(id_);
+      break;
+    case H5I_DATATYPE:
+      st = H5Tclose(id_);
+      break;
+    case H5I_GENPROP_LST:
+      st = H5Pclose(id_);
+      break;
+    case H5I_ATTR:
+      st = H5Aclose(id_);
+      break;
+    default:
+      st = H5Idec_ref(id_) < 0 ? -1 : 0;
+      break;
   }
   id_ = -1;
   return st >= 0;
@@ -93,9 +109,7 @@ void WriteAttr(hid_t obj, const char* name, const std::string& value) {
   WriteScalarAttr(obj, name, type.get(), &p);
 }
 
-void WriteAttr(hid_t obj, const char* name, std::int64_t value) {
-  WriteScalarAttr(obj, name, H5T_STD_I64LE, &value);
-}
+void WriteAttr(hid_t obj, const char* name, std::int64_t value) { WriteScalarAttr(obj, name, H5T_STD_I64LE, &value); }
 
 void WriteAttr(hid_t obj, const char* name, double value) { WriteScalarAttr(obj, name, H5T_IEEE_F64LE, &value); }
 

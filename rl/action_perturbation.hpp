@@ -15,8 +15,8 @@ namespace sd {
 
 struct PerturbationConfig {
   bool enabled = true;
-  double probability = 0.01;    // per tick while idle: chance that a perturbation starts
-  double steer_share = 0.7;     // fraction of perturbations on the steering (the rest on acc)
+  double probability = 0.01;                    // per tick while idle: chance that a perturbation starts
+  double steer_share = 0.7;                     // fraction of perturbations on the steering (the rest on acc)
   double steer_min = 0.1, steer_max = 0.4;      // |peak steer offset|
   double acc_min = 0.3, acc_max = 0.8;          // |peak acc offset|
   double duration_min = 0.5, duration_max = 2;  // s, the triangle's base

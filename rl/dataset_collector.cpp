@@ -23,7 +23,9 @@ EpisodePlan PlanEpisode(const CollectConfig& c, int episode) {
   p.episode = episode;
   p.town = c.towns.empty() ? 0 : episode % static_cast<int>(c.towns.size());
   std::mt19937_64 rng(SplitMix64(SplitMix64(c.seed) ^ (0x9e37ULL * (static_cast<std::uint64_t>(episode) + 1))));
-  auto uniform_int = [&](int lo, int hi) { return lo + static_cast<int>(rng() % static_cast<std::uint64_t>(hi - lo + 1)); };
+  auto uniform_int = [&](int lo, int hi) {
+    return lo + static_cast<int>(rng() % static_cast<std::uint64_t>(hi - lo + 1));
+  };
   p.route_draw = rng();
   p.vehicles = uniform_int(c.vehicles[0], c.vehicles[1]);
   p.pedestrians = uniform_int(c.pedestrians[0], c.pedestrians[1]);
@@ -48,10 +50,14 @@ std::string Duration(double s) {
 
 DatasetLight ToDatasetLight(SignalState s) {
   switch (s) {
-    case SignalState::Green: return DatasetLight::Green;
-    case SignalState::Yellow: return DatasetLight::Yellow;
-    case SignalState::Red: return DatasetLight::Red;
-    default: return DatasetLight::None;
+    case SignalState::Green:
+      return DatasetLight::Green;
+    case SignalState::Yellow:
+      return DatasetLight::Yellow;
+    case SignalState::Red:
+      return DatasetLight::Red;
+    default:
+      return DatasetLight::None;
   }
 }
 
@@ -195,8 +201,8 @@ void Reconcile(const std::string& dir, DatasetIndex& index, bool quiet) {
     if (static_cast<int>(i) != index.episodes[i].episode) problem = "index.json lists episodes out of order";
     if (!problem.empty()) {
       if (!quiet)
-        std::fprintf(stderr, "collect: resume: %s: %s; re-collecting from episode %zu\n", file.c_str(),
-                     problem.c_str(), i);
+        std::fprintf(stderr, "collect: resume: %s: %s; re-collecting from episode %zu\n", file.c_str(), problem.c_str(),
+                     i);
       index.episodes.resize(i);
       break;
     }
@@ -251,19 +257,18 @@ CollectSummary CollectDataset(const CollectConfig& c, const CollectOptions& o) {
     try {
       old = DatasetIndex::Load(index_path);
     } catch (const DatasetError& e) {
-      throw ConfigError(index_path, "", std::string("cannot resume: ") + e.what(),
-                        "delete the folder to start over");
+      throw ConfigError(index_path, "", std::string("cannot resume: ") + e.what(), "delete the folder to start over");
     }
     if (old.seed != c.seed)
-      throw ConfigError(index_path, "seed",
-                        "the dataset was collected with seed " + std::to_string(old.seed) + ", not " +
-                            std::to_string(c.seed),
-                        "resume with --seed " + std::to_string(old.seed) + " or choose another --out");
+      throw ConfigError(
+          index_path, "seed",
+          "the dataset was collected with seed " + std::to_string(old.seed) + ", not " + std::to_string(c.seed),
+          "resume with --seed " + std::to_string(old.seed) + " or choose another --out");
     if (old.config_hash != index.config_hash)
-      throw ConfigError(index_path, "config_hash",
-                        "the dataset was collected with another config (" + old.config_name + ", hash " +
-                            old.config_hash + ")",
-                        "resume with the same config file, or choose another --out");
+      throw ConfigError(
+          index_path, "config_hash",
+          "the dataset was collected with another config (" + old.config_name + ", hash " + old.config_hash + ")",
+          "resume with the same config file, or choose another --out");
     index.episodes = old.episodes;
   }
   if (o.resume) Reconcile(o.out_dir, index, o.quiet);

@@ -56,20 +56,20 @@ struct CollectOptions {
 };
 
 struct CollectSummary {
-  std::int64_t frames = 0;            // in the dataset now
+  std::int64_t frames = 0;  // in the dataset now
   std::int64_t frames_this_run = 0;
   int episodes = 0, episodes_this_run = 0;
-  double seconds = 0;                 // wall time of this run
-  double frames_per_second = 0;       // this run
-  std::uint64_t bytes = 0;            // size of the episode files now
-  bool complete = false;              // the target size is reached
-  bool aborted = false;               // the test hook fired
+  double seconds = 0;            // wall time of this run
+  double frames_per_second = 0;  // this run
+  std::uint64_t bytes = 0;       // size of the episode files now
+  bool complete = false;         // the target size is reached
+  bool aborted = false;          // the test hook fired
 };
 
 // What episode e will be (a pure function of the config, the seed and e).
 struct EpisodePlan {
   int episode = 0;
-  int town = 0;  // index into CollectConfig::towns
+  int town = 0;                  // index into CollectConfig::towns
   std::uint64_t route_draw = 0;  // route = routes[route_draw % routes]
   int vehicles = 0, pedestrians = 0;
   std::string weather;

@@ -81,12 +81,13 @@ TEST(DatasetCli, BadInputExitsTwoWithTheReason) {
   const fs::path dir = TempDir("dataset_bad");
   const fs::path config = TinyCollectConfig(dir);
   const fs::path out = dir / "ds";
-  ASSERT_EQ(Sumodrive("collect --quiet --config " + config.string() + " --out " + out.string() + " --frames 2").status, 0);
+  ASSERT_EQ(Sumodrive("collect --quiet --config " + config.string() + " --out " + out.string() + " --frames 2").status,
+            0);
   const RunResult again = Sumodrive("collect --config " + config.string() + " --out " + out.string() + " --frames 2");
   EXPECT_EQ(again.status, 2) << again.output;
   EXPECT_NE(again.output.find("--resume"), std::string::npos) << again.output;
-  const RunResult seed = Sumodrive("collect --resume --seed 4 --config " + config.string() + " --out " + out.string() +
-                                   " --frames 4");
+  const RunResult seed =
+      Sumodrive("collect --resume --seed 4 --config " + config.string() + " --out " + out.string() + " --frames 4");
   EXPECT_EQ(seed.status, 2) << seed.output;
   EXPECT_NE(seed.output.find("seed 0"), std::string::npos) << seed.output;
   const fs::path typo = TinyCollectConfig(dir, "  jpg_quality: 80\n");
@@ -97,8 +98,8 @@ TEST(DatasetCli, BadInputExitsTwoWithTheReason) {
   const RunResult range = Sumodrive("collect --config " + bad_range.string() + " --out " + (dir / "y").string());
   EXPECT_EQ(range.status, 2) << range.output;
   EXPECT_NE(range.output.find("collect.perturbation.steer"), std::string::npos) << range.output;
-  const RunResult both = Sumodrive("collect --config " + config.string() + " --out " + (dir / "z").string() +
-                                   " --frames 5 --hours 1");
+  const RunResult both =
+      Sumodrive("collect --config " + config.string() + " --out " + (dir / "z").string() + " --frames 5 --hours 1");
   EXPECT_EQ(both.status, 2) << both.output;
   const RunResult missing = Sumodrive("dataset-info " + (dir / "nothing").string());
   EXPECT_EQ(missing.status, 2) << missing.output;

@@ -1,11 +1,12 @@
 // BatchLoader: every frame once per epoch, a shuffled order that depends only on (seed,
 // epoch), contiguous batches, JPEG decoding; and the per-episode split is stable for a seed.
+#include "perception/batch_loader.hpp"
+
 #include <gtest/gtest.h>
 
 #include <set>
 
 #include "dataset_test_data.hpp"
-#include "perception/batch_loader.hpp"
 #include "perception/camera_codec.hpp"
 #include "perception/dataset_split.hpp"
 
@@ -45,8 +46,10 @@ TEST(BatchLoader, EachEpochVisitsEveryFrameOnceInASeededOrder) {
     EXPECT_EQ(sizes, (std::vector<int>{8, 8, 8, 6}));
     EXPECT_EQ(seen, loader.Order(epoch));
     EXPECT_EQ(std::set<std::int64_t>(seen.begin(), seen.end()).size(), 30u);
-    if (epoch == 0) epoch0 = seen;
-    else EXPECT_NE(seen, epoch0) << "each epoch is shuffled anew";
+    if (epoch == 0)
+      epoch0 = seen;
+    else
+      EXPECT_NE(seen, epoch0) << "each epoch is shuffled anew";
   }
   BatchLoader again(reader, opt);
   EXPECT_EQ(again.Order(0), epoch0) << "the order is a function of (seed, epoch)";

@@ -3,6 +3,8 @@
 // duplicated or missing and gives the same files, byte for byte, as an uninterrupted one;
 // the size is met exactly with the last episode marked truncated; frames carry consistent
 // labels; bad resumes are refused. Plus the triangular perturbation's shape.
+#include "rl/dataset_collector.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -12,7 +14,6 @@
 #include "core/route_builder.hpp"
 #include "perception/dataset_index.hpp"
 #include "perception/dataset_reader.hpp"
-#include "rl/dataset_collector.hpp"
 
 namespace sd {
 namespace {
@@ -200,7 +201,7 @@ TEST(DatasetCollector, EpisodePlansAreAPureFunctionOfSeedAndEpisode) {
 
 TEST(TriangularPerturbation, RampsUpAndDownOnOneAxisThenCoolsDown) {
   PerturbationConfig p;
-  p.probability = 1.0;  // start at once
+  p.probability = 1.0;                    // start at once
   p.duration_min = p.duration_max = 0.9;  // 9 ticks
   p.steer_min = p.steer_max = 0.4;
   p.steer_share = 1.0;
