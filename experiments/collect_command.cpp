@@ -112,7 +112,11 @@ CollectConfig LoadCollectConfig(const std::string& file, std::int64_t* default_f
   base.env.cameras.enabled = true;
   for (const std::string& town : towns) {
     ExperimentConfig tc = base;
-    tc.network = ResolveNetwork(town, y.dir(), file);
+    try {
+      tc.network = ResolveNetwork(town, y.dir(), file);
+    } catch (const ConfigError& e) {
+      throw ConfigError(file, "collect.towns", e.problem(), e.hint());
+    }
     tc.env.net_file = tc.network;
     CollectTown t;
     t.name = fs::path(tc.network).stem().stem().string();
