@@ -95,7 +95,8 @@ bool BatchLoader::Assemble(const std::vector<std::int64_t>& order, std::size_t& 
   return !(opt_.drop_last && b.size < opt_.batch_size);
 }
 
-void BatchLoader::Produce(std::vector<std::int64_t> order) {
+// `order` by value: the producer thread owns its copy while StartEpoch may build the next.
+void BatchLoader::Produce(std::vector<std::int64_t> order) {  // NOLINT(performance-unnecessary-value-param)
   std::size_t pos = 0;
   while (true) {
     Batch b;
