@@ -236,7 +236,11 @@ void Reconcile(const std::string& dir, DatasetIndex& index, bool quiet) {
 CollectSummary CollectDataset(const CollectConfig& c, const CollectOptions& o) {
   ValidateConfig(c, o);
   const auto t0 = std::chrono::steady_clock::now();
-  fs::create_directories(o.out_dir);
+  std::error_code ec;
+  fs::create_directories(o.out_dir, ec);
+  if (ec || !fs::is_directory(o.out_dir))
+    throw ConfigError(o.out_dir, "--out", "cannot create the dataset folder (" + ec.message() + ")",
+                      "choose a writable --out");
   const std::string index_path = (fs::path(o.out_dir) / "index.json").string();
   DatasetIndex index;
   index.config_name = c.config_name;

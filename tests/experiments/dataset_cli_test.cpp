@@ -101,6 +101,12 @@ TEST(DatasetCli, BadInputExitsTwoWithTheReason) {
   const RunResult both =
       Sumodrive("collect --config " + config.string() + " --out " + (dir / "z").string() + " --frames 5 --hours 1");
   EXPECT_EQ(both.status, 2) << both.output;
+  Write(dir / "a_file", "x");
+  TinyCollectConfig(dir);  // the good config again (the cases above overwrote it)
+  const RunResult unwritable =
+      Sumodrive("collect --config " + config.string() + " --out " + (dir / "a_file").string() + " --frames 2");
+  EXPECT_EQ(unwritable.status, 2) << unwritable.output;
+  EXPECT_NE(unwritable.output.find("a_file"), std::string::npos) << unwritable.output;
   const RunResult missing = Sumodrive("dataset-info " + (dir / "nothing").string());
   EXPECT_EQ(missing.status, 2) << missing.output;
   EXPECT_NE(missing.output.find("nothing"), std::string::npos) << missing.output;
