@@ -118,6 +118,18 @@ int RunDatasetInfo(const DatasetInfoOptions& opt) {
     perturbed += f.perturbation ? 1 : 0;
     ++sampled;
   }
+  // Full read of every frame (checksums of every chunk).
+  std::int64_t unreadable = 0;
+  if (opt.verify) {
+    for (std::int64_t g = 0; g < frames; ++g) {
+      try {
+        reader.Read(g, f, true, true);
+      } catch (const DatasetError& e) {
+        ++unreadable;
+        reader.Report(std::string(e.what()) + " (frame " + std::to_string(g) + ")");
+      }
+    }
+  }
   // Sample sheet.
   const std::string sheet = opt.sheet.empty() ? (fs::path(opt.dir) / "sample_sheet.png").string() : opt.sheet;
   std::vector<cv::Mat> rows;
@@ -151,6 +163,7 @@ int RunDatasetInfo(const DatasetInfoOptions& opt) {
             {"pixel_frames", sampled},
             {"perturbed_fraction", sampled > 0 ? static_cast<double>(perturbed) / sampled : 0.0},
             {"sample_sheet", sheet_written ? sheet : ""}};
+  if (opt.verify) j["verify"] = {{"frames", frames}, {"unreadable", unreadable}};
   for (const auto& [name, n] : pixels) j["pixel_fraction"][name] = plane_pixels > 0 ? n / plane_pixels : 0.0;
   for (const auto& [town, c] : towns) j["towns"][town] = {{"episodes", c.first}, {"frames", c.second}};
   for (const auto& [split, c] : splits) j["splits"][split] = {{"episodes", c.first}, {"frames", c.second}};
@@ -173,6 +186,9 @@ int RunDatasetInfo(const DatasetInfoOptions& opt) {
   for (const char* name : {"road", "lane", "vehicle", "pedestrian"})
     std::printf(" %s %.3f %%", name, 100.0 * j["pixel_fraction"][name].get<double>());
   std::printf("\n  perturbed frames: %.1f %% (sampled)\n", 100.0 * j["perturbed_fraction"].get<double>());
+  if (opt.verify)
+    std::printf("  verify: %lld frames read in full, %lld unreadable\n", static_cast<long long>(frames),
+                static_cast<long long>(unreadable));
   std::printf("  sample sheet: %s\n", sheet_written ? sheet.c_str() : "(not written)");
   return 0;
 }

@@ -135,6 +135,7 @@ int main(int argc, char** argv) {
       ->default_val(2000)->check(CLI::NonNegativeNumber);
   di->add_option("--seed", info.seed, "seed of the sampled frames")->default_val(0);
   di->add_flag("--json", info.json, "print one JSON object");
+  di->add_flag("--verify", info.verify, "read every frame in full (all checksums) and count unreadable ones");
 
   try {
     app.parse(argc, argv);

@@ -54,9 +54,10 @@ TEST(DatasetCli, CollectThenDatasetInfoThenH5py) {
   char magic[4] = {};
   png.read(magic, 4);
   EXPECT_EQ(std::string(magic + 1, 3), "PNG");
-  const RunResult text = Sumodrive("dataset-info " + out.string() + " --samples 1");
+  const RunResult text = Sumodrive("dataset-info " + out.string() + " --samples 1 --verify");
   ASSERT_EQ(text.status, 0) << text.output;
   EXPECT_NE(text.output.find("red-light frames"), std::string::npos) << text.output;
+  EXPECT_NE(text.output.find("verify: 30 frames read in full, 0 unreadable"), std::string::npos) << text.output;
 
   // The h5py example of docs/dataset.md, as written there.
   if (std::system("/usr/bin/python3 -c 'import h5py' >/dev/null 2>&1") != 0)
