@@ -23,28 +23,6 @@ std::string DefaultCollectConfig() { return std::string(SD_SOURCE_DIR) + "/exper
 
 namespace {
 
-// `key: [min, max]` of numbers; false when absent.
-bool ReadRange(YamlReader& y, const std::string& key, double& lo, double& hi) {
-  std::vector<std::string> v;
-  if (!y.Read(key, v)) return false;
-  try {
-    if (v.size() != 2) throw std::invalid_argument("size");
-    lo = std::stod(v[0]);
-    hi = std::stod(v[1]);
-  } catch (const std::exception&) {
-    throw ConfigError(y.file(), key, "expected [min, max] (two numbers)", "e.g. " + key + ": [0.1, 0.4]");
-  }
-  if (!(lo >= 0) || !(hi >= lo)) throw ConfigError(y.file(), key, "expected 0 <= min <= max");
-  return true;
-}
-
-void ReadIntRange(YamlReader& y, const std::string& key, std::array<int, 2>& range) {
-  std::vector<int> v;
-  if (!y.Read(key, v)) return;
-  if (v.size() != 2 || v[0] < 0 || v[1] < v[0])
-    throw ConfigError(y.file(), key, "expected [min, max] with 0 <= min <= max", "e.g. " + key + ": [20, 80]");
-  range = {v[0], v[1]};
-}
 
 std::string ReadText(const std::string& file) {
   std::ifstream in(file);
@@ -64,8 +42,8 @@ CollectConfig LoadCollectConfig(const std::string& file, std::int64_t* default_f
   c.autopilot = base.autopilot;
   std::vector<std::string> towns = {"town01", "town02", "town03"};
   y.Read("collect.towns", towns);
-  ReadIntRange(y, "collect.vehicles", c.vehicles);
-  ReadIntRange(y, "collect.pedestrians", c.pedestrians);
+  ReadRange(y, "collect.vehicles", c.vehicles);
+  ReadRange(y, "collect.pedestrians", c.pedestrians);
   c.weather_presets = WeatherPresetNames();
   y.Read("collect.weather_presets", c.weather_presets);
   for (const auto& w : c.weather_presets) WeatherPreset(w, file, "collect.weather_presets");
@@ -89,21 +67,10 @@ CollectConfig LoadCollectConfig(const std::string& file, std::int64_t* default_f
   if (y.Read("collect.frames", frames) && !(frames > 0))
     throw ConfigError(file, "collect.frames", "expected a positive number of frames");
   if (default_frames) *default_frames = static_cast<std::int64_t>(frames);
-  PerturbationConfig& p = c.perturbation;
-  y.Read("collect.perturbation.enabled", p.enabled);
-  y.Read("collect.perturbation.probability", p.probability);
-  y.Read("collect.perturbation.steer_share", p.steer_share);
-  y.Read("collect.perturbation.cooldown", p.cooldown);
-  ReadRange(y, "collect.perturbation.steer", p.steer_min, p.steer_max);
-  ReadRange(y, "collect.perturbation.acc", p.acc_min, p.acc_max);
-  ReadRange(y, "collect.perturbation.duration", p.duration_min, p.duration_max);
-  if (p.probability < 0 || p.probability > 1 || p.steer_share < 0 || p.steer_share > 1)
-    throw ConfigError(file, "collect.perturbation", "probability and steer_share must be in [0, 1]");
-  if (p.duration_max <= 0 || p.cooldown < 0)
-    throw ConfigError(file, "collect.perturbation.duration", "expected a positive duration and cooldown >= 0 (s)");
-  if (base.autopilot.perturb)
-    throw ConfigError(file, "autopilot.perturb", "the collector perturbs the actions itself",
-                      "remove autopilot.perturb and use collect.perturbation");
+  ReadPerturbation(y, "collect.perturbation", c.perturbation);
+  if (base.autopilot.perturbation.enabled)
+    throw ConfigError(file, "autopilot.perturbation", "the collector perturbs the actions itself",
+                      "remove autopilot.perturbation and use collect.perturbation");
   y.RejectUnused();
 
   if (towns.empty()) throw ConfigError(file, "collect.towns", "expected at least one town", "e.g. [town01, town02]");

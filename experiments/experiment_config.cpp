@@ -99,6 +99,19 @@ void ReadSensors(YamlReader& y, SensorNoise& n) {
                {"speed_std", &n.speed_std}});
 }
 
+void ReadRange(YamlReader& y, const std::string& key, double& lo, double& hi) {
+  std::vector<std::string> v;
+  if (!y.Read(key, v)) return;
+  try {
+    if (v.size() != 2) throw std::invalid_argument("size");
+    lo = std::stod(v[0]);
+    hi = std::stod(v[1]);
+  } catch (const std::exception&) {
+    throw ConfigError(y.file(), key, "expected [min, max] (two numbers)", "e.g. " + key + ": [0.1, 0.4]");
+  }
+  if (!(lo >= 0) || !(hi >= lo)) throw ConfigError(y.file(), key, "expected 0 <= min <= max");
+}
+
 void ReadAutopilot(YamlReader& y, AutopilotConfig& a) {
   ReadNumbers(y, "autopilot",
               {{"time_gap", &a.time_gap},
@@ -106,12 +119,9 @@ void ReadAutopilot(YamlReader& y, AutopilotConfig& a) {
                {"comfort_decel", &a.comfort_decel},
                {"max_lateral_accel", &a.max_lateral_accel},
                {"speed_factor", &a.speed_factor},
-               {"max_speed", &a.max_speed},
-               {"perturb_probability", &a.perturb_probability},
-               {"perturb_steer", &a.perturb_steer},
-               {"perturb_acc", &a.perturb_acc},
-               {"perturb_duration", &a.perturb_duration}});
-  y.Read("autopilot.perturb", a.perturb);
+               {"max_speed", &a.max_speed}});
+  a.perturbation.enabled = y.Has("autopilot.perturbation");  // on when the section is given
+  ReadPerturbation(y, "autopilot.perturbation", a.perturbation);
 }
 
 void ReadRoutes(YamlReader& y, RouteSource& r, const std::string& section) {
@@ -136,13 +146,6 @@ void ReadRoutes(YamlReader& y, RouteSource& r, const std::string& section) {
     throw ConfigError(y.file(), pre + "random_routes", "need count >= 0 and 0 < min_length <= max_length");
 }
 
-void ReadRange(YamlReader& y, const std::string& key, std::array<int, 2>& range) {
-  std::vector<int> v;
-  if (!y.Read(key, v)) return;
-  if (v.size() != 2 || v[0] < 0 || v[1] < v[0])
-    throw ConfigError(y.file(), key, "expected [min, max] with 0 <= min <= max", "e.g. " + key + ": [20, 80]");
-  range = {v[0], v[1]};
-}
 
 void ReadPpo(YamlReader& y, ExperimentConfig& c) {
   PpoConfig& p = c.ppo;
@@ -258,6 +261,28 @@ ExperimentConfig LoadExperimentConfig(const std::string& file) {
   ExperimentConfig c = ReadExperimentConfig(y);
   y.RejectUnused();
   return c;
+}
+
+void ReadRange(YamlReader& y, const std::string& key, std::array<int, 2>& range) {
+  std::vector<int> v;
+  if (!y.Read(key, v)) return;
+  if (v.size() != 2 || v[0] < 0 || v[1] < v[0])
+    throw ConfigError(y.file(), key, "expected [min, max] with 0 <= min <= max", "e.g. " + key + ": [20, 80]");
+  range = {v[0], v[1]};
+}
+
+void ReadPerturbation(YamlReader& y, const std::string& section, PerturbationConfig& p) {
+  y.Read(section + ".enabled", p.enabled);
+  y.Read(section + ".probability", p.probability);
+  y.Read(section + ".steer_share", p.steer_share);
+  y.Read(section + ".cooldown", p.cooldown);
+  ReadRange(y, section + ".steer", p.steer_min, p.steer_max);
+  ReadRange(y, section + ".acc", p.acc_min, p.acc_max);
+  ReadRange(y, section + ".duration", p.duration_min, p.duration_max);
+  if (p.probability < 0 || p.probability > 1 || p.steer_share < 0 || p.steer_share > 1)
+    throw ConfigError(y.file(), section, "probability and steer_share must be in [0, 1]");
+  if (p.duration_max <= 0 || p.cooldown < 0)
+    throw ConfigError(y.file(), section + ".duration", "expected a positive duration and cooldown >= 0 (s)");
 }
 
 }  // namespace sd

@@ -4,6 +4,7 @@
 // Relative paths resolve against the config file's folder, as SUMO does.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -64,5 +65,11 @@ ExperimentConfig LoadExperimentConfig(const std::string& file);
 // The same from an open reader, without rejecting unread keys: for commands whose config has
 // sections of their own (e.g. `collect:`), which read those and then call y.RejectUnused().
 ExperimentConfig ReadExperimentConfig(YamlReader& y);
+
+// `key: [min, max]` of integers >= 0 (left as is when absent).
+void ReadRange(YamlReader& y, const std::string& key, std::array<int, 2>& range);
+// A triangular-perturbation section (`autopilot.perturbation`, `collect.perturbation`):
+// enabled, probability, steer_share, steer: [min, max], acc: [min, max], duration: [min, max], cooldown.
+void ReadPerturbation(YamlReader& y, const std::string& section, PerturbationConfig& p);
 
 }  // namespace sd

@@ -67,10 +67,8 @@ void Autopilot::FindCrossings(const RoadMap& map, const Route& route) {
 }
 
 void Autopilot::Reset(std::uint64_t seed) {
-  rng_.seed(seed ^ 0xa070b11e7ULL);
+  perturbation_.Reset(seed ^ 0xa070b11e7ULL);
   target_speed_ = 0;
-  perturb_tick_ = -1;
-  perturb_len_ = 0;
   crossings_route_ = nullptr;
   crossings_.clear();
 }
@@ -266,27 +264,7 @@ std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
     acc = std::clamp(0.5 * err, -1.0, 0.0);
   }
 
-  // Triangular perturbation.
-  if (config_.perturb) {
-    const int steps = std::max(2, static_cast<int>(config_.perturb_duration / world.dt));
-    if (perturb_tick_ < 0) {
-      std::uniform_real_distribution<double> u(0.0, 1.0);
-      if (u(rng_) < config_.perturb_probability) {
-        perturb_tick_ = 0;
-        perturb_len_ = steps;
-        perturb_sign_steer_ = (u(rng_) * 2 - 1) * config_.perturb_steer;
-        perturb_sign_acc_ = (u(rng_) * 2 - 1) * config_.perturb_acc;
-      }
-    }
-    if (perturb_tick_ >= 0) {
-      const double phase = static_cast<double>(perturb_tick_) / perturb_len_;
-      const double tri = 1.0 - std::abs(2.0 * phase - 1.0);
-      steer = std::clamp(steer + tri * perturb_sign_steer_, -1.0, 1.0);
-      acc = std::clamp(acc + tri * perturb_sign_acc_, -1.0, 1.0);
-      if (++perturb_tick_ >= perturb_len_) perturb_tick_ = -1;
-    }
-  }
-  return {acc, steer};
+  return perturbation_.Apply({acc, steer}, world.dt);
 }
 
 }  // namespace sd

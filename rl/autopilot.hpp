@@ -3,13 +3,12 @@
 // lights at the stop line and at stop signs; keeps a time gap to the leader; yields to
 // crossing traffic it would meet and to pedestrians stepping into its path; never stops
 // inside a junction once it has entered it. Optional triangular perturbation of its
-// actions (for data collection), drawn from its own seeded generator.
+// actions (TriangularPerturbation, seeded by Reset).
 #pragma once
 
 #include <array>
 #include <cstdint>
-#include <random>
-
+#include "rl/action_perturbation.hpp"
 #include "rl/agent.hpp"
 #include "rl/driving_env.hpp"
 
@@ -28,31 +27,27 @@ struct AutopilotConfig {
   double speed_kp = 0.6;             // throttle per m/s of speed error
   double speed_factor = 1.0;         // x lane speed limit
   double max_speed = 13.9;           // m/s, absolute cap
-  // Triangular perturbation (data collection).
-  bool perturb = false;
-  double perturb_probability = 0.02;  // per tick, start of a perturbation
-  double perturb_steer = 0.3;         // peak steer offset
-  double perturb_acc = 0.3;           // peak acc offset
-  double perturb_duration = 2.0;      // s, ramp up then down
+  // Triangular perturbation of the returned actions (off by default).
+  PerturbationConfig perturbation{.enabled = false};
 };
 
 class Autopilot final : public Agent {
  public:
-  explicit Autopilot(AutopilotConfig config = {}) : config_(config) {}
+  explicit Autopilot(AutopilotConfig config = {}) : config_(config), perturbation_(config.perturbation) {}
   void Reset(std::uint64_t seed) override;
   // ROACH action (acc, steer) for the env's current state.
   std::array<double, 2> Act(const DrivingEnv& env) override;
   double target_speed() const { return target_speed_; }  // m/s, last decision
   // What limited the last target speed (speed_limit, red_light, leader, yield_vehicle, ...).
   const char* reason() const { return reason_; }
+  // The perturbation applied to the last action (None when off or idle).
+  PerturbationKind perturbation() const { return perturbation_.active(); }
 
  private:
   AutopilotConfig config_;
-  std::mt19937_64 rng_;
+  TriangularPerturbation perturbation_;
   double target_speed_ = 0;
   const char* reason_ = "free";
-  int perturb_tick_ = -1, perturb_len_ = 0;
-  double perturb_sign_steer_ = 0, perturb_sign_acc_ = 0;
   // Pedestrian crossings the current route passes over, found once per route.
   struct RouteCrossing {
     double s_in = 0, s_out = 0;  // route arc length where the path enters and leaves it, m

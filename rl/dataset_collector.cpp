@@ -161,9 +161,10 @@ IndexEpisode ToIndexEntry(const EpisodeMeta& m) {
 
 void ValidateConfig(const CollectConfig& c, const CollectOptions& o) {
   if (c.towns.empty()) throw ConfigError(c.config_name, "collect.towns", "no town to collect in", "e.g. [town01]");
-  if (c.autopilot.perturb)
-    throw ConfigError(c.config_name, "autopilot.perturb",
-                      "the collector perturbs the actions itself (collect.perturbation)", "remove autopilot.perturb");
+  if (c.autopilot.perturbation.enabled)
+    throw ConfigError(c.config_name, "autopilot.perturbation",
+                      "the collector perturbs the actions itself (collect.perturbation)",
+                      "remove autopilot.perturbation");
   for (const auto& t : c.towns) {
     if (!t.env.cameras.enabled)
       throw ConfigError(c.config_name, "cameras", "the dataset needs the cameras", "add a cameras: section");
@@ -285,7 +286,7 @@ CollectSummary CollectDataset(const CollectConfig& c, const CollectOptions& o) {
   std::vector<Route> routes;
   int env_town = -1;
   AutopilotConfig ap_config = c.autopilot;
-  ap_config.perturb = false;
+  ap_config.perturbation.enabled = false;
   auto last_print = t0;
   auto progress = [&](bool force, int episode, const std::string& town) {
     if (o.quiet) return;

@@ -26,7 +26,7 @@ TEST(CollectConfig, ShippedConfigReadsAsDocumented) {
     EXPECT_NE(t.env.net_file.find(t.name + ".net.xml"), std::string::npos);
     EXPECT_TRUE(static_cast<bool>(t.plan_routes));
   }
-  EXPECT_FALSE(c.autopilot.perturb) << "the collector's perturbation replaces the autopilot's";
+  EXPECT_FALSE(c.autopilot.perturbation.enabled) << "the collector's perturbation replaces the autopilot's";
   EXPECT_TRUE(c.perturbation.enabled);
   EXPECT_DOUBLE_EQ(c.perturbation.steer_min, 0.1);
   EXPECT_DOUBLE_EQ(c.perturbation.steer_max, 0.4);
@@ -53,7 +53,7 @@ TEST(CollectConfig, BadKeysNameTheKey) {
   EXPECT_EQ(key_of("collect: {weather_presets: [Sunny]}\n"), "collect.weather_presets");
   EXPECT_EQ(key_of("collect: {jpeg_quality: 0}\n"), "collect.jpeg_quality");
   EXPECT_EQ(key_of("collect: {perturbation: {duration: [1]}}\n"), "collect.perturbation.duration");
-  EXPECT_EQ(key_of("autopilot: {perturb: true}\n"), "autopilot.perturb");
+  EXPECT_EQ(key_of("autopilot: {perturbation: {probability: 0.1}}\n"), "autopilot.perturbation");
   EXPECT_EQ(key_of("collect: {town: [town01]}\n"), "collect.town");
   EXPECT_EQ(key_of("collect: {towns: [town02], seed: 3}\n"), "(accepted)");
 }

@@ -27,7 +27,7 @@ TEST(ExperimentConfig, KeysLandInTheirStructs) {
                                  "traffic: {vehicles: 7, pedestrians: 9, signal_mode: scaled, cycle_scale: 1.5}\n"
                                  "ego: {mass: 1200, max_steer_deg: 30}\n"
                                  "sensors: {gnss_position_std: 0.5}\n"
-                                 "autopilot: {time_gap: 2.0, perturb: true}\n"
+                                 "autopilot: {time_gap: 2.0, perturbation: {probability: 0.05, steer: [0.2, 0.3]}}\n"
                                  "observation: {road: 'off', stop_zone: gt_binary}\n"
                                  "seeds: [3, 4]\n"
                                  "expect: {driving_score: {min: 0.5}}\n");
@@ -43,7 +43,9 @@ TEST(ExperimentConfig, KeysLandInTheirStructs) {
   EXPECT_NEAR(c.env.vehicle.max_steer, 30 * kPi / 180, 1e-12);
   EXPECT_DOUBLE_EQ(c.env.noise.gnss_position_std, 0.5);
   EXPECT_DOUBLE_EQ(c.autopilot.time_gap, 2.0);
-  EXPECT_TRUE(c.autopilot.perturb);
+  EXPECT_TRUE(c.autopilot.perturbation.enabled);  // on with its section
+  EXPECT_DOUBLE_EQ(c.autopilot.perturbation.probability, 0.05);
+  EXPECT_DOUBLE_EQ(c.autopilot.perturbation.steer_max, 0.3);
   EXPECT_EQ(c.env.observation.sources.at("road"), "off");
   EXPECT_EQ(c.env.observation.sources.at("stop_zone"), "gt_binary");
   EXPECT_EQ(c.seeds, (std::vector<int>{3, 4}));

@@ -145,8 +145,9 @@ TEST(Autopilot, PerturbationIsSeededAndChangesActions) {
   DrivingEnv& env = SharedEnv();
   const Route route = BuildRoute(env.map(), kEdges, "r");
   AutopilotConfig cfg;
-  cfg.perturb = true;
-  cfg.perturb_probability = 0.2;
+  cfg.perturbation.enabled = true;
+  cfg.perturbation.probability = 0.2;
+  cfg.perturbation.cooldown = 0.5;
   auto actions = [&](const AutopilotConfig& c, std::uint64_t seed) {
     Autopilot ap(c);
     ap.Reset(seed);
