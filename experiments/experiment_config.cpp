@@ -156,8 +156,13 @@ void ReadPpo(YamlReader& y, ExperimentConfig& c) {
                {"max_grad_norm", &p.max_grad_norm}, {"target_kl", &p.target_kl},
                {"init_concentration", &p.init_concentration}, {"worker_timeout", &p.worker_timeout},
                {"time_budget", &p.time_budget}, {"imitation_coef", &p.imitation_coef}});
-  double decay = static_cast<double>(p.imitation_decay_steps);
-  if (y.Read("ppo.imitation_decay_steps", decay)) p.imitation_decay_steps = static_cast<std::int64_t>(decay);
+  // Step counts may be written as 1.2e6.
+  auto read_steps = [&](const char* key, std::int64_t& v) {
+    double d = static_cast<double>(v);
+    if (y.Read(key, d)) v = static_cast<std::int64_t>(d);
+  };
+  read_steps("ppo.imitation_decay_steps", p.imitation_decay_steps);
+  read_steps("ppo.total_steps", p.total_steps);
   y.Read("ppo.n_steps", p.n_steps);
   y.Read("ppo.batch_size", p.batch_size);
   y.Read("ppo.epochs", p.epochs);
@@ -165,8 +170,6 @@ void ReadPpo(YamlReader& y, ExperimentConfig& c) {
   y.Read("ppo.exploration_horizon", p.exploration_horizon);
   y.Read("ppo.normalize_advantage", p.normalize_advantage);
   y.Read("ppo.n_envs", p.n_envs);
-  double total = static_cast<double>(p.total_steps);
-  if (y.Read("ppo.total_steps", total)) p.total_steps = static_cast<std::int64_t>(total);
   y.Read("ppo.checkpoint_every", p.checkpoint_every);
   y.Read("ppo.eval_every", p.eval_every);
   y.Read("ppo.threads", p.threads);
