@@ -10,9 +10,12 @@
 #    pedestrians per episode instead of 100-160 / 120-300 (one small town, not six); episodes
 #    start 0-150 m into their route, so more of the driving is at junctions;
 #  - an imitation term (not in ROACH): on the states the policy visits, -log pi(autopilot's
-#    action), weight 1 decaying linearly to 0 over the first 1.2 M steps, then pure PPO. Pure
-#    PPO from scratch reached DS 0.23 in two hours here (README); the autopilot's labels on
-#    the policy's own states (DAgger-style) teach turns and stops within minutes;
+#    action), weight 1 decaying linearly to 0 over 2.4 M steps. Pure PPO from scratch reached
+#    DS 0.23 in two hours here (README); the autopilot's labels on the policy's own states
+#    (DAgger-style) taught it to follow routes through turns within 100 k steps;
+#  - target_kl 0.03 instead of 0.015: at 0.015 half the updates stopped after one epoch.
+#  The run in the README used decay 1.2 M and target_kl 0.015 for its first 436 updates (then
+#  resumed with these values: red lights were still run at half the imitation weight);
 #  - a time budget of 7000 s per invocation (3 M env steps at most) instead of 10 M steps.
 scenario:
   network: town01
@@ -35,6 +38,7 @@ ppo:
   pedestrians: [0, 50]
   start_offset: [0, 150]  # start part-way along the route: more junctions per step
   imitation_coef: 1.0
-  imitation_decay_steps: 1200000
+  imitation_decay_steps: 2400000
+  target_kl: 0.03
   eval: {routes: train, limit: 5, seeds: [0]}
   time_budget: 7000
