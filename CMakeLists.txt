@@ -23,6 +23,7 @@ find_package(CLI11 REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PROJ REQUIRED IMPORTED_TARGET proj)
+find_package(Ceres 2.1 REQUIRED)  # GNSS/IMU localisation (perception); "Could NOT find METIS" is harmless
 find_package(Torch REQUIRED)  # CPU LibTorch 1.13 (Debian); learning code keeps torch out of widely used headers
 
 # The repository root is the include root: #include "core/geometry.hpp".

@@ -1,5 +1,6 @@
 // The sumodrive program: `batch`, `bench`, `render-bev`, `render-cams`, `train` (and its internal
-// `ppo-worker`), `export-policy`, `collect`, `dataset-info`. Configuration and input errors
+// `ppo-worker`), `export-policy`, `collect`, `dataset-info`, `train-perception`,
+// `eval-perception`, `export-perception`. Configuration and input errors
 // print one message naming the file and key and exit with status 2; a missed `expect:`
 // bound in `batch` exits 1.
 #include <CLI/CLI.hpp>
@@ -16,10 +17,12 @@
 #include "experiments/bench_runner.hpp"
 #include "experiments/collect_command.hpp"
 #include "experiments/dataset_info_command.hpp"
+#include "experiments/perception_commands.hpp"
 #include "experiments/render_bev.hpp"
 #include "experiments/render_cams.hpp"
 #include "experiments/train_command.hpp"
 #include "perception/dataset_error.hpp"
+#include "perception/perception_checkpoint.hpp"
 
 namespace {
 
@@ -137,6 +140,36 @@ int main(int argc, char** argv) {
   di->add_flag("--json", info.json, "print one JSON object");
   di->add_flag("--verify", info.verify, "read every frame in full (all checksums) and count unreadable ones");
 
+  sd::TrainPerceptionOptions tp;
+  auto* tpc = app.add_subcommand("train-perception", "train a predictor (bev, route, stop) on a driving dataset (resumable)");
+  tpc->add_option("--model", tp.model, "bev | route | stop")->required();
+  tpc->add_option("--config", tp.config_file, "YAML with model: and train: (default experiments/configs/perception_<model>.yaml)")
+      ->check(CLI::ExistingFile);
+  tpc->add_option("--data", tp.data_dir, "dataset folder (sumodrive collect)")->required();
+  tpc->add_option("--out", tp.out_dir, "run folder (last.pt, best.pt, train_log.csv, eval_log.csv)")->required();
+  tpc->add_flag("--resume", tp.resume, "continue the run in --out from its last.pt");
+  tpc->add_option("--time-budget", tp.time_budget_s, "total seconds of training (overrides train.time_budget_s)");
+  tpc->add_flag("--quiet", tp.quiet, "no progress lines");
+
+  sd::EvalPerceptionOptions ep;
+  auto* epc = app.add_subcommand("eval-perception", "offline metrics of a predictor on a dataset split (IoU, F1/AUC, pose RMSE)");
+  epc->add_option("--model", ep.model, "bev | route | stop | localization")->required();
+  epc->add_option("--ckpt", ep.ckpt, "checkpoint (.pt); not used by localization");
+  epc->add_option("--config", ep.config_file, "localization: YAML with a localization: section")->check(CLI::ExistingFile);
+  epc->add_option("--data", ep.data_dir, "dataset folder")->required();
+  epc->add_option("--split", ep.split, "val | train | all")->default_val("val");
+  epc->add_option("--max-frames", ep.max_frames, "evaluate this many frames, evenly spread (0 = all)")->default_val(0);
+  epc->add_option("--batch-size", ep.batch_size, "frames per batch")->default_val(16)->check(CLI::PositiveNumber);
+  epc->add_option("--threads", ep.threads, "LibTorch threads")->default_val(2)->check(CLI::PositiveNumber);
+  epc->add_flag("--json", ep.json, "print one JSON object");
+
+  std::string pexport_in, pexport_out;
+  bool pexport_half = false;
+  auto* pex = app.add_subcommand("export-perception", "copy a perception checkpoint without optimiser state (optionally float16)");
+  pex->add_option("--ckpt", pexport_in, "checkpoint (best.pt or last.pt)")->required()->check(CLI::ExistingFile);
+  pex->add_option("--out", pexport_out, "output .pt")->required();
+  pex->add_flag("--half", pexport_half, "store weights in float16");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -160,6 +193,12 @@ int main(int argc, char** argv) {
     if (*ex) return sd::RunExportPolicy(export_in, export_out);
     if (*co) return sd::RunCollect(collect);
     if (*di) return sd::RunDatasetInfo(info);
+    if (*tpc) return sd::RunTrainPerception(tp);
+    if (*epc) return sd::RunEvalPerception(ep);
+    if (*pex) {
+      sd::ExportPerceptionModel(pexport_in, pexport_out, pexport_half);
+      return 0;
+    }
   } catch (const sd::ConfigError& e) {
     std::fprintf(stderr, "sumodrive: error: %s\n", e.what());
     return 2;

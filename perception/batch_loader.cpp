@@ -32,8 +32,11 @@ void BatchLoader::Stop() {
 }
 
 std::vector<std::int64_t> BatchLoader::Order(int epoch) const {
-  std::vector<std::int64_t> order(static_cast<std::size_t>(reader_.size()));
-  std::iota(order.begin(), order.end(), 0);
+  std::vector<std::int64_t> order = opt_.subset;
+  if (order.empty()) {
+    order.resize(static_cast<std::size_t>(reader_.size()));
+    std::iota(order.begin(), order.end(), 0);
+  }
   if (opt_.shuffle) {
     std::mt19937_64 rng(SplitMix64(opt_.seed * 1000003ULL + static_cast<std::uint64_t>(epoch)));
     for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng() % i]);  // Fisher-Yates
@@ -42,17 +45,21 @@ std::vector<std::int64_t> BatchLoader::Order(int epoch) const {
 }
 
 std::int64_t BatchLoader::batches_per_epoch() const {
-  const std::int64_t n = reader_.size(), b = opt_.batch_size;
+  const std::int64_t n = opt_.subset.empty() ? reader_.size() : static_cast<std::int64_t>(opt_.subset.size());
+  const std::int64_t b = opt_.batch_size;
   return opt_.drop_last ? n / b : (n + b - 1) / b;
 }
 
-void BatchLoader::StartEpoch(int epoch) {
+void BatchLoader::StartEpoch(int epoch, std::int64_t first_batch) {
   Stop();
   {
     std::lock_guard<std::mutex> lock(m_);
     producing_ = true;
   }
-  thread_ = std::thread(&BatchLoader::Produce, this, Order(epoch));
+  std::vector<std::int64_t> order = Order(epoch);
+  const std::size_t pos = std::min(order.size(), static_cast<std::size_t>(std::max<std::int64_t>(0, first_batch)) *
+                                                     static_cast<std::size_t>(opt_.batch_size));
+  thread_ = std::thread(&BatchLoader::Produce, this, std::move(order), pos);
 }
 
 bool BatchLoader::Assemble(const std::vector<std::int64_t>& order, std::size_t& pos, Batch& b) {
@@ -96,8 +103,8 @@ bool BatchLoader::Assemble(const std::vector<std::int64_t>& order, std::size_t& 
 }
 
 // `order` by value: the producer thread owns its copy while StartEpoch may build the next.
-void BatchLoader::Produce(std::vector<std::int64_t> order) {  // NOLINT(performance-unnecessary-value-param)
-  std::size_t pos = 0;
+void BatchLoader::Produce(std::vector<std::int64_t> order,  // NOLINT(performance-unnecessary-value-param)
+                          std::size_t pos) {
   while (true) {
     Batch b;
     const bool got = Assemble(order, pos, b);

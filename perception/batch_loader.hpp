@@ -24,6 +24,8 @@ struct BatchLoaderOptions {
   bool with_bev = true;        // fill Batch::bev
   bool decode_cameras = true;  // fill Batch::rgb (JPEG decoded)
   int prefetch = 2;            // batches assembled ahead
+  // Frames an epoch visits (global indices; empty = every frame), e.g. every k-th frame.
+  std::vector<std::int64_t> subset;
 };
 
 struct Batch {
@@ -45,8 +47,9 @@ class BatchLoader {
   BatchLoader(const BatchLoader&) = delete;
   BatchLoader& operator=(const BatchLoader&) = delete;
 
-  // Starts (or restarts) epoch `epoch` on the background thread.
-  void StartEpoch(int epoch);
+  // Starts (or restarts) epoch `epoch` on the background thread, from its batch `first_batch`
+  // (a resumed run skips the batches it has already trained on without reading them).
+  void StartEpoch(int epoch, std::int64_t first_batch = 0);
   // The next batch of the epoch; false once the epoch is exhausted.
   bool Next(Batch& batch);
   // The frame order of an epoch (what the thread follows).
@@ -54,7 +57,7 @@ class BatchLoader {
   std::int64_t batches_per_epoch() const;
 
  private:
-  void Produce(std::vector<std::int64_t> order);
+  void Produce(std::vector<std::int64_t> order, std::size_t pos);
   bool Assemble(const std::vector<std::int64_t>& order, std::size_t& pos, Batch& b);
   void Stop();
 

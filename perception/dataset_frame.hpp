@@ -67,6 +67,9 @@ struct EpisodeMeta {
   // Cameras and BEV geometry.
   std::vector<std::string> camera_names;
   int camera_width = 0, camera_height = 0;
+  // The rig as JSON text (CameraRigToJson, perception/camera_rig_json.hpp): mounting, yaw,
+  // pitch, FOV and size of each camera. Empty in files written before it was recorded.
+  std::string camera_rig;
   int bev_planes = 15, bev_height = 192, bev_width = 192;
   double bev_pixels_per_meter = 5.0;
   // Route geometry (per episode, not per frame).

@@ -84,6 +84,7 @@ EpisodeReader::EpisodeReader(std::string path) : path_(std::move(path)), impl_(s
   m.camera_width = static_cast<int>(need_int("camera_width"));
   m.camera_height = static_cast<int>(need_int("camera_height"));
   need_double("bev_pixels_per_meter", m.bev_pixels_per_meter);
+  if (!ReadAttr(f, "camera_rig", m.camera_rig)) m.camera_rig.clear();  // optional (recorded since issue 6)
   m.frames = need_int("frames");
   m.truncated = need_int("truncated") != 0;
   need_str("end", m.end);

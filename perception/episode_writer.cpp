@@ -42,6 +42,7 @@ void WriteStaticAttrs(hid_t file, const EpisodeMeta& m) {
   WriteAttr(file, "camera_width", static_cast<std::int64_t>(m.camera_width));
   WriteAttr(file, "camera_height", static_cast<std::int64_t>(m.camera_height));
   WriteAttr(file, "bev_pixels_per_meter", m.bev_pixels_per_meter);
+  if (!m.camera_rig.empty()) WriteAttr(file, "camera_rig", m.camera_rig);
 }
 
 void WriteRoute(hid_t file, const EpisodeMeta& m) {

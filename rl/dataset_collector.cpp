@@ -9,6 +9,7 @@
 
 #include "core/config_error.hpp"
 #include "perception/camera_codec.hpp"
+#include "perception/camera_rig_json.hpp"
 #include "perception/dataset_error.hpp"
 #include "perception/dataset_index.hpp"
 #include "perception/dataset_split.hpp"
@@ -126,6 +127,7 @@ EpisodeMeta StartMeta(const CollectConfig& c, const EpisodePlan& p, const Drivin
   m.config_name = c.config_name;
   m.dt = env.config().dt;
   for (const auto& cam : env.config().cameras.rig.cameras) m.camera_names.push_back(cam.name);
+  m.camera_rig = CameraRigToJson(env.config().cameras.rig).dump();
   m.camera_width = env.observation().cameras.width;
   m.camera_height = env.observation().cameras.height;
   m.bev_planes = env.observation().channels;

@@ -1,0 +1,179 @@
+#include "experiments/perception_commands.hpp"
+
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/config_error.hpp"
+#include "experiments/yaml_json.hpp"
+#include "experiments/yaml_reader.hpp"
+#include "perception/camera_rig_json.hpp"
+#include "perception/dataset_reader.hpp"
+#include "perception/json_config.hpp"
+#include "perception/localization_eval.hpp"
+#include "perception/perception_checkpoint.hpp"
+#include "perception/perception_task_factory.hpp"
+#include "perception/perception_trainer.hpp"
+
+namespace sd {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string DefaultPerceptionConfig(const std::string& model) {
+  return (fs::path(SD_SOURCE_DIR) / "experiments" / "configs" / ("perception_" + model + ".yaml")).string();
+}
+
+namespace {
+
+void RequireModel(const std::string& model, bool allow_localization) {
+  std::vector<std::string> types = PerceptionModelTypes();
+  if (allow_localization) types.push_back("localization");
+  if (std::find(types.begin(), types.end(), model) == types.end()) {
+    std::string list;
+    for (const auto& t : types) list += (list.empty() ? "" : ", ") + t;
+    throw ConfigError("", "--model", "unknown model '" + model + "'", "use one of: " + list);
+  }
+}
+
+std::string ReadText(const std::string& file) {
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+PerceptionTrainConfig ReadTrainConfig(YamlReader& y) {
+  PerceptionTrainConfig c;
+  y.Read("train.epochs", c.epochs);
+  y.Read("train.batch_size", c.batch_size);
+  y.Read("train.lr", c.lr);
+  y.Read("train.schedule", c.schedule);
+  y.Read("train.pct_start", c.pct_start);
+  y.Read("train.div_factor", c.div_factor);
+  y.Read("train.final_div_factor", c.final_div_factor);
+  y.Read("train.weight_decay", c.weight_decay);
+  y.Read("train.grad_clip", c.grad_clip);
+  int max_steps = 0, seed = 0;
+  y.Read("train.max_steps", max_steps);
+  c.max_steps = max_steps;
+  y.Read("train.time_budget_s", c.time_budget_s);
+  y.Read("train.threads", c.threads);
+  if (y.Read("train.seed", seed)) c.seed = static_cast<std::uint64_t>(seed);
+  y.Read("train.frame_stride", c.frame_stride);
+  y.Read("train.eval_every_steps", c.eval_every_steps);
+  y.Read("train.eval_frames", c.eval_frames);
+  y.Read("train.checkpoint_every_s", c.checkpoint_every_s);
+  y.Read("train.device", c.device);
+  if (c.schedule != "onecycle" && c.schedule != "constant")
+    throw ConfigError(y.file(), "train.schedule", "unknown schedule '" + c.schedule + "'", "use onecycle or constant");
+  if (c.batch_size < 1) throw ConfigError(y.file(), "train.batch_size", "must be at least 1");
+  if (c.lr <= 0) throw ConfigError(y.file(), "train.lr", "must be positive");
+  if (c.frame_stride < 1) throw ConfigError(y.file(), "train.frame_stride", "must be at least 1");
+  if (c.epochs < 1 && c.max_steps <= 0) throw ConfigError(y.file(), "train.epochs", "must be at least 1");
+  return c;
+}
+
+std::string SplitName(const std::string& split) {
+  if (split == "val" || split == "validation") return "validation";
+  if (split == "train" || split == "all") return split;
+  throw ConfigError("", "--split", "unknown split '" + split + "'", "use val, train or all");
+}
+
+}  // namespace
+
+int RunTrainPerception(const TrainPerceptionOptions& o) {
+  RequireModel(o.model, false);
+  const std::string file = o.config_file.empty() ? DefaultPerceptionConfig(o.model) : o.config_file;
+  if (!fs::exists(file)) throw ConfigError(file, "--config", "file not found");
+  YamlReader y(file);
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(file, "", std::string("not valid YAML: ") + e.what());
+  }
+  const std::string declared = root["model_type"] ? root["model_type"].as<std::string>() : o.model;
+  y.Consume("model_type");
+  if (declared != o.model)
+    throw ConfigError(file, "model_type", "the config is for the '" + declared + "' model, --model is '" + o.model + "'",
+                      "pass --model " + declared + " or the config of " + o.model);
+  json model = root["model"] ? YamlToJson(root["model"]) : json::object();
+  y.Consume("model");
+  PerceptionTrainConfig train = ReadTrainConfig(y);
+  y.RejectUnused();
+  if (o.time_budget_s >= 0) train.time_budget_s = o.time_budget_s;
+
+  // Camera models take the dataset's rig unless the config names one.
+  const DatasetReader probe(o.data_dir, "all", true);
+  if (probe.episodes() == 0)
+    throw ConfigError(o.data_dir, "--data", "no readable episode in the dataset folder",
+                      "collect one with `sumodrive collect --out DIR`");
+  if ((o.model == "bev") && !model.contains("cameras"))
+    model["cameras"] = CameraRigToJson(EpisodeCameraRig(probe.episode_meta(0), o.data_dir));
+
+  auto task = MakePerceptionTask(o.model, model, file);
+  PerceptionTrainOptions to;
+  to.data_dir = o.data_dir;
+  to.out_dir = o.out_dir;
+  to.resume = o.resume;
+  to.quiet = o.quiet;
+  to.config_text = ReadText(file);
+  to.config_file = file;
+  const PerceptionTrainResult r = TrainPerception(*task, train, to);
+  if (!o.quiet && !r.best_metrics.is_null()) {
+    std::fprintf(stderr, "best validation (%s): %s\n", (fs::path(o.out_dir) / "best.pt").c_str(),
+                 r.best_metrics.dump().c_str());
+  }
+  return 0;
+}
+
+int RunEvalPerception(const EvalPerceptionOptions& o) {
+  RequireModel(o.model, true);
+  const std::string split = SplitName(o.split);
+  at::set_num_threads(std::max(1, o.threads));
+  json metrics;
+  std::string table;
+  if (o.model == "localization") {
+    LocalizationEvalConfig lc;
+    if (!o.config_file.empty()) {
+      YamlReader y(o.config_file);
+      YAML::Node root = YAML::LoadFile(o.config_file);
+      JsonConfig jc(root["localization"] ? YamlToJson(root["localization"]) : json::object(), o.config_file,
+                    "localization");
+      lc.Read(jc);
+      jc.RejectUnused();
+      y.Consume("localization");
+      y.RejectUnused();
+    }
+    const DatasetReader reader(o.data_dir, split, o.json);
+    if (reader.size() == 0)
+      throw ConfigError(o.data_dir, "--split", "the " + o.split + " split has no frames", "use --split all");
+    const LocalizationResult r = EvaluateLocalization(reader, lc);
+    metrics = r.ToJson();
+    table = r.Table();
+  } else {
+    if (o.ckpt.empty()) throw ConfigError("", "--ckpt", "required for --model " + o.model, "e.g. --ckpt experiments/models/" + std::string(o.model == "bev" ? "bev_static" : o.model) + ".pt");
+    auto task = LoadPerceptionModel(o.ckpt, o.model, torch::kCPU);
+    const DatasetReader reader(o.data_dir, split, o.json);
+    if (reader.size() == 0)
+      throw ConfigError(o.data_dir, "--split", "the " + o.split + " split has no frames", "use --split all");
+    task->CheckDataset(reader);
+    metrics = EvaluatePerception(*task, reader, torch::kCPU, o.batch_size, o.max_frames, o.json);
+    table = task->MetricsTable();
+    metrics["checkpoint"] = o.ckpt;
+  }
+  metrics["data"] = o.data_dir;
+  metrics["split"] = o.split;
+  if (o.json) {
+    std::printf("%s\n", metrics.dump().c_str());
+  } else {
+    std::printf("%s on %s (%s split)\n%s", o.model.c_str(), o.data_dir.c_str(), o.split.c_str(), table.c_str());
+  }
+  return 0;
+}
+
+}  // namespace sd

@@ -1,0 +1,260 @@
+#include "perception/bev_segmentation.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "core/config_error.hpp"
+#include "perception/camera_preprocess.hpp"
+#include "perception/camera_rig_json.hpp"
+#include "perception/json_config.hpp"
+
+namespace sd {
+using nlohmann::json;
+namespace F = torch::nn::functional;
+
+namespace {
+
+double DefaultPosWeight(const std::string& cls) {
+  if (cls == "lane") return 8.0;
+  if (cls == "vehicle") return 5.0;
+  if (cls == "pedestrian") return 15.0;
+  return 1.0;
+}
+
+// The paper's validation IoU (CARLA) per variant and class, for the table; -1 unknown.
+double PaperIou(const std::vector<std::string>& classes, const std::string& cls) {
+  const bool four = classes.size() == 4;
+  if (cls == "road") return four ? 0.788 : 0.924;
+  if (cls == "lane") return four ? 0.132 : 0.756;
+  if (cls == "vehicle") return four ? 0.403 : -1;
+  if (cls == "pedestrian") return four ? 0.013 : -1;
+  return -1;
+}
+
+}  // namespace
+
+int BevLabelPlane(const std::string& cls) {
+  if (cls == "road") return bev::kRoad;
+  if (cls == "lane") return bev::kLane;
+  if (cls == "vehicle") return bev::kVehicles + bev::kHistory - 1;
+  if (cls == "pedestrian") return bev::kPedestrians + bev::kHistory - 1;
+  return -1;
+}
+
+BevTaskConfig ReadBevTaskConfig(const json& config, const std::string& source) {
+  BevTaskConfig c;
+  JsonConfig y(config, source);
+  BevNetConfig& n = c.net;
+  y.Read("classes", n.classes);
+  y.Read("input_width", n.input_width);
+  y.Read("input_height", n.input_height);
+  y.Read("encoder_channels", n.encoder_channels);
+  y.Read("blocks_per_stage", n.blocks_per_stage);
+  y.Read("coarse_channels", n.coarse_channels);
+  y.Read("fine_channels", n.fine_channels);
+  y.Read("grid_rows", n.grid.rows);
+  y.Read("grid_cols", n.grid.cols);
+  y.Read("heights_m", n.grid.heights_m);
+  y.Read("decoder_channels", n.decoder_channels);
+  y.Read("refine_channels", n.refine_channels);
+  y.Read("pos_weight", c.pos_weight);
+  y.Read("threshold", c.threshold);
+  y.Read("augment", c.augment);
+  const json cams = y.Raw("cameras");
+  if (!cams.is_null()) c.rig = CameraRigFromJson(cams, source);
+  y.RejectUnused();
+  for (const std::string& cls : n.classes)
+    if (BevLabelPlane(cls) < 0)
+      throw ConfigError(source, y.Path("classes"), "unknown class '" + cls + "'",
+                        "use road, lane, vehicle, pedestrian (static variant: [road, lane])");
+  if (n.classes.empty()) throw ConfigError(source, y.Path("classes"), "needs at least one class");
+  if (n.encoder_channels.size() != 4)
+    throw ConfigError(source, y.Path("encoder_channels"), "expected 4 widths (stem, stride 4, 8, 16)");
+  if (n.decoder_channels.size() != 3)
+    throw ConfigError(source, y.Path("decoder_channels"), "expected 3 widths (cells / 1, / 2, / 4)");
+  if (n.grid.rows * 4 != c.bev.height || n.grid.cols * 4 != c.bev.width)
+    throw ConfigError(source, y.Path("grid_rows"),
+                      "the voxel grid must be a quarter of the BEV size (" + std::to_string(c.bev.height / 4) + " x " +
+                          std::to_string(c.bev.width / 4) + ")");
+  if (n.grid.rows % 4 || n.grid.cols % 4)
+    throw ConfigError(source, y.Path("grid_rows"), "grid rows and cols must be multiples of 4 (the U-Net halves twice)");
+  if (n.grid.heights_m.empty()) throw ConfigError(source, y.Path("heights_m"), "needs at least one height");
+  if (c.pos_weight.empty())
+    for (const std::string& cls : n.classes) c.pos_weight.push_back(DefaultPosWeight(cls));
+  if (c.pos_weight.size() != n.classes.size())
+    throw ConfigError(source, y.Path("pos_weight"), "expected one weight per class (" + std::to_string(n.classes.size()) + ")");
+  if (n.input_width < 32 || n.input_height < 16)
+    throw ConfigError(source, y.Path("input_width"), "camera input must be at least 32 x 16 px");
+  return c;
+}
+
+BevSegmentationTask::BevSegmentationTask(BevTaskConfig config) : config_(std::move(config)) {
+  net_ = BevNetwork(config_.net, config_.rig, config_.bev);
+  ResetMetrics();
+}
+
+void BevSegmentationTask::CheckRig(const CameraRig& rig, const std::string& what) const {
+  const std::string diff = DescribeRigDifference(config_.rig, rig);
+  if (!diff.empty())
+    throw ConfigError(what, "cameras",
+                      "the BEV model was trained on another camera rig: " + diff + " (model vs " + what + ")",
+                      "use the rig the model was trained with, or train a BEV model on data from this rig");
+}
+
+void BevSegmentationTask::CheckDataset(const DatasetReader& reader) const {
+  if (reader.episodes() == 0)
+    throw ConfigError(reader.dir(), "episodes", "the dataset has no readable episode", "collect one with `sumodrive collect`");
+  const EpisodeMeta& m = reader.episode_meta(0);
+  if (m.camera_names.empty())
+    throw ConfigError(reader.dir(), "cameras", "the dataset has no camera images; the BEV model needs the rig's cameras",
+                      "collect with cameras enabled");
+  for (const std::string& cls : config_.net.classes)
+    if (BevLabelPlane(cls) >= m.bev_planes)
+      throw ConfigError(reader.dir(), "bev", "the dataset's BEV has " + std::to_string(m.bev_planes) +
+                                                 " planes, the class '" + cls + "' needs plane " +
+                                                 std::to_string(BevLabelPlane(cls)));
+  if (m.bev_height != config_.bev.height || m.bev_width != config_.bev.width ||
+      std::abs(m.bev_pixels_per_meter - config_.bev.pixels_per_meter) > 1e-9)
+    throw ConfigError(reader.dir(), "bev", "the dataset's BEV geometry (" + std::to_string(m.bev_height) + " x " +
+                                               std::to_string(m.bev_width) + ") differs from the model's");
+  for (int e = 0; e < reader.episodes(); ++e) {
+    const EpisodeMeta& em = reader.episode_meta(e);
+    CheckRig(EpisodeCameraRig(em, reader.dir()), reader.dir() + " (episode " + std::to_string(em.episode) + ")");
+  }
+}
+
+torch::Tensor BevSegmentationTask::Logits(const Batch& batch, torch::Device device, std::mt19937_64* augment_rng) {
+  const int cams = static_cast<int>(config_.rig.cameras.size());
+  const int h = config_.rig.cameras[0].height, w = config_.rig.cameras[0].width;
+  const torch::Tensor rgb =
+      torch::from_blob(const_cast<std::uint8_t*>(batch.rgb.data()), {batch.size * cams, h, w, 3}, torch::kUInt8);
+  PhotometricJitter jitter;
+  const torch::Tensor x = PreprocessImages(rgb, config_.net.input_width, config_.net.input_height, device,
+                                           augment_rng && config_.augment ? &jitter : nullptr, augment_rng);
+  return net_->forward(x);
+}
+
+torch::Tensor BevSegmentationTask::Labels(const Batch& batch, torch::Device device) const {
+  const auto& bev = config_.bev;
+  const torch::Tensor planes = torch::from_blob(const_cast<std::uint8_t*>(batch.bev.data()),
+                                                {batch.size, bev::kNumPlanes, bev.height, bev.width}, torch::kUInt8);
+  std::vector<int64_t> idx;
+  for (const std::string& cls : config_.net.classes) idx.push_back(BevLabelPlane(cls));
+  return planes.index_select(1, torch::tensor(idx)).gt(0).to(torch::kFloat).to(device);
+}
+
+torch::Tensor BevSegmentationTask::Loss(const Batch& batch, torch::Device device, std::mt19937_64& rng, TaskStats& stats) {
+  const torch::Tensor logits = Logits(batch, device, &rng);
+  const torch::Tensor labels = Labels(batch, device);
+  const int64_t k = static_cast<int64_t>(config_.net.classes.size());
+  const torch::Tensor pw = torch::tensor(std::vector<float>(config_.pos_weight.begin(), config_.pos_weight.end()))
+                               .view({k, 1, 1})
+                               .to(device);
+  // Per-class mean BCE, then the mean over classes (each class counts the same).
+  const torch::Tensor per = F::binary_cross_entropy_with_logits(
+      logits, labels, F::BinaryCrossEntropyWithLogitsFuncOptions().pos_weight(pw).reduction(torch::kNone));
+  const torch::Tensor per_class = per.mean({0, 2, 3});
+  for (int64_t i = 0; i < k; ++i) stats["loss_" + config_.net.classes[i]] = per_class[i].item<double>();
+  return per_class.mean();
+}
+
+void BevSegmentationTask::ResetMetrics() {
+  counts_.assign(config_.net.classes.size(), {0, 0, 0});
+  frames_ = 0;
+}
+
+void BevSegmentationTask::AccumulateMetrics(const Batch& batch, torch::Device device) {
+  torch::NoGradGuard no_grad;
+  const torch::Tensor pred = torch::sigmoid(Logits(batch, device)).ge(config_.threshold);
+  const torch::Tensor label = Labels(batch, device).gt(0.5);
+  for (std::size_t i = 0; i < counts_.size(); ++i) {
+    const torch::Tensor p = pred.select(1, static_cast<int64_t>(i)), l = label.select(1, static_cast<int64_t>(i));
+    counts_[i][0] += static_cast<double>((p & l).sum().item<int64_t>());
+    counts_[i][1] += static_cast<double>((p & ~l).sum().item<int64_t>());
+    counts_[i][2] += static_cast<double>((~p & l).sum().item<int64_t>());
+  }
+  frames_ += batch.size;
+}
+
+json BevSegmentationTask::Metrics() const {
+  json iou = json::object(), precision = json::object(), recall = json::object();
+  for (std::size_t i = 0; i < counts_.size(); ++i) {
+    const auto& [tp, fp, fn] = counts_[i];
+    const std::string& cls = config_.net.classes[i];
+    iou[cls] = tp + fp + fn > 0 ? tp / (tp + fp + fn) : 0.0;
+    precision[cls] = tp + fp > 0 ? tp / (tp + fp) : 0.0;
+    recall[cls] = tp + fn > 0 ? tp / (tp + fn) : 0.0;
+  }
+  return {{"model", "bev"},     {"variant", config_.net.classes.size() == 2 ? "static" : "classes"},
+          {"iou", iou},         {"precision", precision},
+          {"recall", recall},   {"threshold", config_.threshold},
+          {"frames", frames_}};
+}
+
+std::string BevSegmentationTask::MetricsTable() const {
+  const json m = Metrics();
+  std::ostringstream os;
+  char line[160];
+  std::snprintf(line, sizeof line, "%-11s %7s %9s %7s %10s\n", "class", "IoU", "precision", "recall", "paper IoU");
+  os << line;
+  for (const std::string& cls : config_.net.classes) {
+    const double paper = PaperIou(config_.net.classes, cls);
+    std::snprintf(line, sizeof line, "%-11s %7.3f %9.3f %7.3f %10s\n", cls.c_str(), m["iou"][cls].get<double>(),
+                  m["precision"][cls].get<double>(), m["recall"][cls].get<double>(),
+                  paper < 0 ? "-" : std::to_string(paper).substr(0, 5).c_str());
+    os << line;
+  }
+  os << "frames " << frames_ << ", threshold " << config_.threshold << "\n";
+  return os.str();
+}
+
+double BevSegmentationTask::Score(const json& metrics) const {
+  double s = 0;
+  for (const auto& [cls, v] : metrics.at("iou").items()) s += v.get<double>();
+  return s / std::max<std::size_t>(1, metrics.at("iou").size());
+}
+
+json BevSegmentationTask::ModelMeta() const {
+  json cfg = ToJson(config_.net);
+  cfg["pos_weight"] = config_.pos_weight;
+  cfg["threshold"] = config_.threshold;
+  cfg["augment"] = config_.augment;
+  cfg["cameras"] = CameraRigToJson(config_.rig);
+  return {{"config", cfg},
+          {"bev", {{"height", config_.bev.height}, {"width", config_.bev.width},
+                   {"pixels_per_meter", config_.bev.pixels_per_meter}}}};
+}
+
+void BevSegmentationTask::CheckCompatible(const json& meta, const std::string& path) const {
+  const json ours = ModelMeta();
+  RequireSame(ours.at("bev"), meta.value("bev", json()), "bev", path);
+  const json& theirs = meta.at("config");
+  CheckRig(CameraRigFromJson(theirs.value("cameras", json::array()), path), path);
+  for (const char* key : {"classes", "input_width", "input_height", "encoder_channels", "blocks_per_stage",
+                          "coarse_channels", "fine_channels", "grid_rows", "grid_cols", "heights_m", "decoder_channels",
+                          "refine_channels"})
+    RequireSame(ours["config"][key], theirs.value(key, json()), std::string("model.") + key, path);
+}
+
+void BevSegmentationTask::Predict(const std::vector<const std::uint8_t*>& images, std::uint8_t* planes,
+                                  torch::Device device) {
+  torch::NoGradGuard no_grad;
+  const int cams = static_cast<int>(config_.rig.cameras.size());
+  if (static_cast<int>(images.size()) != cams)
+    throw std::invalid_argument("BevSegmentationTask::Predict: expected " + std::to_string(cams) + " images");
+  const int h = config_.rig.cameras[0].height, w = config_.rig.cameras[0].width;
+  const std::size_t img = static_cast<std::size_t>(h) * w * 3;
+  std::vector<std::uint8_t> packed(img * cams);
+  for (int k = 0; k < cams; ++k) std::memcpy(packed.data() + k * img, images[k], img);
+  const torch::Tensor rgb = torch::from_blob(packed.data(), {cams, h, w, 3}, torch::kUInt8);
+  const torch::Tensor x = PreprocessImages(rgb, config_.net.input_width, config_.net.input_height, device);
+  const torch::Tensor mask = torch::sigmoid(net_->forward(x)).ge(config_.threshold).to(torch::kUInt8).mul_(255);
+  const torch::Tensor cpu = mask.to(torch::kCPU).contiguous();
+  std::memcpy(planes, cpu.data_ptr<std::uint8_t>(), static_cast<std::size_t>(cpu.numel()));
+}
+
+std::unique_ptr<PerceptionTask> MakeBevTask(const json& config, const std::string& source) {
+  return std::make_unique<BevSegmentationTask>(ReadBevTaskConfig(config, source));
+}
+
+}  // namespace sd
