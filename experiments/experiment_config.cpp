@@ -6,10 +6,15 @@
 
 #include "core/config_error.hpp"
 #include "experiments/camera_config_reader.hpp"
+#include "experiments/yaml_json.hpp"
 #include "experiments/yaml_reader.hpp"
+#include "perception/json_config.hpp"
 
 #ifndef SD_NETWORKS_DIR
 #define SD_NETWORKS_DIR "networks"
+#endif
+#ifndef SD_SOURCE_DIR
+#define SD_SOURCE_DIR "."
 #endif
 
 namespace sd {
@@ -200,6 +205,49 @@ void ReadPpo(YamlReader& y, ExperimentConfig& c) {
     throw ConfigError(y.file(), "ppo.device", "expected cpu or cuda, got '" + c.device + "'");
 }
 
+// observation.models.*, heatmap_sigma_m, localization, device: the predicted sources' setup.
+// A model path given in the config resolves against the config's folder; the defaults are the
+// shipped models in the source tree (experiments/models/).
+void ReadPerception(YamlReader& y, PerceptionConfig& p) {
+  const fs::path models = fs::path(SD_SOURCE_DIR) / "experiments" / "models";
+  p.bev_model = (models / "bev_static.pt").string();
+  p.route_model = (models / "route.pt").string();
+  p.stop_model = (models / "stop.pt").string();
+  for (const std::string& key : y.Keys("observation.models")) {
+    std::string* path = nullptr;
+    if (key == "bev") path = &p.bev_model;
+    if (key == "route") path = &p.route_model;
+    if (key == "stop") path = &p.stop_model;
+    if (!path) throw ConfigError(y.file(), "observation.models." + key, "unknown model", "use bev, route or stop");
+    std::string value;
+    y.Read("observation.models." + key, value);
+    fs::path f(value);
+    if (f.is_relative()) f = fs::path(y.dir()) / f;
+    *path = f.lexically_normal().string();
+  }
+  y.Read("observation.heatmap_sigma_m", p.heatmap_sigma_m);
+  if (!(p.heatmap_sigma_m > 0))
+    throw ConfigError(y.file(), "observation.heatmap_sigma_m", "expected a positive std (m)", "e.g. 2.0");
+  // The localiser reads its own keys (LocalizerConfig::Read); each scalar keeps its YAML type.
+  nlohmann::json loc = nlohmann::json::object();
+  for (const std::string& key : y.Keys("observation.localization")) {
+    std::string value;
+    y.Read("observation.localization." + key, value);
+    loc[key] = YamlToJson(YAML::Node(value));
+  }
+  JsonConfig jc(loc, y.file(), "observation.localization");
+  try {
+    p.localization.Read(jc);
+  } catch (const ConfigError& e) {  // Validate names the bare key
+    if (e.key().rfind("observation.", 0) == 0) throw;
+    throw ConfigError(y.file(), "observation.localization." + e.key(), e.problem(), e.hint());
+  }
+  jc.RejectUnused();
+  y.Read("observation.device", p.device);
+  if (p.device != "cpu" && p.device.rfind("cuda", 0) != 0)
+    throw ConfigError(y.file(), "observation.device", "expected cpu or cuda, got '" + p.device + "'");
+}
+
 void ReadBev(YamlReader& y, EnvConfig& env) {
   int size = env.bev.width;
   double ppm = env.bev.pixels_per_meter;
@@ -236,10 +284,12 @@ ExperimentConfig ReadExperimentConfig(YamlReader& y) {
   y.Read("dt", c.env.dt);
   if (c.env.dt <= 0 || c.env.dt > 1) throw ConfigError(file, "dt", "expected a tick length in (0, 1] s");
   for (const std::string& key : y.Keys("observation")) {
+    if (key == "models" || key == "heatmap_sigma_m" || key == "localization" || key == "device") continue;
     std::string source;
     y.Read("observation." + key, source);
     c.env.observation.sources[key] = source;
   }
+  ReadPerception(y, c.env.observation.perception);
   y.Read("monitors.stop_zone_length", c.env.monitors.stop_zone_length);
   y.Read("monitors.light_distance", c.env.monitors.light_distance);
   ReadBev(y, c.env);

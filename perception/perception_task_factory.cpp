@@ -2,6 +2,8 @@
 
 #include "core/config_error.hpp"
 #include "perception/bev_segmentation.hpp"
+#include "perception/route_generator.hpp"
+#include "perception/stop_classifier.hpp"
 
 namespace sd {
 
@@ -13,6 +15,8 @@ const std::vector<std::string>& PerceptionModelTypes() {
 std::unique_ptr<PerceptionTask> MakePerceptionTask(const std::string& model_type, const nlohmann::json& config,
                                                    const std::string& source) {
   if (model_type == "bev") return MakeBevTask(config, source);
+  if (model_type == "route") return MakeRouteTask(config, source);
+  if (model_type == "stop") return MakeStopTask(config, source);
   throw ConfigError(source, "--model", "unknown model '" + model_type + "'", "use bev, route or stop");
 }
 

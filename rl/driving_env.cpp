@@ -6,11 +6,25 @@
 
 #include "core/config_error.hpp"
 #include "core/lane_locator.hpp"
+#include "perception/predicted_channel_sources.hpp"
 #include "render/bev/gt_channel_source.hpp"
 #include "render/camera/camera_renderer.hpp"
 #include "sumo_bridge/sumo_sim.hpp"
 
 namespace sd {
+
+namespace {
+// The sources each channel key accepts (SPEC.md "Observation channel sources").
+const char* AllowedSources(const std::string& key) {
+  if (key == "route") return "gt, predicted, heatmap, off";
+  if (key == "stop_zone") return "gt, gt_binary, predicted_binary, off";
+  return "gt, predicted, off";
+}
+bool Allowed(const std::string& key, const std::string& source) {
+  const std::string list = std::string(", ") + AllowedSources(key) + ",";
+  return list.find(", " + source + ",") != std::string::npos;
+}
+}  // namespace
 
 EgoControl ActionToControl(const std::array<double, 2>& action) {
   EgoControl c;
@@ -34,11 +48,33 @@ DrivingEnv::DrivingEnv(EnvConfig config, std::unique_ptr<TrafficSim> sim)
     if (std::find(ChannelKeyOrder().begin(), ChannelKeyOrder().end(), key) == ChannelKeyOrder().end())
       throw ConfigError("", "observation." + key, "unknown channel key",
                         "use road, lane, route, vehicles, pedestrians, stop_zone");
+  if (config_.cameras.enabled) ValidateCameraConfig(config_.cameras, "");
+  // gt / gt_binary: the shared rasterizer; predicted / heatmap / predicted_binary: one shared
+  // PerceptionStack, made when the first such source asks, reading this env's sensor readings.
   for (const std::string& key : ChannelKeyOrder()) {
     auto it = config_.observation.sources.find(key);
     const std::string source = it == config_.observation.sources.end() ? "gt" : it->second;
+    if (!Allowed(key, source))
+      throw ConfigError("", "observation." + key, "unknown source '" + source + "'",
+                        std::string("allowed: ") + AllowedSources(key));
     if (source == "off") continue;
-    sources_.push_back(MakeGtChannelSource(key, source, bev_));
+    if (!IsPredictedSource(source)) {
+      sources_.push_back(MakeGtChannelSource(key, source, bev_));
+      continue;
+    }
+    if (!perception_) {
+      PerceptionInputs in;
+      in.gnss = &obs_.gnss;
+      in.imu = &obs_.imu;
+      in.speed = &obs_.speed;
+      in.cameras = &obs_.cameras;
+      if (config_.cameras.enabled) in.rig = config_.cameras.rig;
+      in.map = &sim_->map();
+      in.bev = config_.bev;
+      in.gt = bev_;
+      perception_ = std::make_shared<PerceptionStack>(config_.observation.perception, std::move(in));
+    }
+    sources_.push_back(MakePredictedChannelSource(key, source, perception_));
   }
   obs_.height = config_.bev.height;
   obs_.width = config_.bev.width;
@@ -47,10 +83,7 @@ DrivingEnv::DrivingEnv(EnvConfig config, std::unique_ptr<TrafficSim> sim)
   obs_.bev.assign(static_cast<std::size_t>(obs_.channels) * obs_.height * obs_.width, 0);
   world_.dt = config_.dt;
   WeatherPreset(config_.weather.preset);  // ConfigError for an unknown name, now rather than at Reset
-  if (config_.cameras.enabled) {
-    ValidateCameraConfig(config_.cameras, "");
-    cameras_ = std::make_unique<CameraRenderer>(sim_->map(), config_.cameras);
-  }
+  if (config_.cameras.enabled) cameras_ = std::make_unique<CameraRenderer>(sim_->map(), config_.cameras);
 }
 
 DrivingEnv::~DrivingEnv() = default;
@@ -144,7 +177,15 @@ StepResult DrivingEnv::StepControl(const EgoControl& control) {
   return result;
 }
 
+// Sensors first, then the channel sources: predicted sources read this tick's GNSS, IMU,
+// speed and camera images (GT sources read the world only, so their planes do not depend on
+// this order).
 void DrivingEnv::BuildObservation() {
+  const EgoState& ego = world_.ego;
+  if (sim_->map().geo.valid()) obs_.gnss = ReadGnss(sim_->map().geo, ego, config_.noise, sensor_rng_);
+  obs_.imu = ReadImu(ego, config_.noise, sensor_rng_);
+  obs_.speed = ReadSpeedometer(ego, config_.noise, sensor_rng_);
+  if (cameras_ && world_.tick % config_.cameras.every_ticks == 0) cameras_->Render(world_, obs_.cameras);
   const TickContext ctx = Context();
   std::uint8_t* out = obs_.bev.data();
   const int plane = obs_.height * obs_.width;
@@ -153,17 +194,12 @@ void DrivingEnv::BuildObservation() {
     s->Fill(ctx, out, obs_.height, obs_.width);
     out += static_cast<std::ptrdiff_t>(s->num_planes()) * plane;
   }
-  const EgoState& ego = world_.ego;
   obs_.measurements = {static_cast<float>(ego.control.throttle),
                        static_cast<float>(ego.control.steer),
                        static_cast<float>(ego.control.brake),
                        static_cast<float>(ego.gear / 5.0),
                        static_cast<float>(ego.vx),
                        static_cast<float>(ego.vy)};
-  if (sim_->map().geo.valid()) obs_.gnss = ReadGnss(sim_->map().geo, ego, config_.noise, sensor_rng_);
-  obs_.imu = ReadImu(ego, config_.noise, sensor_rng_);
-  obs_.speed = ReadSpeedometer(ego, config_.noise, sensor_rng_);
-  if (cameras_ && world_.tick % config_.cameras.every_ticks == 0) cameras_->Render(world_, obs_.cameras);
 }
 
 }  // namespace sd

@@ -30,6 +30,7 @@
 namespace sd {
 
 class CameraRenderer;
+class PerceptionStack;
 
 struct EnvConfig {
   std::string net_file;  // path of the town's .net.xml
@@ -87,6 +88,8 @@ class DrivingEnv {
   int observation_channels() const { return obs_.channels; }
   // The camera renderer (nullptr when cameras are disabled).
   const CameraRenderer* cameras() const { return cameras_.get(); }
+  // The predictors behind the predicted channel sources (nullptr when every source is gt/off).
+  const PerceptionStack* perception() const { return perception_.get(); }
 
  private:
   void BuildObservation();
@@ -98,6 +101,7 @@ class DrivingEnv {
   std::unique_ptr<LaneLocator> roads_;
   std::shared_ptr<BevRasterizer> bev_;
   std::vector<std::unique_ptr<ChannelSource>> sources_;
+  std::shared_ptr<PerceptionStack> perception_;  // shared by the predicted sources (made on demand)
   std::unique_ptr<CameraRenderer> cameras_;
   std::unique_ptr<DynamicWeather> weather_drift_;  // when config.weather.dynamic
   Route route_;

@@ -8,16 +8,22 @@
 #include <vector>
 
 #include "core/sensors.hpp"
+#include "perception/perception_stack.hpp"
 #include "render/camera/camera_images.hpp"
 
 namespace sd {
 
 // Per channel key (road, lane, route, vehicles, pedestrians, stop_zone) its source
-// (gt | off | gt_binary ...). Keys follow SPEC.md "Observation channel sources".
+// (gt | off | gt_binary | predicted | heatmap | predicted_binary). Keys follow SPEC.md
+// "Observation channel sources".
 struct ObservationConfig {
   std::map<std::string, std::string> sources = {{"road", "gt"},     {"lane", "gt"},        {"route", "gt"},
                                                 {"vehicles", "gt"}, {"pedestrians", "gt"}, {"stop_zone", "gt"}};
   int height = 192, width = 192;  // px
+  // The predicted sources' models, heatmap, localiser and device (observation.models.*,
+  // observation.heatmap_sigma_m, observation.localization, observation.device); unused when
+  // every source is gt or off.
+  PerceptionConfig perception;
 };
 
 // The canonical order of the keys in the stacked BEV (SPEC.md channel order).

@@ -1,0 +1,402 @@
+// Predicted channel sources (perception/predicted_channel_sources.hpp) inside a DrivingEnv on
+// town01: each fills its channel with the right planes and values, the heatmap peaks at the
+// next target, the vehicle history is the past predictions warped into the current estimated
+// frame, and what the stack cannot serve is refused by key. Tiny untrained checkpoints are
+// written by the test (the shipped models may not exist); libtraci, as this binary's one
+// libsumo simulation belongs to driving_env_test.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "core/config_error.hpp"
+#include "core/route_builder.hpp"
+#include "perception/camera_rig_json.hpp"
+#include "perception/perception_checkpoint.hpp"
+#include "perception/perception_task.hpp"
+#include "perception/perception_task_factory.hpp"
+#include "perception/predicted_channel_sources.hpp"
+#include "rl/autopilot.hpp"
+#include "rl/driving_env.hpp"
+#include "sumo_bridge/net_reader.hpp"
+
+namespace sd {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string kTown01 = std::string(SD_SOURCE_DIR) + "/networks/town01/town01.net.xml";
+const std::vector<std::string> kEdges = {"A0B0", "B0B1", "B1B2", "B2A2", "A2A1"};
+constexpr int kPlane = 192 * 192;
+
+struct Checkpoints {
+  std::string bev_static, bev_four, bev_other_rig, route, stop;
+};
+
+std::string Save(const fs::path& dir, const std::string& name, const std::string& type, const json& config) {
+  auto task = MakePerceptionTask(type, config, "predicted_sources_test");
+  if (type == "bev") {
+    // Zero-mean output weights and a small negative bias: the untrained masks then vary
+    // across the plane instead of being all 255 (the head's input is a ReLU's output).
+    torch::NoGradGuard no_grad;
+    for (auto& p : task->module()->named_parameters()) {
+      if (p.key() == "head.weight") p.value().normal_(0.0, 1.0);
+      if (p.key() == "head.bias") p.value().fill_(-0.1);
+    }
+  }
+  const std::string path = (dir / name).string();
+  SavePerceptionCheckpoint(path, *task, nullptr, json::object());
+  return path;
+}
+
+// Where this process writes its checkpoints; removed when the tests end.
+fs::path ScratchDir() { return fs::temp_directory_path() / ("sd_predicted_sources_" + std::to_string(::getpid())); }
+class RemoveScratch : public ::testing::Environment {
+  void TearDown() override { fs::remove_all(ScratchDir()); }
+};
+[[maybe_unused]] const auto* const kRemoveScratch = ::testing::AddGlobalTestEnvironment(new RemoveScratch);
+
+// Untrained models, small enough to run every tick in a test.
+const Checkpoints& TinyCheckpoints() {
+  static const Checkpoints c = [] {
+    const fs::path dir = ScratchDir();
+    fs::create_directories(dir);
+    torch::manual_seed(0);
+    const json bev = {{"input_width", 128},
+                      {"input_height", 64},
+                      {"encoder_channels", {8, 8, 16, 16}},
+                      {"decoder_channels", {8, 16, 16}},
+                      {"coarse_channels", 8},
+                      {"fine_channels", 8}};
+    Checkpoints k;
+    json b = bev;
+    b["classes"] = {"road", "lane"};
+    k.bev_static = Save(dir, "bev_static.pt", "bev", b);
+    b["classes"] = {"road", "lane", "vehicle", "pedestrian"};
+    k.bev_four = Save(dir, "bev_four.pt", "bev", b);
+    CameraRig rig = DefaultCameraRig();
+    rig.cameras[1].yaw = 45.0 * kPi / 180.0;
+    b["cameras"] = CameraRigToJson(rig);
+    k.bev_other_rig = Save(dir, "bev_other_rig.pt", "bev", b);
+    k.route = Save(dir, "route.pt", "route", {{"d_model", 16}, {"heads", 2}, {"channels", {8, 8, 16}}});
+    k.stop = Save(dir, "stop.pt", "stop",
+                  {{"width_multiplier", 0.25}, {"depth_multiplier", 0.25}, {"input_width", 64}, {"input_height", 32}});
+    return k;
+  }();
+  return c;
+}
+
+EnvConfig Config(bool cameras) {
+  EnvConfig c;
+  c.net_file = kTown01;
+  c.traffic.backend = "libtraci";
+  c.traffic.vehicles = 10;
+  c.traffic.pedestrians = 10;
+  c.noise.gnss_position_std = 0.3;
+  c.noise.compass_std = 0.01;
+  c.noise.gyro_std = 0.005;
+  c.noise.speed_std = 0.05;
+  c.cameras.enabled = cameras;
+  c.cameras.detail = DetailLevel::Low;
+  const Checkpoints& k = TinyCheckpoints();
+  c.observation.perception.bev_model = k.bev_static;
+  c.observation.perception.route_model = k.route;
+  c.observation.perception.stop_model = k.stop;
+  return c;
+}
+
+// A traffic "simulator" that only holds town01's map: enough for DrivingEnv's constructor,
+// so the refusals below start no SUMO.
+class MapOnlySim final : public TrafficSim {
+ public:
+  const RoadMap& map() const override {
+    static const RoadMap m = ReadSumoNet(kTown01);
+    return m;
+  }
+  const char* backend_name() const override { return "map-only"; }
+  void Reset(std::uint64_t, const Route&, const EgoState&) override {}
+  void SetEgo(const EgoState&, double) override {}
+  void Step() override {}
+  void Read(WorldState&) override {}
+  void SetPopulation(int, int) override {}
+  void Population(int* v, int* p) override { *v = *p = 0; }
+  std::vector<std::string> FindRoute(const std::string&, const std::string&) override { return {}; }
+};
+
+// The ConfigError message of building an env from `c` ("" when it builds).
+std::string Refusal(const EnvConfig& c) {
+  try {
+    DrivingEnv env(c, std::make_unique<MapOnlySim>());
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+bool Binary(const std::uint8_t* p, int n) {
+  return std::all_of(p, p + n, [](std::uint8_t v) { return v == 0 || v == 255; });
+}
+bool Constant(const std::uint8_t* p, int n) {
+  return std::all_of(p, p + n, [&](std::uint8_t v) { return v == p[0]; });
+}
+
+TEST(PredictedSources, FillEveryChannelFromTheModels) {
+  EnvConfig c = Config(true);
+  c.observation.perception.bev_model = TinyCheckpoints().bev_four;
+  for (const char* key : {"road", "lane", "vehicles", "pedestrians", "route"}) c.observation.sources[key] = "predicted";
+  c.observation.sources["stop_zone"] = "predicted_binary";
+  DrivingEnv env(c);
+  ASSERT_NE(env.perception(), nullptr);
+  EXPECT_TRUE(env.perception()->route_input_predicted());
+  EXPECT_EQ(env.observation_channels(), 15);  // road 1, route 1, lane 1, vehicles 4, pedestrians 4, stop 4
+  const Route route = BuildRoute(env.map(), kEdges, "r");
+  const Observation& obs = env.Reset(1, route);
+  ASSERT_EQ(obs.channels, 15);
+  ASSERT_EQ(obs.bev.size(), 15u * kPlane);
+  // Plane offsets in SPEC order: road 0, route 1, lane 2, vehicles 3-6, pedestrians 7-10, stop 11-14.
+  auto plane = [&](int k) { return obs.bev.data() + k * kPlane; };
+  // Episode start: the history is clamped, every vehicle plane is the current prediction.
+  for (int k = 3; k < 6; ++k) EXPECT_TRUE(std::equal(plane(k), plane(k) + kPlane, plane(6)));
+
+  const PerceptionStack& stack = *env.perception();
+  std::vector<std::vector<std::uint8_t>> vehicles_now;  // per tick: the newest vehicle plane
+  std::vector<Pose2> poses;                             // per tick: the estimated pose
+  Autopilot ap;
+  ap.Reset(1);
+  for (int t = 0; t <= 30; ++t) {
+    if (t > 0) env.Step(ap.Act(env));
+    ASSERT_EQ(env.world().tick, t);
+    for (int k = 0; k < 11; ++k) ASSERT_TRUE(Binary(plane(k), kPlane)) << "plane " << k << " tick " << t;
+    for (int k = 11; k < 15; ++k) {
+      ASSERT_TRUE(Constant(plane(k), kPlane)) << "stop plane " << k;
+      ASSERT_TRUE(plane(k)[0] == 0 || plane(k)[0] == 255);
+    }
+    vehicles_now.emplace_back(plane(6), plane(6) + kPlane);
+    poses.push_back(stack.pose());
+    // The localiser follows the car (GNSS noise 0.3 m).
+    EXPECT_LT((stack.pose().position() - env.world().ego.pose.position()).norm(), 1.0) << "tick " << t;
+  }
+  // The untrained model still predicts some vehicle pixels and not everywhere, or the
+  // history check below would compare empty planes.
+  const auto on = std::count(vehicles_now.back().begin(), vehicles_now.back().end(), 255);
+  ASSERT_GT(on, 0);
+  ASSERT_LT(on, kPlane);
+  // History plane k at tick 30 is the prediction of tick 30 + history[k] + 1 warped from that
+  // tick's estimated pose into this one's; the car has moved, so the oldest is not the newest.
+  const int now = 30;
+  std::vector<std::uint8_t> expected(kPlane);
+  const BevSpec spec = DefaultBevSpec();
+  for (int k = 0; k < 4; ++k) {
+    const int then = now + spec.history[k] + 1;
+    WarpBevPlane(spec, vehicles_now[then].data(), poses[then], poses[now], expected.data());
+    EXPECT_TRUE(std::equal(expected.begin(), expected.end(), plane(3 + k))) << "history plane " << k;
+  }
+  ASSERT_GT((poses[now].position() - poses[0].position()).norm(), 1.0) << "the car should have moved";
+  EXPECT_FALSE(std::equal(plane(3), plane(3) + kPlane, plane(6)));
+}
+
+TEST(PredictedSources, HeatmapPeaksAtTheNextTarget) {
+  EnvConfig c = Config(false);  // the heatmap needs no camera
+  c.observation.sources["route"] = "heatmap";
+  c.observation.perception.heatmap_sigma_m = 2.0;
+  DrivingEnv env(c);
+  EXPECT_EQ(env.observation_channels(), 15);  // the GT channels and the heatmap
+  const Route route = BuildRoute(env.map(), kEdges, "r");
+  ASSERT_GE(route.targets.size(), 3u);
+  // Start 12 m before the second target, so tracking moves on to the third within the test.
+  const double start = std::max(0.0, route.targets[1].s - 12.0);
+  const Observation& obs = env.Reset(2, route, start);
+  const PerceptionStack& stack = *env.perception();
+  const BevSpec spec = DefaultBevSpec();
+  const std::uint8_t* heat = obs.bev.data() + 1 * kPlane;
+  Autopilot ap;
+  ap.Reset(2);
+  int first = -1, last = -1;
+  for (int t = 0; t < 70; ++t) {
+    if (t > 0) env.Step(ap.Act(env));
+    const int next = stack.next_target();
+    ASSERT_GE(next, 0);
+    if (first < 0) first = next;
+    last = next;
+    // The next target in the true ego frame, and where its peak must be.
+    const Pose2& ego = env.world().ego.pose;
+    const Vec2 truth = ToFrame(ego, route.targets[next].position);
+    EXPECT_TRUE(truth.x() > -1.0 && truth.norm() > 2.0) << "tick " << t << ": target " << next << " is passed";
+    if (next > 0) {
+      const Vec2 prev = ToFrame(ego, route.targets[next - 1].position);
+      EXPECT_TRUE(prev.x() < 1.0 || prev.norm() < 4.0) << "tick " << t << ": target " << next - 1 << " is not passed";
+    }
+    const cv::Point2f want = TargetHeatmapPeak(spec, truth.x(), truth.y());
+    const auto* peak = std::max_element(heat, heat + kPlane);
+    ASSERT_GT(*peak, 200) << "tick " << t;
+    const int i = static_cast<int>(peak - heat);
+    const double d = std::hypot(i % 192 - want.x, i / 192 - want.y);
+    EXPECT_LT(d, 4.0) << "tick " << t << ": heatmap peak (" << i % 192 << ", " << i / 192 << "), target at (" << want.x
+                      << ", " << want.y << ")";
+    // Far from the peak the plane is 0 (4 sigma = 40 px).
+    const int far_c = want.x < 96 ? 191 : 0, far_r = want.y < 96 ? 191 : 0;
+    EXPECT_EQ(heat[far_r * 192 + far_c], 0);
+  }
+  EXPECT_EQ(first, 1);
+  EXPECT_GE(last, 2) << "tracking never moved past the second target";
+}
+
+TEST(PredictedSources, RouteModelReadsGtPlanesWhenRoadAndLaneAreNotPredicted) {
+  EnvConfig c = Config(false);  // no cameras: the route model reads the privileged road and lane
+  c.observation.sources["route"] = "predicted";
+  DrivingEnv env(c);
+  ASSERT_NE(env.perception(), nullptr);
+  EXPECT_FALSE(env.perception()->route_input_predicted());
+  EXPECT_EQ(env.observation_channels(), 15);
+  const Observation& obs = env.Reset(3, BuildRoute(env.map(), kEdges, "r"));
+  for (int t = 0; t < 5; ++t) {
+    if (t > 0) env.Step({0.5, 0.0});
+    EXPECT_TRUE(Binary(obs.bev.data() + kPlane, kPlane)) << "tick " << t;
+  }
+  c.observation.sources["route"] = "off";
+  DrivingEnv gt_only(c, std::make_unique<MapOnlySim>());
+  EXPECT_EQ(gt_only.perception(), nullptr);  // no predicted source, no models loaded
+}
+
+TEST(PredictedSources, RefuseWhatTheStackCannotServe) {
+  auto expect = [](const EnvConfig& c, std::initializer_list<const char*> parts) {
+    const std::string msg = Refusal(c);
+    EXPECT_FALSE(msg.empty()) << "expected a ConfigError containing " << *parts.begin();
+    for (const char* p : parts) EXPECT_NE(msg.find(p), std::string::npos) << msg << "\n  (expected '" << p << "')";
+  };
+  EnvConfig c = Config(true);
+  c.observation.sources["vehicles"] = "predicted";  // the static model has no vehicle class
+  expect(c, {"observation.vehicles", "vehicle", "four-class"});
+
+  c = Config(false);
+  c.observation.sources["road"] = "predicted";
+  expect(c, {"observation.road", "predicted needs the cameras", "set cameras.enabled: true"});
+  c = Config(false);
+  c.observation.sources["stop_zone"] = "predicted_binary";
+  expect(c, {"observation.stop_zone", "cameras.enabled: true"});
+
+  c = Config(true);
+  c.observation.sources["lane"] = "predicted";
+  c.observation.perception.bev_model = TinyCheckpoints().bev_other_rig;
+  expect(c, {"observation.lane", "camera rig", "yaw_deg"});
+
+  c = Config(true);
+  c.observation.sources["road"] = "predicted";
+  c.observation.perception.bev_model = "/nonexistent/bev.pt";
+  expect(c, {"observation.road", "/nonexistent/bev.pt", "observation.models.bev"});
+
+  c = Config(true);
+  c.observation.sources["road"] = "heatmap";
+  expect(c, {"observation.road", "allowed: gt, predicted, off"});
+  c = Config(true);
+  c.observation.sources["route"] = "psychic";
+  expect(c, {"observation.route", "gt, predicted, heatmap, off"});
+  c = Config(true);
+  c.observation.sources["stop_zone"] = "predicted";
+  expect(c, {"observation.stop_zone", "predicted_binary"});
+
+  // The factory names the key for combinations the env would not pass either.
+  PerceptionInputs in;
+  GnssReading g;
+  ImuReading imu;
+  double speed = 0;
+  CameraImages cams;
+  MapOnlySim sim;
+  in.gnss = &g;
+  in.imu = &imu;
+  in.speed = &speed;
+  in.cameras = &cams;
+  in.map = &sim.map();
+  const PerceptionConfig defaults;
+  auto stack = std::make_shared<PerceptionStack>(defaults, std::move(in));
+  EXPECT_THROW(MakePredictedChannelSource("lane", "heatmap", stack), ConfigError);
+  EXPECT_THROW(MakePredictedChannelSource("wheels", "predicted", stack), ConfigError);
+}
+
+TEST(PredictedSources, WarpMovesThePlaneWithTheEgo) {
+  const BevSpec spec = DefaultBevSpec();
+  std::vector<std::uint8_t> src(kPlane, 0), dst(kPlane, 0);
+  // A 3x3 blob 10 m ahead of the ego (row 152 - 50 = 102, col 96).
+  for (int r = 101; r <= 103; ++r)
+    for (int col = 95; col <= 97; ++col) src[r * 192 + col] = 255;
+  const Pose2 from{100.0, 50.0, 0.5};
+  // The ego drove 4 m forward: the blob is 6 m ahead, 20 px lower.
+  Pose2 to = from;
+  to.x += 4.0 * std::cos(from.yaw);
+  to.y += 4.0 * std::sin(from.yaw);
+  WarpBevPlane(spec, src.data(), from, to, dst.data());
+  EXPECT_EQ(std::count(dst.begin(), dst.end(), 255), 9);
+  EXPECT_EQ(dst[122 * 192 + 96], 255);
+  EXPECT_EQ(dst[102 * 192 + 96], 0);
+  // Turned 90 degrees left in place: what was ahead is now on the right (col 96 + 50).
+  Pose2 turned = from;
+  turned.yaw += kPi / 2;
+  WarpBevPlane(spec, src.data(), from, turned, dst.data());
+  EXPECT_EQ(dst[152 * 192 + 146], 255);
+  EXPECT_EQ(std::count(dst.begin(), dst.end(), 255), 9);
+  // The same pose copies.
+  WarpBevPlane(spec, src.data(), from, from, dst.data());
+  EXPECT_EQ(src, dst);
+}
+
+// Inference latency per tick of each source at the shipped models' sizes (untrained weights;
+// the cost is the same). Run by hand: test_rl --gtest_also_run_disabled_tests
+// --gtest_filter='*Latency*'.
+TEST(PredictedSources, DISABLED_LatencyPerTick) {
+  at::set_num_threads(2);
+  const fs::path dir = ScratchDir() / "latency";
+  fs::create_directories(dir);
+  const json bev = {{"classes", {"road", "lane", "vehicle", "pedestrian"}},
+                    {"input_width", 224},
+                    {"input_height", 112},
+                    {"encoder_channels", {16, 24, 48, 96}},
+                    {"coarse_channels", 32},
+                    {"fine_channels", 16},
+                    {"decoder_channels", {32, 64, 128}},
+                    {"refine_channels", 12}};
+  json bev_static = bev;
+  bev_static["classes"] = {"road", "lane"};
+  const std::string four = Save(dir, "bev_four.pt", "bev", bev), stat = Save(dir, "bev_static.pt", "bev", bev_static);
+  const std::string route = Save(dir, "route.pt", "route", json::object());
+  const std::string stop = Save(dir, "stop.pt", "stop", json::object());
+  struct Case {
+    const char* name;
+    std::map<std::string, std::string> sources;
+    std::string bev;
+    bool cameras;
+  };
+  const std::vector<Case> cases = {
+      {"all gt (baseline)", {}, stat, true},
+      {"road+lane predicted (static BEV)", {{"road", "predicted"}, {"lane", "predicted"}}, stat, true},
+      {"road+lane+vehicles+pedestrians predicted (four-class BEV)",
+       {{"road", "predicted"}, {"lane", "predicted"}, {"vehicles", "predicted"}, {"pedestrians", "predicted"}},
+       four,
+       true},
+      {"route predicted (GT road/lane input)", {{"route", "predicted"}}, stat, true},
+      {"route heatmap", {{"route", "heatmap"}}, stat, true},
+      {"stop_zone predicted_binary", {{"stop_zone", "predicted_binary"}}, stat, true},
+  };
+  for (const Case& k : cases) {
+    EnvConfig c = Config(k.cameras);
+    for (const auto& [key, src] : k.sources) c.observation.sources[key] = src;
+    c.observation.perception.bev_model = k.bev;
+    c.observation.perception.route_model = route;
+    c.observation.perception.stop_model = stop;
+    DrivingEnv env(c);
+    env.Reset(0, BuildRoute(env.map(), kEdges, "r"));
+    for (int i = 0; i < 3; ++i) env.Step({0.5, 0.0});  // warm-up
+    const int n = 20;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < n; ++i) env.Step({0.5, 0.0});
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / n;
+    std::printf("%-60s %8.1f ms per env step\n", k.name, ms);
+  }
+}
+
+}  // namespace
+}  // namespace sd
