@@ -54,7 +54,10 @@ int main(int argc, char** argv) {
   // libgomp's default active waiting, a preempted thread makes the other spin (measured 10x
   // slower updates on 2 busy cores). libgomp reads OMP_WAIT_POLICY when it loads, so set it
   // and restart the program once.
-  if (argc > 1 && std::string(argv[1]) == "train" && !std::getenv("OMP_WAIT_POLICY")) {
+  // The same holds for the perception commands on a shared machine (measured: 2 threads 4-6x
+  // slower than 1 with active waiting while other work ran).
+  const std::string cmd = argc > 1 ? argv[1] : "";
+  if ((cmd == "train" || cmd == "train-perception" || cmd == "eval-perception") && !std::getenv("OMP_WAIT_POLICY")) {
     setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
     execv("/proc/self/exe", argv);  // returns only on failure: then go on as we are
   }

@@ -68,6 +68,9 @@ PerceptionTrainConfig ReadTrainConfig(YamlReader& y) {
   y.Read("train.eval_frames", c.eval_frames);
   y.Read("train.checkpoint_every_s", c.checkpoint_every_s);
   y.Read("train.device", c.device);
+  if (y.Read("train.init_from", c.init_from) && !c.init_from.empty() && fs::path(c.init_from).is_relative() &&
+      !fs::exists(c.init_from))
+    c.init_from = (fs::path(y.dir()) / c.init_from).string();
   if (c.schedule != "onecycle" && c.schedule != "constant")
     throw ConfigError(y.file(), "train.schedule", "unknown schedule '" + c.schedule + "'", "use onecycle or constant");
   if (c.batch_size < 1) throw ConfigError(y.file(), "train.batch_size", "must be at least 1");

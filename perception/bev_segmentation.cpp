@@ -58,7 +58,13 @@ BevTaskConfig ReadBevTaskConfig(const json& config, const std::string& source) {
   y.Read("decoder_channels", n.decoder_channels);
   y.Read("refine_channels", n.refine_channels);
   y.Read("pos_weight", c.pos_weight);
-  y.Read("threshold", c.threshold);
+  {
+    const json t = y.Raw("threshold");
+    if (t.is_number()) c.threshold.assign(n.classes.size(), t.get<double>());
+    else if (t.is_array()) y.Read("threshold", c.threshold);
+    else if (!t.is_null()) throw ConfigError(source, y.Path("threshold"), "expected a number or one number per class");
+  }
+  y.Read("calibrate", c.calibrate);
   y.Read("augment", c.augment);
   const json cams = y.Raw("cameras");
   if (!cams.is_null()) c.rig = CameraRigFromJson(cams, source);
@@ -83,6 +89,9 @@ BevTaskConfig ReadBevTaskConfig(const json& config, const std::string& source) {
     for (const std::string& cls : n.classes) c.pos_weight.push_back(DefaultPosWeight(cls));
   if (c.pos_weight.size() != n.classes.size())
     throw ConfigError(source, y.Path("pos_weight"), "expected one weight per class (" + std::to_string(n.classes.size()) + ")");
+  if (c.threshold.empty()) c.threshold.assign(n.classes.size(), 0.5);
+  if (c.threshold.size() != n.classes.size())
+    throw ConfigError(source, y.Path("threshold"), "expected one threshold per class (" + std::to_string(n.classes.size()) + ")");
   if (n.input_width < 32 || n.input_height < 16)
     throw ConfigError(source, y.Path("input_width"), "camera input must be at least 32 x 16 px");
   return c;
@@ -160,15 +169,24 @@ torch::Tensor BevSegmentationTask::Loss(const Batch& batch, torch::Device device
 
 void BevSegmentationTask::ResetMetrics() {
   counts_.assign(config_.net.classes.size(), {0, 0, 0});
+  hist_.assign(config_.net.classes.size(), std::vector<std::array<double, 2>>(kBins, {0, 0}));
   frames_ = 0;
 }
 
 void BevSegmentationTask::AccumulateMetrics(const Batch& batch, torch::Device device) {
   torch::NoGradGuard no_grad;
-  const torch::Tensor pred = torch::sigmoid(Logits(batch, device)).ge(config_.threshold);
+  const torch::Tensor prob = torch::sigmoid(Logits(batch, device));
   const torch::Tensor label = Labels(batch, device).gt(0.5);
   for (std::size_t i = 0; i < counts_.size(); ++i) {
-    const torch::Tensor p = pred.select(1, static_cast<int64_t>(i)), l = label.select(1, static_cast<int64_t>(i));
+    const torch::Tensor pi = prob.select(1, static_cast<int64_t>(i));
+    const torch::Tensor p = pi.ge(config_.threshold[i]), l = label.select(1, static_cast<int64_t>(i));
+    const torch::Tensor bins = (pi * kBins).to(torch::kLong).clamp(0, kBins - 1);
+    const torch::Tensor pos = torch::bincount(bins.masked_select(l), {}, kBins).to(torch::kCPU);
+    const torch::Tensor neg = torch::bincount(bins.masked_select(~l), {}, kBins).to(torch::kCPU);
+    for (int b = 0; b < kBins; ++b) {
+      hist_[i][b][0] += static_cast<double>(pos[b].item<int64_t>());
+      hist_[i][b][1] += static_cast<double>(neg[b].item<int64_t>());
+    }
     counts_[i][0] += static_cast<double>((p & l).sum().item<int64_t>());
     counts_[i][1] += static_cast<double>((p & ~l).sum().item<int64_t>());
     counts_[i][2] += static_cast<double>((~p & l).sum().item<int64_t>());
@@ -204,8 +222,31 @@ std::string BevSegmentationTask::MetricsTable() const {
                   paper < 0 ? "-" : std::to_string(paper).substr(0, 5).c_str());
     os << line;
   }
-  os << "frames " << frames_ << ", threshold " << config_.threshold << "\n";
+  os << "frames " << frames_ << ", thresholds";
+  for (double t : config_.threshold) os << " " << t;
+  os << "\n";
   return os.str();
+}
+
+bool BevSegmentationTask::AdoptCalibration() {
+  if (!config_.calibrate || frames_ == 0) return false;
+  for (std::size_t i = 0; i < hist_.size(); ++i) {
+    // Threshold at bin edge b / kBins: predicted = bins >= b. Sweep from the top.
+    double tp = 0, fp = 0, all_pos = 0, best = -1;
+    for (const auto& h : hist_[i]) all_pos += h[0];
+    int best_b = kBins / 2;
+    for (int b = kBins - 1; b >= 1; --b) {
+      tp += hist_[i][b][0];
+      fp += hist_[i][b][1];
+      const double iou = tp / std::max(1.0, all_pos + fp);
+      if (iou > best) {
+        best = iou;
+        best_b = b;
+      }
+    }
+    config_.threshold[i] = static_cast<double>(best_b) / kBins;
+  }
+  return true;
 }
 
 double BevSegmentationTask::Score(const json& metrics) const {
@@ -219,6 +260,7 @@ json BevSegmentationTask::ModelMeta() const {
   cfg["pos_weight"] = config_.pos_weight;
   cfg["threshold"] = config_.threshold;
   cfg["augment"] = config_.augment;
+  cfg["calibrate"] = config_.calibrate;
   cfg["cameras"] = CameraRigToJson(config_.rig);
   return {{"config", cfg},
           {"bev", {{"height", config_.bev.height}, {"width", config_.bev.width},
@@ -248,7 +290,10 @@ void BevSegmentationTask::Predict(const std::vector<const std::uint8_t*>& images
   for (int k = 0; k < cams; ++k) std::memcpy(packed.data() + k * img, images[k], img);
   const torch::Tensor rgb = torch::from_blob(packed.data(), {cams, h, w, 3}, torch::kUInt8);
   const torch::Tensor x = PreprocessImages(rgb, config_.net.input_width, config_.net.input_height, device);
-  const torch::Tensor mask = torch::sigmoid(net_->forward(x)).ge(config_.threshold).to(torch::kUInt8).mul_(255);
+  const torch::Tensor th = torch::tensor(std::vector<float>(config_.threshold.begin(), config_.threshold.end()))
+                               .view({1, -1, 1, 1})
+                               .to(device);
+  const torch::Tensor mask = torch::sigmoid(net_->forward(x)).ge(th).to(torch::kUInt8).mul_(255);
   const torch::Tensor cpu = mask.to(torch::kCPU).contiguous();
   std::memcpy(planes, cpu.data_ptr<std::uint8_t>(), static_cast<std::size_t>(cpu.numel()));
 }

@@ -18,7 +18,8 @@ namespace sd {
 struct BevTaskConfig {
   BevNetConfig net;
   std::vector<double> pos_weight;  // per class; default from the class (road 1, lane 8, vehicle 5, pedestrian 15)
-  double threshold = 0.5;          // probability above which a pixel is predicted present
+  std::vector<double> threshold;   // per class: probability from which a pixel is predicted present (default 0.5)
+  bool calibrate = true;           // choose each class's threshold for the best IoU on training frames
   bool augment = true;             // photometric jitter per camera image
   CameraRig rig = DefaultCameraRig();
   BevSpec bev = DefaultBevSpec();
@@ -47,6 +48,8 @@ class BevSegmentationTask final : public PerceptionTask {
   nlohmann::json Metrics() const override;
   std::string MetricsTable() const override;
   double Score(const nlohmann::json& metrics) const override;
+  bool AdoptCalibration() override;
+  bool calibrates() const override { return config_.calibrate; }
   nlohmann::json ModelMeta() const override;
   void CheckCompatible(const nlohmann::json& checkpoint_meta, const std::string& checkpoint_path) const override;
 
@@ -67,6 +70,9 @@ class BevSegmentationTask final : public PerceptionTask {
   BevTaskConfig config_;
   BevNetwork net_{nullptr};
   std::vector<std::array<double, 3>> counts_;  // per class: true positives, false positives, false negatives
+  // Per class, per probability bin (kBins over [0, 1]): labelled-positive and -negative pixels.
+  static constexpr int kBins = 100;
+  std::vector<std::vector<std::array<double, 2>>> hist_;
   std::int64_t frames_ = 0;
 };
 

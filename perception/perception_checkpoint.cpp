@@ -131,6 +131,23 @@ json LoadPerceptionCheckpoint(const std::string& path, PerceptionTask& task, tor
   return meta;
 }
 
+std::pair<int, int> LoadMatchingTensors(const std::string& path, PerceptionTask& task) {
+  auto archive = OpenArchive(path);
+  ReadMeta(archive, path);
+  torch::serialize::InputArchive tensors;
+  if (!archive.try_read("tensors", tensors)) throw ConfigError(path, "tensors", "missing from the checkpoint", kHint);
+  auto named = NamedTensors(*task.module());
+  int copied = 0;
+  torch::NoGradGuard no_grad;
+  for (auto& [name, t] : named) {
+    torch::Tensor v;
+    if (!tensors.try_read(name, v) || v.sizes() != t.sizes()) continue;
+    t.copy_(v.to(t.options()));
+    ++copied;
+  }
+  return {copied, static_cast<int>(named.size())};
+}
+
 std::unique_ptr<PerceptionTask> LoadPerceptionModel(const std::string& path, const std::string& expected_type,
                                                     torch::Device device) {
   const json meta = ReadPerceptionMeta(path);

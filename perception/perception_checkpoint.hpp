@@ -36,6 +36,10 @@ nlohmann::json LoadPerceptionCheckpoint(const std::string& path, PerceptionTask&
 std::unique_ptr<PerceptionTask> LoadPerceptionModel(const std::string& path, const std::string& expected_type,
                                                     torch::Device device = torch::kCPU);
 
+// Copies the tensors of `path` whose names and shapes match into `task`'s module (a warm start
+// across model variants); returns (copied, the module's total).
+std::pair<int, int> LoadMatchingTensors(const std::string& path, PerceptionTask& task);
+
 // Re-writes `in` without optimiser state, in float16 when `half` (a shippable model).
 void ExportPerceptionModel(const std::string& in, const std::string& out, bool half);
 

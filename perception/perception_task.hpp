@@ -54,6 +54,12 @@ class PerceptionTask {
   virtual nlohmann::json Metrics() const = 0;
   // A plain-text table of Metrics() for the terminal.
   virtual std::string MetricsTable() const = 0;
+  // After AccumulateMetrics over calibration frames (training data, never validation), adopts
+  // the run-time parameters they suggest, e.g. per-class thresholds; false when the task has
+  // none. The trainer calls it before each validation.
+  virtual bool AdoptCalibration() { return false; }
+  // Whether AdoptCalibration does anything (the trainer skips the calibration pass otherwise).
+  virtual bool calibrates() const { return false; }
   // Higher is better: what selects best.pt (e.g. mean IoU, F1).
   virtual double Score(const nlohmann::json& metrics) const = 0;
 

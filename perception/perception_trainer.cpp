@@ -214,6 +214,15 @@ PerceptionTrainResult TrainPerception(PerceptionTask& task, const PerceptionTrai
                         "resume with the same config, or start a new --out");
     if (!o.quiet) std::fprintf(stderr, "train-perception: resuming %s at step %lld\n", last_path.c_str(), static_cast<long long>(step));
   }
+  if (!(o.resume && fs::exists(last_path)) && !c.init_from.empty()) {
+    const auto [copied, total_tensors] = LoadMatchingTensors(c.init_from, task);
+    if (copied == 0)
+      throw ConfigError(c.init_from, "train.init_from", "no tensor of this checkpoint matches the model",
+                        "warm-start from a checkpoint of the same model type and backbone");
+    if (!o.quiet)
+      std::fprintf(stderr, "train-perception: warm start from %s (%d of %d tensors)\n", c.init_from.c_str(), copied,
+                   total_tensors);
+  }
   TrimCsv(out / "train_log.csv", step);
   TrimCsv(out / "eval_log.csv", step);
   CsvLog train_log(out / "train_log.csv"), eval_log(out / "eval_log.csv");
@@ -234,6 +243,10 @@ PerceptionTrainResult TrainPerception(PerceptionTask& task, const PerceptionTrai
   auto save_last = [&] { SavePerceptionCheckpoint(last_path.string(), task, &opt, training_json()); };
   auto evaluate = [&] {
     if (val.size() == 0) return;
+    if (task.calibrates()) {
+      EvaluatePerception(task, train, device, c.batch_size, c.eval_frames);  // calibration on training frames
+      task.AdoptCalibration();
+    }
     last_metrics = EvaluatePerception(task, val, device, c.batch_size, c.eval_frames);
     const double score = task.Score(last_metrics);
     std::vector<std::pair<std::string, double>> cols = {{"step", static_cast<double>(step)}, {"elapsed_s", elapsed()}, {"score", score}};

@@ -35,6 +35,9 @@ struct PerceptionTrainConfig {
   double checkpoint_every_s = 300;
   std::string device = "cpu";         // cpu | cuda
   bool log_every_step = true;
+  // Warm start: copy every parameter and buffer of this checkpoint whose name and shape match
+  // (e.g. a four-class BEV model from the static one: all but the head). "" = from scratch.
+  std::string init_from;
 };
 
 struct PerceptionTrainOptions {

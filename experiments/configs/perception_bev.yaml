@@ -19,6 +19,7 @@ model:
   pos_weight: [1.0, 8.0]    # paper: lane 8
   threshold: 0.5
   augment: true
+  calibrate: true          # per-class thresholds for the best IoU on training frames, before each validation
 train:
   batch_size: 8
   lr: 2.0e-3                # 1-cycle peak

@@ -19,14 +19,16 @@ model:
   pos_weight: [1.0, 8.0, 5.0, 15.0]  # paper: lane 8, vehicle 5, pedestrian 15
   threshold: 0.5
   augment: true
+  calibrate: true          # per-class thresholds for the best IoU on training frames, before each validation
 train:
   batch_size: 8
-  lr: 2.0e-3                # 1-cycle peak
+  lr: 1.0e-3                # 1-cycle peak
   schedule: onecycle
   weight_decay: 1.0e-4
-  max_steps: 1500          # sized for this 2-core machine (~1 h at 3 samples/s with other work)
+  max_steps: 400           # a fine-tuning of the static model (train.init_from), sized for this 2-core machine
+  init_from: ../models/bev_static.pt  # every tensor but the head; "" = from scratch (then use ~1500 steps)
   frame_stride: 2
-  eval_every_steps: 300
+  eval_every_steps: 200
   eval_frames: 200
   checkpoint_every_s: 300
   threads: 2
