@@ -118,6 +118,7 @@ int RunTrainPerception(const TrainPerceptionOptions& o) {
   if ((o.model == "bev") && !model.contains("cameras"))
     model["cameras"] = CameraRigToJson(EpisodeCameraRig(probe.episode_meta(0), o.data_dir));
 
+  torch::manual_seed(train.seed);  // initial weights from the config's seed
   auto task = MakePerceptionTask(o.model, model, file);
   PerceptionTrainOptions to;
   to.data_dir = o.data_dir;

@@ -209,6 +209,7 @@ TEST_F(BevDataset, TrainerResumesBitExactly) {
     o.data_dir = dir_->string();
     o.out_dir = out.string();
     o.quiet = true;
+    torch::manual_seed(11);  // the same initial weights in both runs
     auto task = sd::MakeBevTask(sd_test::SmallBevConfig(), "cfg");
     return std::make_pair(sd::TrainPerception(*task, tc, o), std::move(task));
   };
@@ -227,6 +228,7 @@ TEST_F(BevDataset, TrainerResumesBitExactly) {
     o.quiet = true;
     sd::PerceptionTrainConfig c = tc;
     c.time_budget_s = 1e-9;  // stops after one step
+    torch::manual_seed(11);
     auto task = sd::MakeBevTask(sd_test::SmallBevConfig(), "cfg");
     const auto r = sd::TrainPerception(*task, c, o);
     EXPECT_FALSE(r.finished);
