@@ -344,9 +344,10 @@ TEST(PredictedSources, WarpMovesThePlaneWithTheEgo) {
   EXPECT_EQ(src, dst);
 }
 
-// Inference latency per tick of each source at the shipped models' sizes (untrained weights;
-// the cost is the same). Run by hand: test_rl --gtest_also_run_disabled_tests
-// --gtest_filter='*Latency*'.
+// Inference latency per tick of each source: the shipped models where they exist
+// (experiments/models/), else untrained ones of the shipped configs' sizes (the Save helper's
+// head re-initialisation does not change the cost). Run by hand:
+//   test_rl --gtest_also_run_disabled_tests --gtest_filter='*Latency*'
 TEST(PredictedSources, DISABLED_LatencyPerTick) {
   at::set_num_threads(2);
   const fs::path dir = ScratchDir() / "latency";
@@ -361,9 +362,16 @@ TEST(PredictedSources, DISABLED_LatencyPerTick) {
                     {"refine_channels", 12}};
   json bev_static = bev;
   bev_static["classes"] = {"road", "lane"};
-  const std::string four = Save(dir, "bev_four.pt", "bev", bev), stat = Save(dir, "bev_static.pt", "bev", bev_static);
-  const std::string route = Save(dir, "route.pt", "route", json::object());
-  const std::string stop = Save(dir, "stop.pt", "stop", json::object());
+  auto shipped_or = [&](const char* name, const char* type, const json& config) {
+    const fs::path p = fs::path(SD_SOURCE_DIR) / "experiments" / "models" / name;
+    if (fs::exists(p)) return p.string();
+    std::printf("%s: not shipped yet, timing an untrained one\n", name);
+    return Save(dir, name, type, config);
+  };
+  const std::string four = shipped_or("bev_four_class.pt", "bev", bev);
+  const std::string stat = shipped_or("bev_static.pt", "bev", bev_static);
+  const std::string route = shipped_or("route.pt", "route", json::object());
+  const std::string stop = shipped_or("stop.pt", "stop", json::object());
   struct Case {
     const char* name;
     std::map<std::string, std::string> sources;
@@ -390,7 +398,7 @@ TEST(PredictedSources, DISABLED_LatencyPerTick) {
     DrivingEnv env(c);
     env.Reset(0, BuildRoute(env.map(), kEdges, "r"));
     for (int i = 0; i < 3; ++i) env.Step({0.5, 0.0});  // warm-up
-    const int n = 20;
+    const int n = 30;
     const auto t0 = std::chrono::steady_clock::now();
     for (int i = 0; i < n; ++i) env.Step({0.5, 0.0});
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / n;
