@@ -81,6 +81,19 @@ inline sd::DatasetFrame RandomFrame(std::mt19937_64& rng, std::int64_t tick) {
   return f;
 }
 
+// Lists finished episode `e` (meta `m`, `frames` frames) in `index`.
+inline void AddToIndex(sd::DatasetIndex& index, int e, const sd::EpisodeMeta& m, std::int64_t frames) {
+  sd::IndexEpisode ie;
+  ie.episode = e;
+  ie.file = sd::EpisodeFileName(e);
+  ie.town = m.town;
+  ie.route = m.route;
+  ie.split = m.split;
+  ie.frames = frames;
+  ie.end = "completed";
+  index.episodes.push_back(ie);
+}
+
 // Writes episodes 0..n-1 of `frames` frames each into `dir`, with index.json.
 inline void WriteSmallDataset(const fs::path& dir, int n, int frames, std::uint64_t seed = 1) {
   std::mt19937_64 rng(seed);
@@ -99,15 +112,7 @@ inline void WriteSmallDataset(const fs::path& dir, int n, int frames, std::uint6
     for (int i = 0; i < frames; ++i) w.Append(RandomFrame(rng, i));
     m.end = "completed";
     w.Finish(m);
-    sd::IndexEpisode ie;
-    ie.episode = e;
-    ie.file = sd::EpisodeFileName(e);
-    ie.town = m.town;
-    ie.route = m.route;
-    ie.split = m.split;
-    ie.frames = frames;
-    ie.end = "completed";
-    index.episodes.push_back(ie);
+    AddToIndex(index, e, m, frames);
   }
   index.Save((dir / "index.json").string());
 }

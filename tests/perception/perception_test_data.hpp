@@ -75,15 +75,7 @@ inline void WriteCameraDataset(const fs::path& dir, int episodes, int frames, st
     for (int i = 0; i < frames; ++i) w.Append(CameraFrame((i + e) % 2, i, rng));
     m.end = "completed";
     w.Finish(m);
-    sd::IndexEpisode ie;
-    ie.episode = e;
-    ie.file = sd::EpisodeFileName(e);
-    ie.town = m.town;
-    ie.route = m.route;
-    ie.split = m.split;
-    ie.frames = frames;
-    ie.end = "completed";
-    index.episodes.push_back(ie);
+    AddToIndex(index, e, m, frames);
   }
   index.Save((dir / "index.json").string());
 }

@@ -277,15 +277,7 @@ void WriteTrajectoryDataset(const sd_test::fs::path& dir, int frames) {
     }
     m.end = "completed";
     w.Finish(m);
-    sd::IndexEpisode ie;
-    ie.episode = e;
-    ie.file = sd::EpisodeFileName(e);
-    ie.town = m.town;
-    ie.route = m.route;
-    ie.split = m.split;
-    ie.frames = frames;
-    ie.end = "completed";
-    index.episodes.push_back(ie);
+    sd_test::AddToIndex(index, e, m, frames);
   }
   index.Save((dir / "index.json").string());
 }
