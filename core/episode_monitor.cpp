@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/crossing_overlap.hpp"
+
 namespace sd {
 
 MonitorConfig DefaultLeaderboardMonitors() { return MonitorConfig{}; }
@@ -42,7 +44,7 @@ const char* EpisodeEndName(EpisodeEnd end) {
 }
 
 EpisodeMonitor::EpisodeMonitor(const RoadMap& map, MonitorConfig config)
-    : map_(map), config_(std::move(config)), lanes_(map) {}
+    : map_(map), config_(std::move(config)), lanes_(map), collisions_(config_.collisions) {}
 
 void EpisodeMonitor::Reset(const Route& route, const WorldState& world) {
   route_ = &route;
@@ -50,7 +52,7 @@ void EpisodeMonitor::Reset(const Route& route, const WorldState& world) {
   tick_events_.clear();
   all_.clear();
   end_ = EpisodeEnd::None;
-  touching_.clear();
+  collisions_.Reset();
   const double half = 0.5 * world.ego.length;
   prev_front_s_ = tracker_.progress().s + half;
   prev_rear_s_ = tracker_.progress().s - half;
@@ -67,6 +69,8 @@ void EpisodeMonitor::Reset(const Route& route, const WorldState& world) {
 
 void EpisodeMonitor::Emit(EventType type, const WorldState& world, int actor, double value) {
   Event e{type, world.time(), world.ego.pose.x, world.ego.pose.y, actor, value};
+  e.ego_speed = world.ego.speed();
+  e.on_crossing = OverlappedCrossing(map_, world.ego.Box()) >= 0;
   tick_events_.push_back(e);
   all_.push_back(e);
 }
@@ -77,6 +81,18 @@ void EpisodeMonitor::ReportNumericalError(const WorldState& world) {
   end_ = EpisodeEnd::NumericalError;
 }
 
+void EpisodeMonitor::CheckCollisions(const WorldState& world) {
+  const OrientedBox ego_box = world.ego.Box();
+  collisions_.Forget(ego_box.center, world.time());
+  for (const Actor& a : world.actors) {
+    if ((a.center - ego_box.center).squaredNorm() > 100.0) continue;
+    if (!BoxesOverlap(ego_box, a.Box())) continue;
+    if (!collisions_.Register(a.uid, ego_box.center, world.time())) continue;
+    Emit(a.kind == ActorKind::Vehicle ? EventType::CollisionVehicle : EventType::CollisionPedestrian, world, a.uid);
+    if (config_.end_on_collision) end_ = EpisodeEnd::Collision;
+  }
+}
+
 const EventList& EpisodeMonitor::Update(const WorldState& world) {
   tick_events_.clear();
   if (done()) return tick_events_;
@@ -84,18 +100,7 @@ const EventList& EpisodeMonitor::Update(const WorldState& world) {
   const RouteProgress& p = tracker_.Update(ego.pose);
   const double half = 0.5 * ego.length;
 
-  // Collisions (rising edge per actor).
-  const OrientedBox ego_box = ego.Box();
-  std::set<int> touching;
-  for (const Actor& a : world.actors) {
-    if ((a.center - ego_box.center).squaredNorm() > 100.0) continue;
-    if (!BoxesOverlap(ego_box, a.Box())) continue;
-    touching.insert(a.uid);
-    if (touching_.count(a.uid)) continue;
-    Emit(a.kind == ActorKind::Vehicle ? EventType::CollisionVehicle : EventType::CollisionPedestrian, world, a.uid);
-    if (config_.end_on_collision) end_ = EpisodeEnd::Collision;
-  }
-  touching_.swap(touching);
+  CheckCollisions(world);
 
   // Stop lines along the route: red lights (rear crosses) and stop signs (front crosses).
   const bool near_route = p.distance() < 4.0;

@@ -1,13 +1,14 @@
 // EpisodeMonitor: the per-tick checks of one episode (CARLA leaderboard / ROACH criteria):
-// collisions with vehicles and pedestrians (oriented boxes), red-light runs (the ego's rear
+// collisions with vehicles and pedestrians (oriented boxes, registered by the leaderboard's
+// rules: CollisionRegistry), red-light runs (the ego's rear
 // crosses a red stop line of its route), stop signs, driving outside lanes, route
 // completion, route deviation, blocked and timeout. Each tick returns its events as a
 // list; `done()` says whether the mode's termination rules end the episode.
 #pragma once
 
-#include <set>
 #include <string>
 
+#include "core/collision_registry.hpp"
 #include "core/infraction.hpp"
 #include "core/lane_locator.hpp"
 #include "core/route.hpp"
@@ -32,6 +33,7 @@ struct MonitorConfig {
   bool end_on_collision = false;      // training: true
   bool end_on_red_light = false;      // training: true
   bool end_on_stop_sign = false;
+  CollisionRules collisions;          // leaderboard 1.0 registration (both modes)
 };
 
 MonitorConfig DefaultLeaderboardMonitors();
@@ -67,6 +69,7 @@ class EpisodeMonitor {
 
  private:
   void Emit(EventType type, const WorldState& world, int actor = -1, double value = 0);
+  void CheckCollisions(const WorldState& world);
   const RoadMap& map_;
   MonitorConfig config_;
   LaneLocator lanes_;
@@ -74,7 +77,7 @@ class EpisodeMonitor {
   const Route* route_ = nullptr;
   EventList tick_events_, all_;
   EpisodeEnd end_ = EpisodeEnd::None;
-  std::set<int> touching_;  // actor uids overlapping the ego last tick
+  CollisionRegistry collisions_;
   double prev_rear_s_ = 0, prev_front_s_ = 0;
   std::size_t next_stop_ = 0;    // index into route->stops of the first not yet crossed
   double stop_min_speed_ = 1e9;  // lowest speed in the current stop-sign zone

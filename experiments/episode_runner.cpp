@@ -40,7 +40,13 @@ nlohmann::json EpisodeToJson(const EpisodeResult& r) {
   if (r.raw_events.is_null())
     for (const Event& e : r.events) {
       if (e.type == EventType::RouteCompleted) continue;
-      events.push_back({{"type", EventName(e.type)}, {"t", e.t}, {"x", e.x}, {"y", e.y}, {"actor", e.actor}});
+      events.push_back({{"type", EventName(e.type)},
+                        {"t", e.t},
+                        {"x", e.x},
+                        {"y", e.y},
+                        {"actor", e.actor},
+                        {"ego_speed", e.ego_speed},
+                        {"on_crossing", e.on_crossing}});
     }
   return {{"route", r.route},
           {"seed", r.seed},

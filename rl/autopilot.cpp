@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <cstdio>
+#include <cstdlib>
 
 namespace sd {
 namespace {
@@ -73,198 +76,314 @@ void Autopilot::Reset(std::uint64_t seed) {
   crossings_.clear();
 }
 
-std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
-  const WorldState& world = env.world();
-  const EgoState& ego = world.ego;
-  const Route& route = env.route();
-  const RoadMap& map = env.map();
-  const EpisodeMonitor& monitor = env.monitor();
-  const auto& wps = route.waypoints;
-  const int n = static_cast<int>(wps.size());
-  const int idx = monitor.progress().index;
-  const double v = ego.speed();
-  const double half = 0.5 * ego.length;
-  const double ego_s = monitor.progress().s;
-  const double front_s = ego_s + half;
-
-  // Lateral: pure pursuit on a look-ahead point.
-  const double ld =
-      std::clamp(config_.lookahead_min + config_.lookahead_gain * v, config_.lookahead_min, config_.lookahead_max);
-  // Pure pursuit works from the rear axle (the kinematic bicycle's reference point).
-  const VehicleParams& vp = env.config().vehicle;
-  const double rear_offset = vp.cg_to_box_center + (vp.wheelbase - vp.cg_to_front);
-  const Pose2 rear{ego.pose.x - std::cos(ego.pose.yaw) * rear_offset, ego.pose.y - std::sin(ego.pose.yaw) * rear_offset,
-                   ego.pose.yaw};
-  int look = idx;
-  while (look + 1 < n && (wps[look].position - rear.position()).norm() < ld) ++look;
-  const Vec2 target = ToFrame(rear, wps[look].position);
-  const double alpha = std::atan2(target.y(), std::max(0.1, target.x()));
-  const double dist = std::max(1.0, target.norm());
-  const double delta = std::atan(2.0 * vp.wheelbase * std::sin(alpha) / dist);
-  double steer = std::clamp(delta / vp.max_steer, -1.0, 1.0);
-
-  // Longitudinal: the lowest of every limit ahead.
-  double vmax = config_.max_speed;
-  reason_ = "free";
-  auto limit_by = [&](double v_allowed, const char* reason) {
-    if (v_allowed < vmax) {
-      vmax = v_allowed;
-      reason_ = reason;
-    }
-  };
-  const double horizon = std::max(20.0, v * v / (2 * config_.comfort_decel) + 15.0);
-  for (int k = idx; k < n && wps[k].s - ego_s < horizon; ++k) {
-    const double d = std::max(0.0, wps[k].s - ego_s - 2.0);
-    double limit = wps[k].speed_limit * config_.speed_factor;
-    if (k > 1 && k + 2 < n) {  // curvature from the heading change over 4 m
-      const double dyaw = std::abs(WrapAngle(wps[k + 2].yaw - wps[k - 2].yaw));
-      const double kappa = dyaw / 4.0;
-      if (kappa > 1e-3) limit = std::min(limit, std::sqrt(config_.max_lateral_accel / kappa));
-    }
-    limit_by(std::sqrt(limit * limit + 2 * config_.comfort_decel * d), "speed_limit");
-  }
-  auto stop_at = [&](double d, const char* why) {
-    limit_by(StopSpeed(d - config_.stop_margin, config_.comfort_decel), why);
-  };
-  const int front_k = std::min(n - 1, std::max(0, static_cast<int>(front_s)));
-  const bool in_junction = map.lanes[wps[front_k].lane].internal;
-  // The next junction along the route: [junction_in, junction_out] in route s (m).
+// The quantities one decision shares between its parts, and the speed limit they lower.
+struct Autopilot::Tick {
+  const WorldState& world;
+  const EgoState& ego;
+  const Route& route;
+  const RoadMap& map;
+  const EpisodeMonitor& monitor;
+  const AutopilotConfig& config;
+  const std::vector<RouteWaypoint>& wps;
+  int n = 0, idx = 0;     // waypoints, nearest waypoint
+  double v = 0;           // m/s
+  double half = 0;        // m, half the ego's length
+  double ego_s = 0;       // m along the route, box centre
+  double front_s = 0;     // m along the route, front bumper
+  int front_k = 0;        // the waypoint at (or just behind) the front bumper
+  bool in_junction = false;
+  // The next junction along the route (route s, m): its entry line and its exit; -1 none
+  // (junction_in is -1 too once the front is inside it).
   double junction_in = -1, junction_out = -1;
-  for (int k = front_k; k < n && wps[k].s - front_s < 60.0; ++k) {
-    const bool internal = map.lanes[wps[k].lane].internal;
-    if (internal && junction_in < 0) junction_in = wps[k].s;
-    if (!internal && junction_in >= 0) {
-      junction_out = wps[k].s;
-      break;
-    }
-  }
-  if (in_junction) junction_in = -1;  // already inside: no waiting at its entry
-  // A conflict inside the junction ahead is waited out at its entry (the stop line), so the
-  // ego never stands on a crossing or in the junction; otherwise just before the conflict.
-  auto yield_before = [&](double conflict_route_s, double margin, const char* why) {
-    if (junction_in >= 0 && conflict_route_s >= junction_in - 1.0 && conflict_route_s <= junction_out + 3.0)
-      stop_at(junction_in - front_s + config_.stop_margin - 0.5, why);
-    else
-      stop_at(conflict_route_s - front_s - margin, why);
-  };
+  bool clearing_signal = false;  // front over a signal's line that is no longer green
+  // The nearest vehicle in the path ahead: route s of its rear (m) and its speed along us.
+  double leader_rear_s = std::numeric_limits<double>::infinity();
+  double leader_speed = 0;
+  double vmax = 0;  // m/s, the lowest limit so far
+  const char* reason = "free";
+  const std::vector<RouteCrossing>* crossings = nullptr;  // of this route, by s_in
 
-  // Traffic lights: stop at red; at yellow, stop if it can be done comfortably.
-  double light_d = 0;
-  const int light = monitor.next_signal(&light_d);
-  if (light >= 0 && light_d > -0.5 && light_d < 60.0) {
-    const SignalState st = world.stop_lines[light];
-    if (st == SignalState::Red) stop_at(light_d, "red_light");
-    if (st == SignalState::Yellow && v * v / (2 * 4.5) < light_d + 0.5) stop_at(light_d, "yellow_light");
+  Tick(const DrivingEnv& env, const AutopilotConfig& c)
+      : world(env.world()),
+        ego(world.ego),
+        route(env.route()),
+        map(env.map()),
+        monitor(env.monitor()),
+        config(c),
+        wps(route.waypoints),
+        n(static_cast<int>(wps.size())),
+        idx(monitor.progress().index),
+        v(ego.speed()),
+        half(0.5 * ego.length),
+        ego_s(monitor.progress().s),
+        front_s(ego_s + half),
+        vmax(c.max_speed) {
+    const auto after = std::upper_bound(wps.begin(), wps.end(), front_s,
+                                        [](double s, const RouteWaypoint& w) { return s < w.s; });
+    front_k = std::clamp(static_cast<int>(after - wps.begin()) - 1, 0, n - 1);
+    in_junction = map.lanes[wps[front_k].lane].internal;
+    FindNextJunction();
   }
-  // Front over a signal's stop line, rear not yet, light no longer green: clear the line.
-  const bool clearing_signal =
-      light >= 0 && light_d < 0 && light_d > -ego.length && world.stop_lines[light] != SignalState::Green;
-  // Stop signs: come to a halt in the zone, wait, then proceed (yielding below).
-  double sign_d = 0;
-  if (monitor.next_stop_sign(&sign_d) >= 0 && sign_d > -1.0) {
-    stop_at(sign_d + config_.stop_margin - 0.5, "stop_sign");
-  }
-
-  // Pedestrians on (or stepping onto) a crossing ahead: wait before it (at the junction's
-  // entry when the crossing belongs to the junction ahead); once on it, clear it.
-  if (crossings_route_ != &route || crossings_route_length_ != route.length) FindCrossings(map, route);
-  for (const RouteCrossing& c : crossings_) {
-    const double to_crossing = c.s_in - front_s;
-    if (to_crossing < 0.3) continue;  // already on or past it
-    if (to_crossing > 40.0) break;
-    const Polyline line = {c.a, c.b};
-    for (const Actor& a : world.actors) {
-      if (a.kind != ActorKind::Pedestrian || (a.center - c.a).norm() > 40.0) continue;
-      const PolylineProjection on = ProjectOntoPolyline(line, a.center);
-      const double len = (c.b - c.a).norm();
-      // On the crossing now (pedestrians waiting at either kerb do not count).
-      bool conflict = on.s > 0.5 && on.s < len - 0.5 && on.distance() < c.half_width;
-      // Walking at the kerb towards it (SUMO's pedestrians do not wait for the ego).
-      conflict = conflict || (a.speed > 0.05 && on.s > -2.5 && on.s < len + 2.5 && on.distance() < c.half_width + 1.0);
-      if (!conflict && a.speed > 0.2) {
-        const Vec2 dir(std::cos(a.yaw), std::sin(a.yaw));
-        for (double t = 0.5; t <= 4.0 && !conflict; t += 0.5) {
-          const PolylineProjection q = ProjectOntoPolyline(line, a.center + dir * (a.speed * t));
-          conflict = q.distance() < c.half_width && q.s > 0.0 && q.s < (c.b - c.a).norm();
-        }
-      }
-      if (conflict) {
-        yield_before(c.s_in, 2.0, "crossing");
+  void FindNextJunction() {
+    for (int k = front_k; k < n && wps[k].s - front_s < 60.0; ++k) {
+      const bool internal = map.lanes[wps[k].lane].internal;
+      if (internal && junction_in < 0) junction_in = EntryLine(k);
+      if (!internal && junction_in >= 0) {
+        junction_out = wps[k].s;
         break;
       }
     }
+    if (in_junction) junction_in = -1;  // already inside: no waiting at its entry
   }
-
-  // Obstacles in the path (leader, stopped cars, pedestrians on it) and predicted conflicts.
-  const double look_s = std::max(30.0, v * config_.yield_horizon + 15.0);
-  Polyline path;
-  for (int k = idx; k < n && wps[k].s - ego_s < look_s; ++k) path.push_back(wps[k].position);
-  if (path.size() >= 2) {
-    const double path_length = PolylineLength(path);  // once per tick, not per actor and step
-    for (const Actor& a : world.actors) {
-      const Vec2 rel = ToFrame(ego.pose, a.center);
-      if (rel.norm() > look_s + 10) continue;
-      const bool ped = a.kind == ActorKind::Pedestrian;
-      const double a_half = ped ? 0.5 : 0.5 * a.length;
-      const double yaw_diff = std::abs(WrapAngle(a.yaw - ego.pose.yaw));
-      // Behind the ego and going the same way: a follower, not our concern.
-      if (rel.x() < -0.5 && yaw_diff < 0.6) continue;
-      // 1) Now in the corridor ahead.
-      const PolylineProjection pr = ProjectOntoPolyline(path, a.center);
-      const double ahead = wps[idx].s + pr.s - ego_s;
-      // Standing pedestrians beside the path (kerbs, corners) are passed closely.
-      const double corridor =
-          ped ? 0.5 * ego.width + (a.speed < 0.2 ? 0.35 : 0.8) : config_.corridor_half_width + 0.5 * a.width;
-      if (pr.distance() < corridor && ahead > 0 && pr.s > 1e-3 && pr.s < path_length - 1e-3) {
-        const double gap = ahead - half - a_half;
-        const double lead_v = (!ped && yaw_diff < 0.8) ? a.speed : 0.0;
-        const double desired = config_.min_gap + v * config_.time_gap;
-        const char* what = ped ? "pedestrian_ahead" : "leader";
-        limit_by(std::sqrt(lead_v * lead_v + 2 * config_.comfort_decel * std::max(0.0, gap - desired)), what);
-        if (gap < config_.min_gap) limit_by(0.0, what);
-        if (ped) yield_before(ego_s + ahead, 2.0, "pedestrian_ahead");
-        continue;
-      }
-      // 2) Predicted to cross the path within the horizon.
-      if (a.speed < (ped ? 0.2 : 0.1)) continue;
-      if (!ped && clearing_signal) continue;
-      // Cars that roll may be pulling away (e.g. from a light that just turned green):
-      // predict with a gentle acceleration; pedestrians at constant speed.
-      const double accel = ped ? 0.0 : 1.5;
-      const Vec2 dir(std::cos(a.yaw), std::sin(a.yaw));
-      const double ego_v = std::max(v, 3.0);
-      const double horizon_t = in_junction && !ped ? 0.6 * config_.yield_horizon : config_.yield_horizon;
-      for (double t = 0.5; t <= horizon_t; t += 0.5) {
-        const double travel = std::min(a.speed * t + 0.5 * accel * t * t, 14.0 * t);
-        const Vec2 p = ped ? Vec2(a.center + dir * travel) : PredictCentre(map, a, travel);
-        const PolylineProjection q = ProjectOntoPolyline(path, p);
-        if (q.distance() > (ped ? corridor : config_.yield_distance)) continue;
-        if (q.s <= 1e-3 || q.s >= path_length - 1e-3) continue;
-        const double conflict_s = wps[idx].s + q.s - ego_s;  // from the ego centre
-        if (conflict_s < half) continue;                     // already beside us
-        const double ego_t = (conflict_s - half) / ego_v;
-        // The other arrives first or about the same time: let it pass.
-        if (ped || t < ego_t + 1.5) {
-          yield_before(ego_s + conflict_s, ped ? 2.0 : 3.0, ped ? "yield_pedestrian" : "yield_vehicle");
-          break;
-        }
-      }
+  // Route s of the line where the junction whose first internal waypoint is k begins: the
+  // stop line there if the route has one, else the last waypoint before it (never past it).
+  double EntryLine(int k) const {
+    const double before = k > 0 ? wps[k - 1].s : wps[k].s;
+    for (const RouteStop& stop : route.stops)
+      if (stop.s >= before && stop.s <= wps[k].s) return stop.s;
+    return before;
+  }
+  void LimitBy(double v_allowed, const char* why) {
+    if (v_allowed < vmax) {
+      vmax = v_allowed;
+      reason = why;
     }
   }
-
-  // Speed controller.
-  target_speed_ = std::max(0.0, vmax);
-  const double err = target_speed_ - v;
-  double acc;
-  if (target_speed_ < 0.05 && v < 0.3) {
-    acc = -1.0;  // hold
-  } else if (err >= 0) {
-    acc = std::clamp(config_.speed_kp * err + 0.15, 0.0, 1.0);
-  } else {
-    acc = std::clamp(0.5 * err, -1.0, 0.0);
+  // Stop the front bumper `d` metres ahead, less the stop margin.
+  void StopAt(double d, const char* why) { LimitBy(StopSpeed(d - config.stop_margin, config.comfort_decel), why); }
+  // Whether braking hard (config.hard_decel) still halts the front before route s `s`.
+  bool CanStopBefore(double s) const { return s - front_s > v * v / (2 * config.hard_decel); }
+  // Whether the ego, its front stopped at route s `front`, would overlap a crossing.
+  bool StandsOnCrossing(double front) const {
+    for (const RouteCrossing& c : *crossings)
+      if (front > c.s_in && front - ego.length < c.s_out) return true;
+    return false;
   }
+  // A conflict inside the junction ahead is waited out at its entry (the stop line), so the
+  // ego never stands on a crossing or in the junction; otherwise just before the conflict,
+  // and if that would leave the ego on a crossing, before the crossing while it still can.
+  // A `soft` yield (a pedestrian that may step into the path, room behind a queue) is given
+  // up when the only stop left is on a crossing: the ego clears it instead.
+  void YieldBefore(double conflict_route_s, double margin, const char* why, bool soft = false) {
+    if (junction_in >= 0 && conflict_route_s >= junction_in - 1.0 && conflict_route_s <= junction_out + 3.0) {
+      StopAt(junction_in - front_s + config.stop_margin - 0.5, why);
+      return;
+    }
+    double stop_front = conflict_route_s - margin - config.stop_margin;
+    for (const RouteCrossing& c : *crossings) {
+      if (c.s_in > stop_front) break;
+      if (stop_front - ego.length < c.s_out && CanStopBefore(c.s_in)) stop_front = std::min(stop_front, c.s_in - 0.3);
+    }
+    if (soft && StandsOnCrossing(std::max(stop_front, front_s))) return;
+    StopAt(stop_front - front_s + config.stop_margin, why);
+  }
+};
 
-  return perturbation_.Apply({acc, steer}, world.dt);
+std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
+  Tick t(env, config_);
+  if (crossings_route_ != &t.route || crossings_route_length_ != t.route.length) FindCrossings(t.map, t.route);
+  t.crossings = &crossings_;
+  const double steer = Steer(env, t);
+  LimitToRoad(t);
+  LimitToSignals(t);
+  LimitToCrossings(t);
+  LimitToActors(t);
+  KeepZonesClear(t);
+  reason_ = t.reason;
+  target_speed_ = std::max(0.0, t.vmax);
+  if (std::getenv("SD_AP_TRACE"))  // TEMP
+    std::fprintf(stderr, "AP t=%.1f x=%.1f y=%.1f v=%.2f tgt=%.2f %s front=%.1f jin=%.1f jout=%.1f lead=%.1f lv=%.2f\n",
+                 t.world.time(), t.ego.pose.x, t.ego.pose.y, t.v, target_speed_, t.reason, t.front_s, t.junction_in,
+                 t.junction_out, t.leader_rear_s, t.leader_speed);
+  if (std::getenv("SD_AP_TRACE"))  // TEMP
+    for (const Actor& a : t.world.actors)
+      if (a.kind == ActorKind::Pedestrian && (a.center - t.ego.pose.position()).norm() < 15)
+        std::fprintf(stderr, "   ped %d x=%.1f y=%.1f v=%.2f yaw=%.2f\n", a.uid, a.center.x(), a.center.y(), a.speed, a.yaw);
+  if (std::getenv("SD_AP_TRACE") && t.world.tick == 1)  // TEMP
+    for (const RouteCrossing& c : crossings_)
+      std::fprintf(stderr, "   crossing s_in=%.1f s_out=%.1f a=(%.1f,%.1f) b=(%.1f,%.1f)\n", c.s_in, c.s_out, c.a.x(), c.a.y(), c.b.x(), c.b.y());
+  return perturbation_.Apply({SpeedControl(target_speed_, t.v), steer}, t.world.dt);
+}
+
+// Pure pursuit on a look-ahead point, from the rear axle (the kinematic bicycle's reference).
+double Autopilot::Steer(const DrivingEnv& env, const Tick& t) const {
+  const double ld =
+      std::clamp(config_.lookahead_min + config_.lookahead_gain * t.v, config_.lookahead_min, config_.lookahead_max);
+  const VehicleParams& vp = env.config().vehicle;
+  const double rear_offset = vp.cg_to_box_center + (vp.wheelbase - vp.cg_to_front);
+  const Pose2& pose = t.ego.pose;
+  const Pose2 rear{pose.x - std::cos(pose.yaw) * rear_offset, pose.y - std::sin(pose.yaw) * rear_offset, pose.yaw};
+  int look = t.idx;
+  while (look + 1 < t.n && (t.wps[look].position - rear.position()).norm() < ld) ++look;
+  const Vec2 target = ToFrame(rear, t.wps[look].position);
+  const double alpha = std::atan2(target.y(), std::max(0.1, target.x()));
+  const double dist = std::max(1.0, target.norm());
+  const double delta = std::atan(2.0 * vp.wheelbase * std::sin(alpha) / dist);
+  return std::clamp(delta / vp.max_steer, -1.0, 1.0);
+}
+
+// The lane speed limits and the curvature ahead, reached at the comfortable deceleration.
+void Autopilot::LimitToRoad(Tick& t) const {
+  const double horizon = std::max(20.0, t.v * t.v / (2 * config_.comfort_decel) + 15.0);
+  for (int k = t.idx; k < t.n && t.wps[k].s - t.ego_s < horizon; ++k) {
+    const double d = std::max(0.0, t.wps[k].s - t.ego_s - 2.0);
+    double limit = t.wps[k].speed_limit * config_.speed_factor;
+    if (k > 1 && k + 2 < t.n) {  // curvature from the heading change over 4 m
+      const double dyaw = std::abs(WrapAngle(t.wps[k + 2].yaw - t.wps[k - 2].yaw));
+      const double kappa = dyaw / 4.0;
+      if (kappa > 1e-3) limit = std::min(limit, std::sqrt(config_.max_lateral_accel / kappa));
+    }
+    t.LimitBy(std::sqrt(limit * limit + 2 * config_.comfort_decel * d), "speed_limit");
+  }
+}
+
+// Traffic lights (stop at red; at yellow if it can be done comfortably) and stop signs.
+void Autopilot::LimitToSignals(Tick& t) const {
+  double light_d = 0;
+  const int light = t.monitor.next_signal(&light_d);
+  if (light >= 0 && light_d > -0.5 && light_d < 60.0) {
+    const SignalState st = t.world.stop_lines[light];
+    if (st == SignalState::Red) t.StopAt(light_d, "red_light");
+    if (st == SignalState::Yellow && t.v * t.v / (2 * 4.5) < light_d + 0.5) t.StopAt(light_d, "yellow_light");
+  }
+  // Front over a signal's stop line, rear not yet, light no longer green: clear the line.
+  t.clearing_signal = light >= 0 && light_d < 0 && light_d > -t.ego.length &&
+                      t.world.stop_lines[light] != SignalState::Green;
+  // Stop signs: come to a halt in the zone, wait, then proceed (yielding to the others).
+  double sign_d = 0;
+  if (t.monitor.next_stop_sign(&sign_d) >= 0 && sign_d > -1.0) t.StopAt(sign_d + config_.stop_margin - 0.5, "stop_sign");
+}
+
+// Pedestrians on (or stepping onto) a crossing ahead: wait before it (at the junction's
+// entry when the crossing belongs to the junction ahead); once on it, or too close to stop
+// before it, clear it (the corridor check still stops for a pedestrian right ahead).
+void Autopilot::LimitToCrossings(Tick& t) const {
+  for (const RouteCrossing& c : crossings_) {
+    const double to_crossing = c.s_in - t.front_s;
+    if (to_crossing < 0.3 || !t.CanStopBefore(c.s_in)) continue;  // on it, or committed
+    if (to_crossing > 40.0) break;
+    if (PedestrianOnOrNearing(c, t.world.actors)) t.YieldBefore(c.s_in, 2.0, "crossing", true);
+  }
+}
+
+bool Autopilot::PedestrianOnOrNearing(const RouteCrossing& c, const std::vector<Actor>& actors) {
+  const Polyline line = {c.a, c.b};
+  const double len = (c.b - c.a).norm();
+  for (const Actor& a : actors) {
+    if (a.kind != ActorKind::Pedestrian || (a.center - c.a).norm() > 40.0) continue;
+    const PolylineProjection on = ProjectOntoPolyline(line, a.center);
+    // On the crossing now (pedestrians waiting at either kerb do not count).
+    if (on.s > 0.5 && on.s < len - 0.5 && on.distance() < c.half_width) return true;
+    // Walking at the kerb towards it (SUMO's pedestrians do not wait for the ego).
+    if (a.speed > 0.05 && on.s > -2.5 && on.s < len + 2.5 && on.distance() < c.half_width + 1.0) return true;
+    if (a.speed <= 0.2) continue;
+    const Vec2 dir(std::cos(a.yaw), std::sin(a.yaw));
+    for (double dt = 0.5; dt <= 4.0; dt += 0.5) {
+      const PolylineProjection q = ProjectOntoPolyline(line, a.center + dir * (a.speed * dt));
+      if (q.distance() < c.half_width && q.s > 0.0 && q.s < len) return true;
+    }
+  }
+  return false;
+}
+
+// Obstacles in the path (leader, stopped cars, pedestrians on it) and predicted conflicts.
+void Autopilot::LimitToActors(Tick& t) const {
+  const double look_s = std::max(30.0, t.v * config_.yield_horizon + 15.0);
+  Polyline path;
+  for (int k = t.idx; k < t.n && t.wps[k].s - t.ego_s < look_s; ++k) path.push_back(t.wps[k].position);
+  if (path.size() < 2) return;
+  const double path_length = PolylineLength(path);  // once per tick, not per actor and step
+  for (const Actor& a : t.world.actors) {
+    const Vec2 rel = ToFrame(t.ego.pose, a.center);
+    if (rel.norm() > look_s + 10) continue;
+    const double yaw_diff = std::abs(WrapAngle(a.yaw - t.ego.pose.yaw));
+    // Behind the ego and going the same way: a follower, not our concern.
+    if (rel.x() < -0.5 && yaw_diff < 0.6) continue;
+    if (InPathAhead(t, a, path, path_length)) continue;
+    YieldToPredicted(t, a, path, path_length);
+  }
+}
+
+// 1) An actor now in the corridor ahead: keep the gap to it (and remember the nearest
+// vehicle as the leader). False when it is not in the corridor.
+bool Autopilot::InPathAhead(Tick& t, const Actor& a, const Polyline& path, double path_length) const {
+  const bool ped = a.kind == ActorKind::Pedestrian;
+  const double a_half = ped ? 0.5 : 0.5 * a.length;
+  const double yaw_diff = std::abs(WrapAngle(a.yaw - t.ego.pose.yaw));
+  const PolylineProjection pr = ProjectOntoPolyline(path, a.center);
+  const double ahead = t.wps[t.idx].s + pr.s - t.ego_s;
+  // Standing pedestrians beside the path (kerbs, corners) are passed closely.
+  const double corridor = Corridor(t, a);
+  if (!(pr.distance() < corridor && ahead > 0 && pr.s > 1e-3 && pr.s < path_length - 1e-3)) return false;
+  const double gap = ahead - t.half - a_half;
+  const double lead_v = (!ped && yaw_diff < 0.8) ? a.speed : 0.0;
+  const double desired = config_.min_gap + t.v * config_.time_gap;
+  const char* what = ped ? "pedestrian_ahead" : "leader";
+  t.LimitBy(std::sqrt(lead_v * lead_v + 2 * config_.comfort_decel * std::max(0.0, gap - desired)), what);
+  if (gap < config_.min_gap) t.LimitBy(0.0, what);
+  if (ped) t.YieldBefore(t.ego_s + ahead, 2.0, "pedestrian_ahead");
+  if (!ped && t.ego_s + ahead - a_half < t.leader_rear_s) {
+    t.leader_rear_s = t.ego_s + ahead - a_half;
+    t.leader_speed = lead_v;
+  }
+  return true;
+}
+
+double Autopilot::Corridor(const Tick& t, const Actor& a) const {
+  if (a.kind == ActorKind::Pedestrian) return 0.5 * t.ego.width + (a.speed < 0.2 ? 0.35 : 0.8);
+  return config_.corridor_half_width + 0.5 * a.width;
+}
+
+// 2) An actor predicted to cross the path within the horizon: let it pass when it arrives
+// first or about when the ego does.
+void Autopilot::YieldToPredicted(Tick& t, const Actor& a, const Polyline& path, double path_length) const {
+  const bool ped = a.kind == ActorKind::Pedestrian;
+  if (a.speed < (ped ? 0.2 : 0.1)) return;
+  if (!ped && t.clearing_signal) return;
+  // Cars that roll may be pulling away (e.g. from a light that just turned green):
+  // predict with a gentle acceleration; pedestrians at constant speed.
+  const double accel = ped ? 0.0 : 1.5;
+  const Vec2 dir(std::cos(a.yaw), std::sin(a.yaw));
+  const double ego_v = std::max(t.v, 3.0);
+  const double horizon_t = t.in_junction && !ped ? 0.6 * config_.yield_horizon : config_.yield_horizon;
+  for (double dt = 0.5; dt <= horizon_t; dt += 0.5) {
+    const double travel = std::min(a.speed * dt + 0.5 * accel * dt * dt, 14.0 * dt);
+    const Vec2 p = ped ? Vec2(a.center + dir * travel) : PredictCentre(t.map, a, travel);
+    const PolylineProjection q = ProjectOntoPolyline(path, p);
+    if (q.distance() > (ped ? Corridor(t, a) : config_.yield_distance)) continue;
+    if (q.s <= 1e-3 || q.s >= path_length - 1e-3) continue;
+    const double conflict_s = t.wps[t.idx].s + q.s - t.ego_s;  // from the ego centre
+    if (conflict_s < t.half) continue;                         // already beside us
+    const double ego_t = (conflict_s - t.half) / ego_v;
+    if (ped || dt < ego_t + 1.5) {
+      t.YieldBefore(t.ego_s + conflict_s, ped ? 2.0 : 3.0, ped ? "yield_pedestrian" : "yield_vehicle", ped);
+      return;
+    }
+  }
+}
+
+// Behind a slow leader, never stop in the junction ahead or on a crossing: wait before a
+// zone when the room beyond it (leader's rear minus the zone's far end) cannot take the
+// ego plus the standing gap.
+void Autopilot::KeepZonesClear(Tick& t) const {
+  if (t.leader_speed >= config_.queue_speed || !std::isfinite(t.leader_rear_s)) return;
+  const double room = t.ego.length + config_.min_gap;
+  if (t.junction_in >= 0 && t.junction_out >= 0 && t.leader_rear_s - t.junction_out < room &&
+      t.CanStopBefore(t.junction_in))
+    t.YieldBefore(t.junction_in, 0.0, "keep_clear", true);
+  for (const RouteCrossing& c : crossings_) {
+    const double to_crossing = c.s_in - t.front_s;
+    if (to_crossing < 0.3 || !t.CanStopBefore(c.s_in)) continue;  // on it, or committed
+    if (to_crossing > 40.0) break;
+    if (t.leader_rear_s - c.s_out < room) t.YieldBefore(c.s_in, 1.0, "keep_clear", true);
+  }
+}
+
+double Autopilot::SpeedControl(double target, double v) const {
+  if (target < 0.05 && v < 0.3) return -1.0;  // hold
+  const double err = target - v;
+  if (err >= 0) return std::clamp(config_.speed_kp * err + 0.15, 0.0, 1.0);
+  return std::clamp(0.5 * err, -1.0, 0.0);
 }
 
 }  // namespace sd

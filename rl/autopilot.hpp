@@ -2,8 +2,11 @@
 // waypoints; speed control to the lane limit and the curvature; stops at red and yellow
 // lights at the stop line and at stop signs; keeps a time gap to the leader; yields to
 // crossing traffic it would meet and to pedestrians stepping into its path; never stops
-// inside a junction once it has entered it. Optional triangular perturbation of its
-// actions (TriangularPerturbation, seeded by Reset).
+// inside a junction once it has entered it, nor on a pedestrian crossing: it waits before a
+// junction or a crossing it cannot clear (a slow leader beyond it leaves too little room).
+// Optional triangular perturbation of its actions (TriangularPerturbation, seeded by Reset).
+// Each tick is a list of parts (Steer, then the speed limits of the road, the signals, the
+// crossings, the actors and the keep-clear zones, then the speed controller).
 #pragma once
 
 #include <array>
@@ -27,6 +30,8 @@ struct AutopilotConfig {
   double speed_kp = 0.6;             // throttle per m/s of speed error
   double speed_factor = 1.0;         // x lane speed limit
   double max_speed = 13.9;           // m/s, absolute cap
+  double hard_decel = 5.0;           // m/s^2: a stop needing more is not attempted before a crossing
+  double queue_speed = 2.0;          // m/s: a leader slower than this is a queue to keep clear of
   // Triangular perturbation of the returned actions (off by default).
   PerturbationConfig perturbation{.enabled = false};
 };
@@ -44,6 +49,18 @@ class Autopilot final : public Agent {
   PerturbationKind perturbation() const { return perturbation_.active(); }
 
  private:
+  struct Tick;  // one decision's shared quantities (autopilot.cpp)
+  double Steer(const DrivingEnv& env, const Tick& t) const;
+  void LimitToRoad(Tick& t) const;
+  void LimitToSignals(Tick& t) const;
+  void LimitToCrossings(Tick& t) const;
+  void LimitToActors(Tick& t) const;
+  bool InPathAhead(Tick& t, const Actor& a, const Polyline& path, double path_length) const;
+  void YieldToPredicted(Tick& t, const Actor& a, const Polyline& path, double path_length) const;
+  double Corridor(const Tick& t, const Actor& a) const;
+  void KeepZonesClear(Tick& t) const;
+  double SpeedControl(double target, double v) const;
+
   AutopilotConfig config_;
   TriangularPerturbation perturbation_;
   double target_speed_ = 0;
@@ -55,6 +72,7 @@ class Autopilot final : public Agent {
     double half_width = 2;       // m
   };
   void FindCrossings(const RoadMap& map, const Route& route);
+  static bool PedestrianOnOrNearing(const RouteCrossing& c, const std::vector<Actor>& actors);
   const Route* crossings_route_ = nullptr;
   double crossings_route_length_ = -1;
   std::vector<RouteCrossing> crossings_;

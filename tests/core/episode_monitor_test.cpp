@@ -1,7 +1,8 @@
-// Tests for core/episode_monitor with hand-built WorldStates (no SUMO): collisions (rising
-// edge), red lights (rear crosses a red line), stop signs, outside lanes, completion,
-// deviation, blocked, timeout, and the two termination modes. The map is a tiny T junction:
-// A runs east 0..95 m into J1 (signal or stop sign), on to B (105..200 m), left C, right E.
+// Tests for core/episode_monitor with hand-built WorldStates (no SUMO): collisions (the
+// leaderboard's registration rules, ego speed and crossing recorded), red lights (rear
+// crosses a red line), stop signs, outside lanes, completion, deviation, blocked, timeout,
+// and the two termination modes. The map is a tiny T junction: A runs east 0..95 m into J1
+// (signal or stop sign), on to B (105..200 m), left C, right E.
 #include "core/episode_monitor.hpp"
 
 #include <gtest/gtest.h>
@@ -89,7 +90,7 @@ TEST(EpisodeMonitor, DefaultsMatchTheSpec) {
   EXPECT_STREQ(EpisodeEndName(EpisodeEnd::Completed), "completed");
 }
 
-TEST(EpisodeMonitor, VehicleCollisionIsARisingEdge) {
+TEST(EpisodeMonitor, ALongContactAndARetouchAreOneCollision) {
   Episode ep(DefaultLeaderboardMonitors());
   ep.Reset(50);
   Actor car;
@@ -100,19 +101,84 @@ TEST(EpisodeMonitor, VehicleCollisionIsARisingEdge) {
   beside.center = {50, 3.2};  // next lane: 0.95 + 0.9 < 3.2, no contact
   ep.world.actors = {car, beside};
   EventList all;
-  for (int i = 0; i < 5; ++i) {
+  for (int i = 0; i < 50; ++i) {
     const EventList& ev = ep.Step(50, 0, 0, 0);
     all.insert(all.end(), ev.begin(), ev.end());
   }
   ASSERT_EQ(Count(all, EventType::CollisionVehicle), 1);
   EXPECT_EQ(all.front().actor, 7);
+  EXPECT_DOUBLE_EQ(all.front().ego_speed, 0.0);
+  EXPECT_FALSE(all.front().on_crossing);
   EXPECT_FALSE(ep.monitor->done());  // leaderboard: infractions do not end the route
-  // Separate, then touch again: a second collision.
+  // Separate, then touch again at the same place: still the one collision.
   ep.world.actors[0].center = {60, 0};
   EXPECT_EQ(Count(ep.Step(50, 0, 0, 0), EventType::CollisionVehicle), 0);
   ep.world.actors[0].center = {53, 0};
-  EXPECT_EQ(Count(ep.Step(50, 0, 0, 0), EventType::CollisionVehicle), 1);
-  EXPECT_EQ(Count(ep.monitor->all_events(), EventType::CollisionVehicle), 2);
+  EXPECT_EQ(Count(ep.Step(50, 0, 0, 0), EventType::CollisionVehicle), 0);
+  EXPECT_EQ(Count(ep.monitor->all_events(), EventType::CollisionVehicle), 1);
+}
+
+// Six pedestrians walking into a standing ego one after another (the crossing case of the
+// dense-traffic runs): one collision in either mode; a collision 10 m further on is a second.
+void SixPedestriansAtOneSpotThenOneFurtherOn(MonitorConfig config) {
+  config.end_on_collision = false;
+  Episode ep(std::move(config));
+  ep.Reset(50);
+  for (int k = 0; k < 6; ++k) {
+    Actor ped;
+    ped.uid = 100 + k;
+    ped.kind = ActorKind::Pedestrian;
+    ped.center = {51.5, -0.3 + 0.1 * k};
+    ped.length = ped.width = 0.5;
+    ep.world.actors = {ped};
+    for (int i = 0; i < 4; ++i) ep.Step(50, 0, 0, 0);
+  }
+  EXPECT_EQ(Count(ep.monitor->all_events(), EventType::CollisionPedestrian), 1);
+  ep.world.actors.clear();
+  ep.Drive(50.5, 60, 0.5, 5);
+  Actor car;
+  car.uid = 9;
+  car.center = {63, 0};
+  ep.world.actors = {car};
+  ep.Step(60, 0, 0, 5);
+  EXPECT_EQ(Count(ep.monitor->all_events(), EventType::CollisionVehicle), 1);
+  EXPECT_EQ(Count(ep.monitor->all_events(), EventType::CollisionPedestrian), 1);
+  const auto& all = ep.monitor->all_events();
+  const auto it = std::find_if(all.begin(), all.end(), [](const Event& e) { return e.type == EventType::CollisionVehicle; });
+  ASSERT_NE(it, all.end());
+  EXPECT_DOUBLE_EQ(it->ego_speed, 5.0);
+}
+
+TEST(EpisodeMonitor, LeaderboardRegistersCollisionsByAreaAndId) {
+  SixPedestriansAtOneSpotThenOneFurtherOn(DefaultLeaderboardMonitors());
+}
+
+TEST(EpisodeMonitor, TrainingRegistersCollisionsByAreaAndId) {
+  SixPedestriansAtOneSpotThenOneFurtherOn(DefaultTrainingMonitors());
+}
+
+TEST(EpisodeMonitor, EventsSayWhetherTheEgoStoodOnACrossing) {
+  Episode ep(DefaultLeaderboardMonitors());
+  Crossing zebra;
+  zebra.shape = {{60, -4}, {60, 4}};  // across lane A at x = 60, 4 m wide
+  zebra.width = 4;
+  ep.t.map.crossings.push_back(zebra);
+  ep.Reset(50);
+  Actor ped;
+  ped.uid = 3;
+  ped.kind = ActorKind::Pedestrian;
+  ped.length = ped.width = 0.5;
+  ped.center = {62.5, 0};
+  ep.world.actors = {ped};
+  ep.Step(60, 0, 0, 0);  // the ego's centre on the zebra
+  const auto& all = ep.monitor->all_events();
+  ASSERT_EQ(Count(all, EventType::CollisionPedestrian), 1);
+  EXPECT_TRUE(all.back().on_crossing);
+  ep.world.actors[0].uid = 4;
+  ep.world.actors[0].center = {82.5, 0};
+  ep.Drive(60.5, 80, 0.5, 0);
+  ASSERT_EQ(Count(ep.monitor->all_events(), EventType::CollisionPedestrian), 2);
+  EXPECT_FALSE(ep.monitor->all_events().back().on_crossing);  // 20 m on: off the zebra
 }
 
 TEST(EpisodeMonitor, PedestrianCollisionAndTrainingEnd) {
