@@ -53,16 +53,21 @@ void Autopilot::FindCrossings(const RoadMap& map, const Route& route) {
     rc.a = c.shape.front();
     rc.b = c.shape.back();
     rc.half_width = 0.5 * c.width;
-    bool inside = false;
+    const double len = PolylineLength(c.shape);
+    bool inside = false, on = false;
     for (const auto& w : route.waypoints) {
       const PolylineProjection pr = ProjectOntoPolyline(c.shape, w.position);
-      const bool in = pr.distance() < rc.half_width + 0.5 && pr.s > 0.0 && pr.s < PolylineLength(c.shape);
+      const bool in = pr.distance() < rc.half_width + 0.5 && pr.s > 0.0 && pr.s < len;
+      const bool foot = pr.distance() < rc.half_width && pr.s > 0.0 && pr.s < len;
       if (in && !inside) rc.s_in = w.s;
+      if (foot && !on) rc.foot_in = w.s - 0.5;  // half a waypoint spacing: the edge lies between
+      if (!foot && on) rc.foot_out = w.s - 0.5;
       if (!in && inside) {
         rc.s_out = w.s;
         crossings_.push_back(rc);
       }
       inside = in;
+      on = foot;
     }
   }
   std::sort(crossings_.begin(), crossings_.end(),
@@ -153,28 +158,41 @@ struct Autopilot::Tick {
   void StopAt(double d, const char* why) { LimitBy(StopSpeed(d - config.stop_margin, config.comfort_decel), why); }
   // Whether braking hard (config.hard_decel) still halts the front before route s `s`.
   bool CanStopBefore(double s) const { return s - front_s > v * v / (2 * config.hard_decel); }
-  // Whether the ego, its front stopped at route s `front`, would overlap a crossing.
-  bool StandsOnCrossing(double front) const {
+  // The crossing the ego would overlap with its front stopped at route s `front`, or null.
+  const RouteCrossing* CrossingUnder(double front) const {
     for (const RouteCrossing& c : *crossings)
-      if (front > c.s_in && front - ego.length < c.s_out) return true;
-    return false;
+      if (front > c.foot_in && front - ego.length < c.foot_out) return &c;
+    return nullptr;
+  }
+  // The stop nearest `want` (front bumper, route s) that leaves the ego off every crossing:
+  // first further back, while braking hard still reaches it, then further on, up to
+  // `limit`; `want` itself when there is none.
+  double StopOffCrossings(double want, double limit) const {
+    const double reach = front_s + v * v / (2 * config.hard_decel);
+    for (double p = want; p >= reach;) {
+      const RouteCrossing* c = CrossingUnder(p);
+      if (!c) return p;
+      p = c->foot_in - 0.2;
+    }
+    for (double p = want; p <= limit;) {
+      const RouteCrossing* c = CrossingUnder(p);
+      if (!c) return p;
+      p = c->foot_out + ego.length + 0.2;
+    }
+    return want;
   }
   // A conflict inside the junction ahead is waited out at its entry (the stop line), so the
   // ego never stands on a crossing or in the junction; otherwise just before the conflict,
-  // and if that would leave the ego on a crossing, before the crossing while it still can.
-  // A `soft` yield (a pedestrian that may step into the path, room behind a queue) is given
-  // up when the only stop left is on a crossing: the ego clears it instead.
+  // moved off the crossings where it can be. A `soft` yield (a pedestrian that may step
+  // into the path, room behind a queue) is given up when the only stop left is on a
+  // crossing: the ego clears the crossing instead.
   void YieldBefore(double conflict_route_s, double margin, const char* why, bool soft = false) {
     if (junction_in >= 0 && conflict_route_s >= junction_in - 1.0 && conflict_route_s <= junction_out + 3.0) {
       StopAt(junction_in - front_s + config.stop_margin - 0.5, why);
       return;
     }
-    double stop_front = conflict_route_s - margin - config.stop_margin;
-    for (const RouteCrossing& c : *crossings) {
-      if (c.s_in > stop_front) break;
-      if (stop_front - ego.length < c.s_out && CanStopBefore(c.s_in)) stop_front = std::min(stop_front, c.s_in - 0.3);
-    }
-    if (soft && StandsOnCrossing(std::max(stop_front, front_s))) return;
+    const double stop_front = StopOffCrossings(conflict_route_s - margin - config.stop_margin, conflict_route_s - 0.3);
+    if (soft && CrossingUnder(std::max(stop_front, front_s))) return;
     StopAt(stop_front - front_s + config.stop_margin, why);
   }
 };
@@ -197,8 +215,8 @@ std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
                  t.junction_out, t.leader_rear_s, t.leader_speed);
   if (std::getenv("SD_AP_TRACE"))  // TEMP
     for (const Actor& a : t.world.actors)
-      if (a.kind == ActorKind::Pedestrian && (a.center - t.ego.pose.position()).norm() < 15)
-        std::fprintf(stderr, "   ped %d x=%.1f y=%.1f v=%.2f yaw=%.2f\n", a.uid, a.center.x(), a.center.y(), a.speed, a.yaw);
+      if ((a.center - t.ego.pose.position()).norm() < (a.kind == ActorKind::Pedestrian ? 15 : 12))
+        std::fprintf(stderr, "   %s %d x=%.1f y=%.1f v=%.2f yaw=%.2f\n", a.kind == ActorKind::Pedestrian ? "ped" : "veh", a.uid, a.center.x(), a.center.y(), a.speed, a.yaw);
   if (std::getenv("SD_AP_TRACE") && t.world.tick == 1)  // TEMP
     for (const RouteCrossing& c : crossings_)
       std::fprintf(stderr, "   crossing s_in=%.1f s_out=%.1f a=(%.1f,%.1f) b=(%.1f,%.1f)\n", c.s_in, c.s_out, c.a.x(), c.a.y(), c.b.x(), c.b.y());
@@ -255,35 +273,48 @@ void Autopilot::LimitToSignals(Tick& t) const {
 }
 
 // Pedestrians on (or stepping onto) a crossing ahead: wait before it (at the junction's
-// entry when the crossing belongs to the junction ahead); once on it, or too close to stop
-// before it, clear it (the corridor check still stops for a pedestrian right ahead).
+// entry when the crossing belongs to the junction ahead, watching its kerbs further out,
+// since once inside the ego cannot wait without blocking the junction); once on it, or too
+// close to stop before it, clear it (the corridor check still stops for a pedestrian right
+// ahead). Inside a junction only pedestrians already on a crossing hold the ego.
 void Autopilot::LimitToCrossings(Tick& t) const {
   for (const RouteCrossing& c : crossings_) {
     const double to_crossing = c.s_in - t.front_s;
     if (to_crossing < 0.3 || !t.CanStopBefore(c.s_in)) continue;  // on it, or committed
     if (to_crossing > 40.0) break;
-    if (PedestrianOnOrNearing(c, t.world.actors)) t.YieldBefore(c.s_in, 2.0, "crossing", true);
+    const bool at_entry = t.junction_in >= 0 && t.junction_in - t.front_s < 15.0 && c.s_in <= t.junction_out + 3.0;
+    const CrossingUse use = Pedestrians(c, t.world.actors, at_entry ? config_.kerb_watch : 1.0);
+    if (use == CrossingUse::On || (use == CrossingUse::Nearing && !t.in_junction))
+      t.YieldBefore(c.s_in, 2.0, "crossing", use != CrossingUse::On);
   }
 }
 
-bool Autopilot::PedestrianOnOrNearing(const RouteCrossing& c, const std::vector<Actor>& actors) {
+// Whether a pedestrian is on the crossing, or nearing it: walking within `kerb` metres
+// of it towards it, or predicted onto it within 4 s.
+Autopilot::CrossingUse Autopilot::Pedestrians(const RouteCrossing& c, const std::vector<Actor>& actors,
+                                              double kerb) {
   const Polyline line = {c.a, c.b};
   const double len = (c.b - c.a).norm();
+  CrossingUse use = CrossingUse::None;
   for (const Actor& a : actors) {
     if (a.kind != ActorKind::Pedestrian || (a.center - c.a).norm() > 40.0) continue;
     const PolylineProjection on = ProjectOntoPolyline(line, a.center);
     // On the crossing now (pedestrians waiting at either kerb do not count).
-    if (on.s > 0.5 && on.s < len - 0.5 && on.distance() < c.half_width) return true;
-    // Walking at the kerb towards it (SUMO's pedestrians do not wait for the ego).
-    if (a.speed > 0.05 && on.s > -2.5 && on.s < len + 2.5 && on.distance() < c.half_width + 1.0) return true;
-    if (a.speed <= 0.2) continue;
+    if (on.s > 0.5 && on.s < len - 0.5 && on.distance() < c.half_width) return CrossingUse::On;
+    if (a.speed <= 0.05) continue;
     const Vec2 dir(std::cos(a.yaw), std::sin(a.yaw));
+    // Walking at the kerb (SUMO's pedestrians do not wait for the ego), or further out
+    // and towards the crossing.
+    const double d = on.distance() - c.half_width;
+    if (d < 1.0 || (d < kerb && a.speed > 0.3 && dir.dot(on.foot - a.center) > 0.5 * (on.foot - a.center).norm()))
+      use = CrossingUse::Nearing;
+    if (a.speed <= 0.2) continue;
     for (double dt = 0.5; dt <= 4.0; dt += 0.5) {
       const PolylineProjection q = ProjectOntoPolyline(line, a.center + dir * (a.speed * dt));
-      if (q.distance() < c.half_width && q.s > 0.0 && q.s < len) return true;
+      if (q.distance() < c.half_width && q.s > 0.0 && q.s < len) use = CrossingUse::Nearing;
     }
   }
-  return false;
+  return use;
 }
 
 // Obstacles in the path (leader, stopped cars, pedestrians on it) and predicted conflicts.
