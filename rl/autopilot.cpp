@@ -34,6 +34,18 @@ Vec2 PredictCentre(const RoadMap& map, const Actor& a, double d) {
   return front - dir * (0.5 * a.length);
 }
 
+// Where (m from its first point) a crossing's centreline meets the route at route s `s`.
+double PathAt(const Route& route, const Polyline& crossing, double s) {
+  const auto& wps = route.waypoints;
+  const auto it =
+      std::lower_bound(wps.begin(), wps.end(), s, [](const RouteWaypoint& w, double x) { return w.s < x; });
+  const Vec2 p = (it == wps.end() ? wps.back() : *it).position;
+  return ProjectOntoPolyline(crossing, p).s;
+}
+
+// Time (s) to drive d metres from speed v, accelerating at a (m/s^2).
+double TimeToDrive(double d, double v, double a) { return d <= 0 ? 0.0 : (std::sqrt(v * v + 2 * a * d) - v) / a; }
+
 }  // namespace
 
 void Autopilot::FindCrossings(const RoadMap& map, const Route& route) {
@@ -64,6 +76,7 @@ void Autopilot::FindCrossings(const RoadMap& map, const Route& route) {
       if (!foot && on) rc.foot_out = w.s - 0.5;
       if (!in && inside) {
         rc.s_out = w.s;
+        rc.path_at = PathAt(route, c.shape, 0.5 * (rc.foot_in + rc.foot_out));
         crossings_.push_back(rc);
       }
       inside = in;
@@ -188,7 +201,7 @@ struct Autopilot::Tick {
   // crossing: the ego clears the crossing instead.
   void YieldBefore(double conflict_route_s, double margin, const char* why, bool soft = false) {
     if (junction_in >= 0 && conflict_route_s >= junction_in - 1.0 && conflict_route_s <= junction_out + 3.0) {
-      StopAt(junction_in - front_s + config.stop_margin - 0.5, why);
+      StopAt(junction_in - front_s, why);  // the stop margin before its line
       return;
     }
     const double stop_front = StopOffCrossings(conflict_route_s - margin - config.stop_margin, conflict_route_s - 0.3);
@@ -283,36 +296,35 @@ void Autopilot::LimitToCrossings(Tick& t) const {
     if (to_crossing < 0.3 || !t.CanStopBefore(c.s_in)) continue;  // on it, or committed
     if (to_crossing > 40.0) break;
     const bool at_entry = t.junction_in >= 0 && t.junction_in - t.front_s < 15.0 && c.s_in <= t.junction_out + 3.0;
-    const CrossingUse use = Pedestrians(c, t.world.actors, at_entry ? config_.kerb_watch : 1.0);
+    const CrossingUse use = Pedestrians(c, t, at_entry ? config_.kerb_watch : 1.0);
     if (use == CrossingUse::On || (use == CrossingUse::Nearing && !t.in_junction))
       t.YieldBefore(c.s_in, 2.0, "crossing", use != CrossingUse::On);
   }
 }
 
-// Whether a pedestrian is on the crossing, or nearing it: walking within `kerb` metres
-// of it towards it, or predicted onto it within 4 s.
-Autopilot::CrossingUse Autopilot::Pedestrians(const RouteCrossing& c, const std::vector<Actor>& actors,
-                                              double kerb) {
-  const Polyline line = {c.a, c.b};
+Autopilot::CrossingUse Autopilot::Pedestrians(const RouteCrossing& c, const Tick& t, double kerb) const {
   const double len = (c.b - c.a).norm();
+  if (len < 1e-6) return CrossingUse::None;
+  const Vec2 u = (c.b - c.a) / len;
+  // The ego's passage: its width and a metre each side, around where the route crosses.
+  const double reach = 0.5 * t.ego.width + 1.0;
+  // Time until the ego's rear has left the crossing, accelerating gently, plus a second.
+  const double t_clear = TimeToDrive(c.foot_out + t.ego.length - t.front_s, t.v, 1.5) + 1.0;
   CrossingUse use = CrossingUse::None;
-  for (const Actor& a : actors) {
-    if (a.kind != ActorKind::Pedestrian || (a.center - c.a).norm() > 40.0) continue;
-    const PolylineProjection on = ProjectOntoPolyline(line, a.center);
-    // On the crossing now (pedestrians waiting at either kerb do not count).
-    if (on.s > 0.5 && on.s < len - 0.5 && on.distance() < c.half_width) return CrossingUse::On;
-    if (a.speed <= 0.05) continue;
-    const Vec2 dir(std::cos(a.yaw), std::sin(a.yaw));
-    // Walking at the kerb (SUMO's pedestrians do not wait for the ego), or further out
-    // and towards the crossing.
-    const double d = on.distance() - c.half_width;
-    if (d < 1.0 || (d < kerb && a.speed > 0.3 && dir.dot(on.foot - a.center) > 0.5 * (on.foot - a.center).norm()))
-      use = CrossingUse::Nearing;
-    if (a.speed <= 0.2) continue;
-    for (double dt = 0.5; dt <= 4.0; dt += 0.5) {
-      const PolylineProjection q = ProjectOntoPolyline(line, a.center + dir * (a.speed * dt));
-      if (q.distance() < c.half_width && q.s > 0.0 && q.s < len) use = CrossingUse::Nearing;
+  for (const Actor& a : t.world.actors) {
+    if (a.kind != ActorKind::Pedestrian || (a.center - c.a).norm() > len + 40.0) continue;
+    const Vec2 rel = a.center - c.a;
+    const double along = rel.dot(u), across = std::abs(u.x() * rel.y() - u.y() * rel.x());
+    if (across > c.half_width + kerb || along < -kerb || along > len + kerb) continue;
+    const double gap = std::abs(along - c.path_at) - reach;  // m along the crossing to the passage
+    if (gap <= 0) {
+      if (across < c.half_width && along > 0.0 && along < len) return CrossingUse::On;
+      use = CrossingUse::Nearing;  // at the kerb right where the ego passes
+      continue;
     }
+    const double v_along = a.speed * (std::cos(a.yaw) * u.x() + std::sin(a.yaw) * u.y());
+    const bool towards = (c.path_at - along) * v_along > 0;
+    if (towards && gap / std::abs(v_along) < t_clear) use = CrossingUse::Nearing;
   }
   return use;
 }

@@ -30,7 +30,7 @@ struct AutopilotConfig {
   double speed_kp = 0.6;             // throttle per m/s of speed error
   double speed_factor = 1.0;         // x lane speed limit
   double max_speed = 13.9;           // m/s, absolute cap
-  double kerb_watch = 6.0;           // m around a junction's crossings watched before entering it
+  double kerb_watch = 3.5;           // m around a junction's crossings watched before entering it
   double hard_decel = 5.0;           // m/s^2: a stop needing more is not attempted before a crossing
   double queue_speed = 2.0;          // m/s: a leader slower than this is a queue to keep clear of
   // Triangular perturbation of the returned actions (off by default).
@@ -73,10 +73,13 @@ class Autopilot final : public Agent {
     double foot_in = 0, foot_out = 0;  // route s of its painted edges, m
     Vec2 a{0, 0}, b{0, 0};       // crossing centreline ends, m
     double half_width = 2;       // m
+    double path_at = 0;          // m from a along the crossing where the route crosses it
   };
   void FindCrossings(const RoadMap& map, const Route& route);
   enum class CrossingUse { None, Nearing, On };
-  static CrossingUse Pedestrians(const RouteCrossing& c, const std::vector<Actor>& actors, double kerb);
+  // Pedestrians against the ego's passage over crossing c: one in the ego's path on it
+  // (On), or one that reaches the path before the ego has cleared the crossing (Nearing).
+  CrossingUse Pedestrians(const RouteCrossing& c, const Tick& t, double kerb) const;
   const Route* crossings_route_ = nullptr;
   double crossings_route_length_ = -1;
   std::vector<RouteCrossing> crossings_;
