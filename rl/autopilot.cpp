@@ -119,6 +119,7 @@ struct Autopilot::Tick {
   double leader_speed = 0;
   double vmax = 0;  // m/s, the lowest limit so far
   const char* reason = "free";
+  double nudge = 0;  // m, + = left: lateral shift of the steering target around a standing pedestrian
   const std::vector<RouteCrossing>* crossings = nullptr;  // of this route, by s_in
 
   Tick(const DrivingEnv& env, const AutopilotConfig& c)
@@ -214,12 +215,12 @@ std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
   Tick t(env, config_);
   if (crossings_route_ != &t.route || crossings_route_length_ != t.route.length) FindCrossings(t.map, t.route);
   t.crossings = &crossings_;
-  const double steer = Steer(env, t);
   LimitToRoad(t);
   LimitToSignals(t);
   LimitToCrossings(t);
   LimitToActors(t);
   KeepZonesClear(t);
+  const double steer = Steer(env, t);
   reason_ = t.reason;
   target_speed_ = std::max(0.0, t.vmax);
   if (std::getenv("SD_AP_TRACE"))  // TEMP
@@ -246,7 +247,9 @@ double Autopilot::Steer(const DrivingEnv& env, const Tick& t) const {
   const Pose2 rear{pose.x - std::cos(pose.yaw) * rear_offset, pose.y - std::sin(pose.yaw) * rear_offset, pose.yaw};
   int look = t.idx;
   while (look + 1 < t.n && (t.wps[look].position - rear.position()).norm() < ld) ++look;
-  const Vec2 target = ToFrame(rear, t.wps[look].position);
+  const RouteWaypoint& w = t.wps[look];
+  const Vec2 left(-std::sin(w.yaw), std::cos(w.yaw));
+  const Vec2 target = ToFrame(rear, w.position + left * t.nudge);
   const double alpha = std::atan2(target.y(), std::max(0.1, target.x()));
   const double dist = std::max(1.0, target.norm());
   const double delta = std::atan(2.0 * vp.wheelbase * std::sin(alpha) / dist);
@@ -308,8 +311,8 @@ Autopilot::CrossingUse Autopilot::Pedestrians(const RouteCrossing& c, const Tick
   const Vec2 u = (c.b - c.a) / len;
   // The ego's passage: its width and a metre each side, around where the route crosses.
   const double reach = 0.5 * t.ego.width + 1.0;
-  // Time until the ego's rear has left the crossing, accelerating gently, plus a second.
-  const double t_clear = TimeToDrive(c.foot_out + t.ego.length - t.front_s, t.v, 1.5) + 1.0;
+  // Time until the ego's rear has left the crossing, accelerating at 2 m/s^2, plus half a second.
+  const double t_clear = TimeToDrive(c.foot_out + t.ego.length - t.front_s, t.v, 2.0) + 0.5;
   CrossingUse use = CrossingUse::None;
   for (const Actor& a : t.world.actors) {
     if (a.kind != ActorKind::Pedestrian || (a.center - c.a).norm() > len + 40.0) continue;
@@ -319,12 +322,15 @@ Autopilot::CrossingUse Autopilot::Pedestrians(const RouteCrossing& c, const Tick
     const double gap = std::abs(along - c.path_at) - reach;  // m along the crossing to the passage
     if (gap <= 0) {
       if (across < c.half_width && along > 0.0 && along < len) return CrossingUse::On;
-      use = CrossingUse::Nearing;  // at the kerb right where the ego passes
+      if (a.speed > 0.05) use = CrossingUse::Nearing;  // stepping off the kerb where the ego passes
       continue;
     }
     const double v_along = a.speed * (std::cos(a.yaw) * u.x() + std::sin(a.yaw) * u.y());
     const bool towards = (c.path_at - along) * v_along > 0;
     if (towards && gap / std::abs(v_along) < t_clear) use = CrossingUse::Nearing;
+    if (std::getenv("SD_AP_TRACE") && towards && gap / std::abs(v_along) < t_clear)  // TEMP
+      std::fprintf(stderr, "   nearing ped %d along=%.1f across=%.1f gap=%.1f v_along=%.2f t_clear=%.1f\n", a.uid, along,
+                   across, gap, v_along, t_clear);
   }
   return use;
 }
@@ -358,6 +364,7 @@ bool Autopilot::InPathAhead(Tick& t, const Actor& a, const Polyline& path, doubl
   // Standing pedestrians beside the path (kerbs, corners) are passed closely.
   const double corridor = Corridor(t, a);
   if (!(pr.distance() < corridor && ahead > 0 && pr.s > 1e-3 && pr.s < path_length - 1e-3)) return false;
+  if (ped && a.speed < 0.2 && PassBeside(t, pr.lateral)) return false;
   const double gap = ahead - t.half - a_half;
   const double lead_v = (!ped && yaw_diff < 0.8) ? a.speed : 0.0;
   const double desired = config_.min_gap + t.v * config_.time_gap;
@@ -369,6 +376,20 @@ bool Autopilot::InPathAhead(Tick& t, const Actor& a, const Polyline& path, doubl
     t.leader_rear_s = t.ego_s + ahead - a_half;
     t.leader_speed = lead_v;
   }
+  return true;
+}
+
+// A standing pedestrian `lateral` m beside the path (+ = left) is passed when the ego keeps
+// config.pass_margin to it, shifting its line by at most config.max_nudge to the other side
+// (a shift the other way, for another pedestrian, makes it an obstacle).
+bool Autopilot::PassBeside(Tick& t, double lateral) const {
+  const double need = 0.5 * t.ego.width + 0.25 + config_.pass_margin;  // 0.25: a pedestrian's half size
+  const double deficit = need - std::abs(lateral);
+  if (deficit <= 0) return true;
+  if (deficit > config_.max_nudge || std::abs(lateral) < 0.5 * t.ego.width) return false;
+  const double shift = lateral > 0 ? -deficit : deficit;
+  if (t.nudge * shift < 0) return false;
+  if (std::abs(shift) > std::abs(t.nudge)) t.nudge = shift;
   return true;
 }
 

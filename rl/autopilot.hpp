@@ -30,6 +30,8 @@ struct AutopilotConfig {
   double speed_kp = 0.6;             // throttle per m/s of speed error
   double speed_factor = 1.0;         // x lane speed limit
   double max_speed = 13.9;           // m/s, absolute cap
+  double pass_margin = 0.3;          // m beside the ego kept to a standing pedestrian it passes
+  double max_nudge = 0.5;            // m the ego shifts its line to pass one
   double kerb_watch = 3.5;           // m around a junction's crossings watched before entering it
   double hard_decel = 5.0;           // m/s^2: a stop needing more is not attempted before a crossing
   double queue_speed = 2.0;          // m/s: a leader slower than this is a queue to keep clear of
@@ -51,7 +53,7 @@ class Autopilot final : public Agent {
 
  private:
   struct Tick;  // one decision's shared quantities (autopilot.cpp)
-  double Steer(const DrivingEnv& env, const Tick& t) const;
+  double Steer(const DrivingEnv& env, const Tick& t) const;  // after the limits (uses the nudge)
   void LimitToRoad(Tick& t) const;
   void LimitToSignals(Tick& t) const;
   void LimitToCrossings(Tick& t) const;
@@ -59,6 +61,7 @@ class Autopilot final : public Agent {
   bool InPathAhead(Tick& t, const Actor& a, const Polyline& path, double path_length) const;
   void YieldToPredicted(Tick& t, const Actor& a, const Polyline& path, double path_length) const;
   double Corridor(const Tick& t, const Actor& a) const;
+  bool PassBeside(Tick& t, double lateral) const;
   void KeepZonesClear(Tick& t) const;
   double SpeedControl(double target, double v) const;
 
