@@ -349,8 +349,26 @@ void Autopilot::LimitToActors(Tick& t) const {
     // Behind the ego and going the same way: a follower, not our concern.
     if (rel.x() < -0.5 && yaw_diff < 0.6) continue;
     if (InPathAhead(t, a, path, path_length)) continue;
+    if (a.kind == ActorKind::Vehicle && a.speed < config_.queue_speed && rel.norm() < 25.0 && BlocksPath(t, a)) continue;
     YieldToPredicted(t, a, path, path_length);
   }
+}
+
+// A slow vehicle whose box reaches into the ego's swept path (one standing across a
+// junction, say, its centre outside the corridor): stop before the contact, and count the
+// contact as the leader's rear (for keeping zones clear). False when the path is free of it.
+bool Autopilot::BlocksPath(Tick& t, const Actor& a) const {
+  const OrientedBox other = a.Box();
+  for (int k = t.front_k; k < t.n && t.wps[k].s - t.ego_s < 20.0; ++k) {
+    const OrientedBox ego{t.wps[k].position, t.wps[k].yaw, t.half, 0.5 * t.ego.width + config_.pass_margin};
+    if (!BoxesOverlap(ego, other)) continue;
+    const double travel = t.wps[k].s - t.ego_s;  // the ego's centre can move this far
+    t.LimitBy(StopSpeed(travel - config_.stop_margin, config_.comfort_decel), "blocking_vehicle");
+    t.leader_rear_s = std::min(t.leader_rear_s, t.wps[k].s + t.half);
+    t.leader_speed = std::min(t.leader_speed, a.speed);
+    return true;
+  }
+  return false;
 }
 
 // 1) An actor now in the corridor ahead: keep the gap to it (and remember the nearest

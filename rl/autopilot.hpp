@@ -62,6 +62,7 @@ class Autopilot final : public Agent {
   void YieldToPredicted(Tick& t, const Actor& a, const Polyline& path, double path_length) const;
   double Corridor(const Tick& t, const Actor& a) const;
   bool PassBeside(Tick& t, double lateral) const;
+  bool BlocksPath(Tick& t, const Actor& a) const;
   void KeepZonesClear(Tick& t) const;
   double SpeedControl(double target, double v) const;
 
