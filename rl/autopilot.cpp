@@ -422,6 +422,7 @@ void Autopilot::YieldToPredicted(Tick& t, const Actor& a, const Polyline& path, 
   const bool ped = a.kind == ActorKind::Pedestrian;
   if (a.speed < (ped ? 0.2 : 0.1)) return;
   if (!ped && t.clearing_signal) return;
+  if (ped && t.in_junction) return;  // inside, pedestrians in the corridor still stop it; predictions do not
   // Cars that roll may be pulling away (e.g. from a light that just turned green):
   // predict with a gentle acceleration; pedestrians at constant speed.
   const double accel = ped ? 0.0 : 1.5;
