@@ -124,7 +124,13 @@ void ReadAutopilot(YamlReader& y, AutopilotConfig& a) {
                {"comfort_decel", &a.comfort_decel},
                {"max_lateral_accel", &a.max_lateral_accel},
                {"speed_factor", &a.speed_factor},
-               {"max_speed", &a.max_speed}});
+               {"max_speed", &a.max_speed},
+               {"queue_speed", &a.queue_speed},
+               {"hard_decel", &a.hard_decel},
+               {"kerb_watch", &a.kerb_watch},
+               {"pass_margin", &a.pass_margin},
+               {"max_nudge", &a.max_nudge},
+               {"vehicle_margin", &a.vehicle_margin}});
   a.perturbation.enabled = y.Has("autopilot.perturbation");  // on when the section is given
   ReadPerturbation(y, "autopilot.perturbation", a.perturbation);
 }

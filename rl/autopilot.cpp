@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <cstdio>
-#include <cstdlib>
 
 namespace sd {
 namespace {
@@ -223,17 +221,6 @@ std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
   const double steer = Steer(env, t);
   reason_ = t.reason;
   target_speed_ = std::max(0.0, t.vmax);
-  if (std::getenv("SD_AP_TRACE"))  // TEMP
-    std::fprintf(stderr, "AP t=%.1f x=%.1f y=%.1f v=%.2f tgt=%.2f %s front=%.1f jin=%.1f jout=%.1f lead=%.1f lv=%.2f\n",
-                 t.world.time(), t.ego.pose.x, t.ego.pose.y, t.v, target_speed_, t.reason, t.front_s, t.junction_in,
-                 t.junction_out, t.leader_rear_s, t.leader_speed);
-  if (std::getenv("SD_AP_TRACE"))  // TEMP
-    for (const Actor& a : t.world.actors)
-      if ((a.center - t.ego.pose.position()).norm() < (a.kind == ActorKind::Pedestrian ? 15 : 12))
-        std::fprintf(stderr, "   %s %d x=%.1f y=%.1f v=%.2f yaw=%.2f\n", a.kind == ActorKind::Pedestrian ? "ped" : "veh", a.uid, a.center.x(), a.center.y(), a.speed, a.yaw);
-  if (std::getenv("SD_AP_TRACE") && t.world.tick == 1)  // TEMP
-    for (const RouteCrossing& c : crossings_)
-      std::fprintf(stderr, "   crossing s_in=%.1f s_out=%.1f a=(%.1f,%.1f) b=(%.1f,%.1f)\n", c.s_in, c.s_out, c.a.x(), c.a.y(), c.b.x(), c.b.y());
   return perturbation_.Apply({SpeedControl(target_speed_, t.v), steer}, t.world.dt);
 }
 
@@ -328,9 +315,6 @@ Autopilot::CrossingUse Autopilot::Pedestrians(const RouteCrossing& c, const Tick
     const double v_along = a.speed * (std::cos(a.yaw) * u.x() + std::sin(a.yaw) * u.y());
     const bool towards = (c.path_at - along) * v_along > 0;
     if (towards && gap / std::abs(v_along) < t_clear) use = CrossingUse::Nearing;
-    if (std::getenv("SD_AP_TRACE") && towards && gap / std::abs(v_along) < t_clear)  // TEMP
-      std::fprintf(stderr, "   nearing ped %d along=%.1f across=%.1f gap=%.1f v_along=%.2f t_clear=%.1f\n", a.uid, along,
-                   across, gap, v_along, t_clear);
   }
   return use;
 }
@@ -360,7 +344,8 @@ void Autopilot::LimitToActors(Tick& t) const {
 bool Autopilot::BlocksPath(Tick& t, const Actor& a) const {
   const OrientedBox other = a.Box();
   for (int k = t.front_k; k < t.n && t.wps[k].s - t.ego_s < 20.0; ++k) {
-    const OrientedBox ego{t.wps[k].position, t.wps[k].yaw, t.half, 0.5 * t.ego.width + config_.pass_margin};
+    const OrientedBox ego{t.wps[k].position, t.wps[k].yaw, t.half + config_.vehicle_margin,
+                          0.5 * t.ego.width + config_.vehicle_margin};
     if (!BoxesOverlap(ego, other)) continue;
     const double travel = t.wps[k].s - t.ego_s;  // the ego's centre can move this far
     t.LimitBy(StopSpeed(travel - config_.stop_margin, config_.comfort_decel), "blocking_vehicle");

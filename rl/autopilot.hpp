@@ -32,6 +32,7 @@ struct AutopilotConfig {
   double max_speed = 13.9;           // m/s, absolute cap
   double pass_margin = 0.3;          // m beside the ego kept to a standing pedestrian it passes
   double max_nudge = 0.5;            // m the ego shifts its line to pass one
+  double vehicle_margin = 0.6;       // m around the ego's footprint on its path kept to a slow vehicle
   double kerb_watch = 3.5;           // m around a junction's crossings watched before entering it
   double hard_decel = 5.0;           // m/s^2: a stop needing more is not attempted before a crossing
   double queue_speed = 2.0;          // m/s: a leader slower than this is a queue to keep clear of
