@@ -33,7 +33,7 @@ struct MonitorConfig {
   bool end_on_collision = false;      // training: true
   bool end_on_red_light = false;      // training: true
   bool end_on_stop_sign = false;
-  CollisionRules collisions;          // leaderboard 1.0 registration (both modes)
+  CollisionRules collisions;  // leaderboard 1.0 registration (both modes)
 };
 
 MonitorConfig DefaultLeaderboardMonitors();

@@ -25,10 +25,10 @@ const char* EventName(EventType type);
 
 struct Event {
   EventType type;
-  double t = 0;         // s since episode start
-  double x = 0, y = 0;  // m, map frame, ego position
-  int actor = -1;       // actor uid involved, -1 none
-  double value = 0;     // event-specific (e.g. metres driven outside lanes)
+  double t = 0;              // s since episode start
+  double x = 0, y = 0;       // m, map frame, ego position
+  int actor = -1;            // actor uid involved, -1 none
+  double value = 0;          // event-specific (e.g. metres driven outside lanes)
   double ego_speed = 0;      // m/s, the ego's speed at the event
   bool on_crossing = false;  // the ego's footprint overlapped a pedestrian crossing
 };

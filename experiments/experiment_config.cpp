@@ -157,16 +157,23 @@ void ReadRoutes(YamlReader& y, RouteSource& r, const std::string& section) {
     throw ConfigError(y.file(), pre + "random_routes", "need count >= 0 and 0 < min_length <= max_length");
 }
 
-
 void ReadPpo(YamlReader& y, ExperimentConfig& c) {
   PpoConfig& p = c.ppo;
   ReadNumbers(y, "ppo",
-              {{"learning_rate", &p.learning_rate}, {"adam_eps", &p.adam_eps}, {"gamma", &p.gamma},
-               {"gae_lambda", &p.gae_lambda}, {"clip_range", &p.clip_range}, {"value_coef", &p.value_coef},
-               {"entropy_coef", &p.entropy_coef}, {"exploration_coef", &p.exploration_coef},
-               {"max_grad_norm", &p.max_grad_norm}, {"target_kl", &p.target_kl},
-               {"init_concentration", &p.init_concentration}, {"worker_timeout", &p.worker_timeout},
-               {"time_budget", &p.time_budget}, {"imitation_coef", &p.imitation_coef}});
+              {{"learning_rate", &p.learning_rate},
+               {"adam_eps", &p.adam_eps},
+               {"gamma", &p.gamma},
+               {"gae_lambda", &p.gae_lambda},
+               {"clip_range", &p.clip_range},
+               {"value_coef", &p.value_coef},
+               {"entropy_coef", &p.entropy_coef},
+               {"exploration_coef", &p.exploration_coef},
+               {"max_grad_norm", &p.max_grad_norm},
+               {"target_kl", &p.target_kl},
+               {"init_concentration", &p.init_concentration},
+               {"worker_timeout", &p.worker_timeout},
+               {"time_budget", &p.time_budget},
+               {"imitation_coef", &p.imitation_coef}});
   // Step counts may be written as 1.2e6.
   auto read_steps = [&](const char* key, std::int64_t& v) {
     double d = static_cast<double>(v);

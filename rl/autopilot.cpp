@@ -35,8 +35,7 @@ Vec2 PredictCentre(const RoadMap& map, const Actor& a, double d) {
 // Where (m from its first point) a crossing's centreline meets the route at route s `s`.
 double PathAt(const Route& route, const Polyline& crossing, double s) {
   const auto& wps = route.waypoints;
-  const auto it =
-      std::lower_bound(wps.begin(), wps.end(), s, [](const RouteWaypoint& w, double x) { return w.s < x; });
+  const auto it = std::lower_bound(wps.begin(), wps.end(), s, [](const RouteWaypoint& w, double x) { return w.s < x; });
   const Vec2 p = (it == wps.end() ? wps.back() : *it).position;
   return ProjectOntoPolyline(crossing, p).s;
 }
@@ -101,12 +100,12 @@ struct Autopilot::Tick {
   const EpisodeMonitor& monitor;
   const AutopilotConfig& config;
   const std::vector<RouteWaypoint>& wps;
-  int n = 0, idx = 0;     // waypoints, nearest waypoint
-  double v = 0;           // m/s
-  double half = 0;        // m, half the ego's length
-  double ego_s = 0;       // m along the route, box centre
-  double front_s = 0;     // m along the route, front bumper
-  int front_k = 0;        // the waypoint at (or just behind) the front bumper
+  int n = 0, idx = 0;  // waypoints, nearest waypoint
+  double v = 0;        // m/s
+  double half = 0;     // m, half the ego's length
+  double ego_s = 0;    // m along the route, box centre
+  double front_s = 0;  // m along the route, front bumper
+  int front_k = 0;     // the waypoint at (or just behind) the front bumper
   bool in_junction = false;
   // The next junction along the route (route s, m): its entry line and its exit; -1 none
   // (junction_in is -1 too once the front is inside it).
@@ -135,8 +134,8 @@ struct Autopilot::Tick {
         ego_s(monitor.progress().s),
         front_s(ego_s + half),
         vmax(c.max_speed) {
-    const auto after = std::upper_bound(wps.begin(), wps.end(), front_s,
-                                        [](double s, const RouteWaypoint& w) { return s < w.s; });
+    const auto after =
+        std::upper_bound(wps.begin(), wps.end(), front_s, [](double s, const RouteWaypoint& w) { return s < w.s; });
     front_k = std::clamp(static_cast<int>(after - wps.begin()) - 1, 0, n - 1);
     in_junction = map.lanes[wps[front_k].lane].internal;
     FindNextJunction();
@@ -268,11 +267,12 @@ void Autopilot::LimitToSignals(Tick& t) const {
     if (st == SignalState::Yellow && t.v * t.v / (2 * 4.5) < light_d + 0.5) t.StopAt(light_d, "yellow_light");
   }
   // Front over a signal's stop line, rear not yet, light no longer green: clear the line.
-  t.clearing_signal = light >= 0 && light_d < 0 && light_d > -t.ego.length &&
-                      t.world.stop_lines[light] != SignalState::Green;
+  t.clearing_signal =
+      light >= 0 && light_d < 0 && light_d > -t.ego.length && t.world.stop_lines[light] != SignalState::Green;
   // Stop signs: come to a halt in the zone, wait, then proceed (yielding to the others).
   double sign_d = 0;
-  if (t.monitor.next_stop_sign(&sign_d) >= 0 && sign_d > -1.0) t.StopAt(sign_d + config_.stop_margin - 0.5, "stop_sign");
+  if (t.monitor.next_stop_sign(&sign_d) >= 0 && sign_d > -1.0)
+    t.StopAt(sign_d + config_.stop_margin - 0.5, "stop_sign");
 }
 
 // Pedestrians on (or stepping onto) a crossing ahead: wait before it (at the junction's
@@ -333,7 +333,8 @@ void Autopilot::LimitToActors(Tick& t) const {
     // Behind the ego and going the same way: a follower, not our concern.
     if (rel.x() < -0.5 && yaw_diff < 0.6) continue;
     if (InPathAhead(t, a, path, path_length)) continue;
-    if (a.kind == ActorKind::Vehicle && a.speed < config_.queue_speed && rel.norm() < 25.0 && BlocksPath(t, a)) continue;
+    if (a.kind == ActorKind::Vehicle && a.speed < config_.queue_speed && rel.norm() < 25.0 && BlocksPath(t, a))
+      continue;
     YieldToPredicted(t, a, path, path_length);
   }
 }

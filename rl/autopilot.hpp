@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cstdint>
+
 #include "rl/action_perturbation.hpp"
 #include "rl/agent.hpp"
 #include "rl/driving_env.hpp"
@@ -53,7 +54,7 @@ class Autopilot final : public Agent {
   PerturbationKind perturbation() const { return perturbation_.active(); }
 
  private:
-  struct Tick;  // one decision's shared quantities (autopilot.cpp)
+  struct Tick;                                               // one decision's shared quantities (autopilot.cpp)
   double Steer(const DrivingEnv& env, const Tick& t) const;  // after the limits (uses the nudge)
   void LimitToRoad(Tick& t) const;
   void LimitToSignals(Tick& t) const;
@@ -73,12 +74,12 @@ class Autopilot final : public Agent {
   const char* reason_ = "free";
   // Pedestrian crossings the current route passes over, found once per route.
   struct RouteCrossing {
-    double s_in = 0, s_out = 0;  // route arc length where the path enters and leaves it, m
-                                 // (its width plus 0.5 m each side)
+    double s_in = 0, s_out = 0;        // route arc length where the path enters and leaves it, m
+                                       // (its width plus 0.5 m each side)
     double foot_in = 0, foot_out = 0;  // route s of its painted edges, m
-    Vec2 a{0, 0}, b{0, 0};       // crossing centreline ends, m
-    double half_width = 2;       // m
-    double path_at = 0;          // m from a along the crossing where the route crosses it
+    Vec2 a{0, 0}, b{0, 0};             // crossing centreline ends, m
+    double half_width = 2;             // m
+    double path_at = 0;                // m from a along the crossing where the route crosses it
   };
   void FindCrossings(const RoadMap& map, const Route& route);
   enum class CrossingUse { None, Nearing, On };

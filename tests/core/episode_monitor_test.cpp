@@ -144,7 +144,8 @@ void SixPedestriansAtOneSpotThenOneFurtherOn(MonitorConfig config) {
   EXPECT_EQ(Count(ep.monitor->all_events(), EventType::CollisionVehicle), 1);
   EXPECT_EQ(Count(ep.monitor->all_events(), EventType::CollisionPedestrian), 1);
   const auto& all = ep.monitor->all_events();
-  const auto it = std::find_if(all.begin(), all.end(), [](const Event& e) { return e.type == EventType::CollisionVehicle; });
+  const auto it =
+      std::find_if(all.begin(), all.end(), [](const Event& e) { return e.type == EventType::CollisionVehicle; });
   ASSERT_NE(it, all.end());
   EXPECT_DOUBLE_EQ(it->ego_speed, 5.0);
 }
