@@ -31,7 +31,6 @@ class CollisionRegistry {
   void Forget(Vec2 ego, double t);
   // A contact with actor `uid` this tick; true when it registers as a new collision.
   bool Register(int uid, Vec2 ego, double t);
-  const CollisionRules& rules() const { return rules_; }
 
  private:
   CollisionRules rules_;

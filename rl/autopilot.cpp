@@ -169,6 +169,17 @@ struct Autopilot::Tick {
   void StopAt(double d, const char* why) { LimitBy(StopSpeed(d - config.stop_margin, config.comfort_decel), why); }
   // Whether braking hard (config.hard_decel) still halts the front before route s `s`.
   bool CanStopBefore(double s) const { return s - front_s > v * v / (2 * config.hard_decel); }
+  // Calls f(c) for each route crossing within 40 m ahead that the ego is not yet on and can
+  // still stop before (hard braking).
+  template <class F>
+  void ForEachCrossingAhead(F f) const {
+    for (const RouteCrossing& c : *crossings) {
+      const double to_crossing = c.s_in - front_s;
+      if (to_crossing < 0.3 || !CanStopBefore(c.s_in)) continue;  // on it, or committed
+      if (to_crossing > 40.0) break;
+      f(c);
+    }
+  }
   // The crossing the ego would overlap with its front stopped at route s `front`, or null.
   const RouteCrossing* CrossingUnder(double front) const {
     for (const RouteCrossing& c : *crossings)
@@ -281,15 +292,12 @@ void Autopilot::LimitToSignals(Tick& t) const {
 // close to stop before it, clear it (the corridor check still stops for a pedestrian right
 // ahead). Inside a junction only pedestrians already on a crossing hold the ego.
 void Autopilot::LimitToCrossings(Tick& t) const {
-  for (const RouteCrossing& c : crossings_) {
-    const double to_crossing = c.s_in - t.front_s;
-    if (to_crossing < 0.3 || !t.CanStopBefore(c.s_in)) continue;  // on it, or committed
-    if (to_crossing > 40.0) break;
+  t.ForEachCrossingAhead([&](const RouteCrossing& c) {
     const bool at_entry = t.junction_in >= 0 && t.junction_in - t.front_s < 15.0 && c.s_in <= t.junction_out + 3.0;
     const CrossingUse use = Pedestrians(c, t, at_entry ? config_.kerb_watch : 1.0);
     if (use == CrossingUse::On || (use == CrossingUse::Nearing && !t.in_junction))
       t.YieldBefore(c.s_in, 2.0, "crossing", use != CrossingUse::On);
-  }
+  });
 }
 
 Autopilot::CrossingUse Autopilot::Pedestrians(const RouteCrossing& c, const Tick& t, double kerb) const {
@@ -344,9 +352,12 @@ void Autopilot::LimitToActors(Tick& t) const {
 // contact as the leader's rear (for keeping zones clear). False when the path is free of it.
 bool Autopilot::BlocksPath(Tick& t, const Actor& a) const {
   const OrientedBox other = a.Box();
+  const double m = config_.vehicle_margin;
+  // Boxes whose centres are further apart than their circumradii together cannot touch.
+  const double reach = std::hypot(t.half + m, 0.5 * t.ego.width + m) + std::hypot(0.5 * a.length, 0.5 * a.width);
   for (int k = t.front_k; k < t.n && t.wps[k].s - t.ego_s < 20.0; ++k) {
-    const OrientedBox ego{t.wps[k].position, t.wps[k].yaw, t.half + config_.vehicle_margin,
-                          0.5 * t.ego.width + config_.vehicle_margin};
+    if ((t.wps[k].position - a.center).squaredNorm() > reach * reach) continue;
+    const OrientedBox ego{t.wps[k].position, t.wps[k].yaw, t.half + m, 0.5 * t.ego.width + m};
     if (!BoxesOverlap(ego, other)) continue;
     const double travel = t.wps[k].s - t.ego_s;  // the ego's centre can move this far
     t.LimitBy(StopSpeed(travel - config_.stop_margin, config_.comfort_decel), "blocking_vehicle");
@@ -440,12 +451,9 @@ void Autopilot::KeepZonesClear(Tick& t) const {
   if (t.junction_in >= 0 && t.junction_out >= 0 && t.leader_rear_s - t.junction_out < room &&
       t.CanStopBefore(t.junction_in))
     t.YieldBefore(t.junction_in, 0.0, "keep_clear", true);
-  for (const RouteCrossing& c : crossings_) {
-    const double to_crossing = c.s_in - t.front_s;
-    if (to_crossing < 0.3 || !t.CanStopBefore(c.s_in)) continue;  // on it, or committed
-    if (to_crossing > 40.0) break;
+  t.ForEachCrossingAhead([&](const RouteCrossing& c) {
     if (t.leader_rear_s - c.s_out < room) t.YieldBefore(c.s_in, 1.0, "keep_clear", true);
-  }
+  });
 }
 
 double Autopilot::SpeedControl(double target, double v) const {
