@@ -26,9 +26,25 @@ pkg_check_modules(PROJ REQUIRED IMPORTED_TARGET proj)
 find_package(Ceres 2.1 REQUIRED)  # GNSS/IMU localisation (perception); "Could NOT find METIS" is harmless
 find_package(Torch REQUIRED)  # CPU LibTorch 1.13 (Debian); learning code keeps torch out of widely used headers
 
-# The repository root is the include root: #include "core/geometry.hpp".
 set(SD_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+option(SUMODRIVE_WERROR "Treat compiler warnings as errors (.ci/run turns it on)" OFF)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wshadow)
+if(SUMODRIVE_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+# Layering (../shared/DESIGN.md): headers are included as "core/geometry.hpp", but a folder's
+# library puts on the include path only an include root holding a link to its own folder;
+# folders further down come with the libraries it links. An upward include (core including
+# rl/...) then fails to compile (tests/layering proves it).
+function(sd_include_root target folder)
+  set(_root ${CMAKE_BINARY_DIR}/include_roots/${folder})
+  if(NOT EXISTS ${_root}/${folder})
+    file(MAKE_DIRECTORY ${_root})
+    file(CREATE_LINK ${SD_ROOT}/${folder} ${_root}/${folder} SYMBOLIC)
+  endif()
+  target_include_directories(${target} PUBLIC ${_root})
+endfunction()
 
 add_subdirectory(core)
 add_subdirectory(sumo_bridge)

@@ -43,8 +43,8 @@ const char* EpisodeEndName(EpisodeEnd end) {
   return "unknown";
 }
 
-EpisodeMonitor::EpisodeMonitor(const RoadMap& map, MonitorConfig config)
-    : map_(map), config_(std::move(config)), lanes_(map), collisions_(config_.collisions) {}
+EpisodeMonitor::EpisodeMonitor(std::shared_ptr<const TownModel> town, MonitorConfig config)
+    : town_(std::move(town)), map_(town_->map), config_(std::move(config)), collisions_(config_.collisions) {}
 
 void EpisodeMonitor::Reset(const Route& route, const WorldState& world) {
   route_ = &route;
@@ -135,7 +135,7 @@ const EventList& EpisodeMonitor::Update(const WorldState& world) {
   // Outside lanes (distance-weighted, CARLA's OutsideRouteLanesTest).
   const double moved = (ego.pose.position() - prev_pos_).norm();
   prev_pos_ = ego.pose.position();
-  const bool on_lane = lanes_.OnDrivableLane(ego.pose.position(), ego.pose.yaw);
+  const bool on_lane = town_->lanes.OnDrivableLane(ego.pose.position(), ego.pose.yaw);
   if (!on_lane) {
     outside_m_ += moved;
     if (!outside_) Emit(EventType::OutsideLanes, world);

@@ -6,11 +6,12 @@
 // list; `done()` says whether the mode's termination rules end the episode.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "core/collision_registry.hpp"
 #include "core/infraction.hpp"
-#include "core/lane_locator.hpp"
+#include "core/town_model.hpp"
 #include "core/route.hpp"
 #include "core/route_tracker.hpp"
 #include "core/world_state.hpp"
@@ -44,7 +45,8 @@ const char* EpisodeEndName(EpisodeEnd end);
 
 class EpisodeMonitor {
  public:
-  EpisodeMonitor(const RoadMap& map, MonitorConfig config);
+  // Keeps `town` (its map and lane index) for the monitor's life.
+  EpisodeMonitor(std::shared_ptr<const TownModel> town, MonitorConfig config);
 
   void Reset(const Route& route, const WorldState& world);
   // Runs every check on this tick's world; returns this tick's events.
@@ -70,9 +72,9 @@ class EpisodeMonitor {
  private:
   void Emit(EventType type, const WorldState& world, int actor = -1, double value = 0);
   void CheckCollisions(const WorldState& world);
-  const RoadMap& map_;
+  std::shared_ptr<const TownModel> town_;
+  const RoadMap& map_;  // town_->map
   MonitorConfig config_;
-  LaneLocator lanes_;
   RouteTracker tracker_;
   const Route* route_ = nullptr;
   EventList tick_events_, all_;

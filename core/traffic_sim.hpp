@@ -10,6 +10,7 @@
 
 #include "core/road_map.hpp"
 #include "core/route.hpp"
+#include "core/town_model.hpp"
 #include "core/world_state.hpp"
 
 namespace sd {
@@ -25,13 +26,16 @@ struct TrafficConfig {
   double ego_min_gap = 2.0;          // m, minGap of the ego's SUMO type
   std::string backend = "libsumo";   // libsumo | libtraci
   bool sumo_warnings = false;        // pass SUMO's warnings through
+  double dt = 0.1;                   // s per tick: SUMO's step and action-step length (the env sets it)
 };
 
 class TrafficSim {
  public:
   virtual ~TrafficSim() = default;
 
-  virtual const RoadMap& map() const = 0;
+  virtual const RoadMap& map() const = 0;  // town()->map
+  // The network's read-only model, shared with everything else that drives this town.
+  virtual std::shared_ptr<const TownModel> town() const = 0;
   virtual const char* backend_name() const = 0;
 
   // (Re)starts the traffic for one episode: background traffic from `seed`, the ego as a
@@ -39,8 +43,11 @@ class TrafficSim {
   virtual void Reset(std::uint64_t seed, const Route& route, const EgoState& ego) = 0;
   // Pushes the ego's pose and speed into the simulator (before Step).
   virtual void SetEgo(const EgoState& ego, double route_s) = 0;
-  // Advances the traffic by one tick (dt s).
+  // Advances the traffic by one tick (TrafficConfig::dt s).
   virtual void Step() = 0;
+  // The simulator's own clock, s, since the end of Reset (0 at the episode's first
+  // observation): equals ticks x dt when the simulator honours the tick length.
+  virtual double SimSeconds() = 0;
   // Reads actors near the ego and every stop line's signal state into `world`.
   virtual void Read(WorldState& world) = 0;
 

@@ -7,19 +7,17 @@
 #include <sstream>
 
 #include "core/config_error.hpp"
+#include "experiments/data_dir.hpp"
 #include "experiments/experiment_config.hpp"
 #include "experiments/route_set.hpp"
 #include "experiments/yaml_reader.hpp"
 #include "render/camera/weather_presets.hpp"
 
-#ifndef SD_SOURCE_DIR
-#define SD_SOURCE_DIR "."
-#endif
 
 namespace sd {
 namespace fs = std::filesystem;
 
-std::string DefaultCollectConfig() { return std::string(SD_SOURCE_DIR) + "/experiments/configs/collect.yaml"; }
+std::string DefaultCollectConfig() { return DataPath("experiments/configs/collect.yaml"); }
 
 namespace {
 
@@ -75,7 +73,7 @@ CollectConfig LoadCollectConfig(const std::string& file, std::int64_t* default_f
 
   if (towns.empty()) throw ConfigError(file, "collect.towns", "expected at least one town", "e.g. [town01, town02]");
   // The dataset stores the full privileged BEV and every sensor.
-  for (auto& [key, source] : base.env.observation.sources) source = "gt";
+  for (auto& [key, source] : base.env.observation.sources) source = SourceKind::Gt;
   base.env.cameras.enabled = true;
   for (const std::string& town : towns) {
     ExperimentConfig tc = base;

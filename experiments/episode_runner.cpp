@@ -31,6 +31,7 @@ EpisodeResult RunEpisode(DrivingEnv& env, Agent& autopilot, const Route& route, 
   r.score = ScoreRoute(r.events, m.route_completion(), m.outside_fraction());
   r.end = EpisodeEndName(m.end());
   r.sim_seconds = env.world().time();
+  r.sumo_seconds = env.traffic_seconds();
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
@@ -57,6 +58,7 @@ nlohmann::json EpisodeToJson(const EpisodeResult& r) {
           {"events", events},
           {"end", r.end},
           {"sim_seconds", r.sim_seconds},
+          {"sumo_seconds", r.sumo_seconds},
           {"steps", r.steps},
           {"wall_seconds", r.wall_seconds}};
 }
@@ -71,6 +73,7 @@ EpisodeResult EpisodeFromJson(const nlohmann::json& j) {
   r.score.infractions = j.at("infractions").get<std::map<std::string, int>>();
   r.end = j.at("end").get<std::string>();
   r.sim_seconds = j.at("sim_seconds").get<double>();
+  r.sumo_seconds = j.value("sumo_seconds", r.sim_seconds);  // summaries before it was recorded
   r.steps = j.at("steps").get<long>();
   r.wall_seconds = j.value("wall_seconds", 0.0);
   r.raw_events = j.at("events");

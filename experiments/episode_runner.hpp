@@ -19,7 +19,8 @@ struct EpisodeResult {
   RouteScore score;
   EventList events;
   std::string end;
-  double sim_seconds = 0;
+  double sim_seconds = 0;   // the env's clock at the end: steps x dt
+  double sumo_seconds = 0;  // SUMO's clock at the end, since the reset
   long steps = 0;
   double wall_seconds = 0;
   nlohmann::json raw_events;  // events as read back from a summary (resume), else null

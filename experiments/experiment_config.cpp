@@ -1,28 +1,26 @@
 #include "experiments/experiment_config.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <initializer_list>
+#include <optional>
 
+#include "core/channel_key.hpp"
 #include "core/config_error.hpp"
 #include "experiments/camera_config_reader.hpp"
+#include "experiments/data_dir.hpp"
 #include "experiments/yaml_json.hpp"
 #include "experiments/yaml_reader.hpp"
 #include "perception/json_config.hpp"
 
-#ifndef SD_NETWORKS_DIR
-#define SD_NETWORKS_DIR "networks"
-#endif
-#ifndef SD_SOURCE_DIR
-#define SD_SOURCE_DIR "."
-#endif
 
 namespace sd {
 namespace fs = std::filesystem;
 
 std::string NetworksDir() {
   if (const char* env = std::getenv("SUMODRIVE_NETWORKS")) return env;
-  return SD_NETWORKS_DIR;
+  return DataPath("networks");
 }
 
 std::string ResolveNetwork(const std::string& value, const std::string& base_dir, const std::string& config_file) {
@@ -221,8 +219,27 @@ void ReadPpo(YamlReader& y, ExperimentConfig& c) {
 // observation.models.*, heatmap_sigma_m, localization, device: the predicted sources' setup.
 // A model path given in the config resolves against the config's folder; the defaults are the
 // shipped models in the source tree (experiments/models/).
+// observation.<key>: <source>, both checked against core/channel_key.hpp's table.
+void ReadObservationSources(YamlReader& y, std::map<ChannelKey, SourceKind>& sources) {
+  for (const std::string& name : y.Keys("observation")) {
+    if (name == "models" || name == "heatmap_sigma_m" || name == "localization" || name == "device") continue;
+    const std::string path = "observation." + name;
+    const std::optional<ChannelKey> key = ParseChannelKey(name);
+    if (!key)
+      throw ConfigError(y.file(), path, "unknown channel key",
+                        "use one of: " + ChannelKeyNames() + " (or models, heatmap_sigma_m, localization, device)");
+    std::string source_name;
+    y.Read(path, source_name);
+    const std::optional<SourceKind> source = ParseSourceKind(source_name);
+    if (!source || !SourceAllowed(*key, *source))
+      throw ConfigError(y.file(), path, "unknown source '" + source_name + "'",
+                        "use one of: " + AllowedSourceNames(*key));
+    sources[*key] = *source;
+  }
+}
+
 void ReadPerception(YamlReader& y, PerceptionConfig& p) {
-  const fs::path models = fs::path(SD_SOURCE_DIR) / "experiments" / "models";
+  const fs::path models = DataPath("experiments/models");
   p.bev_model = (models / "bev_static.pt").string();
   p.route_model = (models / "route.pt").string();
   p.stop_model = (models / "stop.pt").string();
@@ -295,13 +312,12 @@ ExperimentConfig ReadExperimentConfig(YamlReader& y) {
   ReadCameraConfig(y, c.env.cameras);
   ReadWeatherConfig(y, c.env.weather);
   y.Read("dt", c.env.dt);
-  if (c.env.dt <= 0 || c.env.dt > 1) throw ConfigError(file, "dt", "expected a tick length in (0, 1] s");
-  for (const std::string& key : y.Keys("observation")) {
-    if (key == "models" || key == "heatmap_sigma_m" || key == "localization" || key == "device") continue;
-    std::string source;
-    y.Read("observation." + key, source);
-    c.env.observation.sources[key] = source;
-  }
+  if (!(c.env.dt > 0 && c.env.dt <= 1)) throw ConfigError(file, "dt", "expected a tick length in (0, 1] s");
+  if (std::abs(c.env.dt * 1000 - std::round(c.env.dt * 1000)) > 1e-6)
+    throw ConfigError(file, "dt", "expected a whole number of milliseconds (SUMO's clock counts ms)",
+                      "e.g. dt: 0.05 or dt: 0.1");
+  ReadObservationSources(y, c.observation_given);
+  for (const auto& [key, source] : c.observation_given) c.env.observation.sources[key] = source;
   ReadPerception(y, c.env.observation.perception);
   y.Read("monitors.stop_zone_length", c.env.monitors.stop_zone_length);
   y.Read("monitors.light_distance", c.env.monitors.light_distance);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,9 @@ struct ExperimentConfig {
   std::string network;  // resolved .net.xml path
   RouteSource routes;
   EnvConfig env;
+  // The observation sources the file names (env.observation.sources also holds the defaults):
+  // with --agent ppo:CKPT these replace the checkpoint's sources where the shapes agree.
+  std::map<ChannelKey, SourceKind> observation_given;
   AutopilotConfig autopilot;
   std::vector<int> seeds = {0};
   std::vector<ExpectBound> expect;

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/config_error.hpp"
+#include "experiments/data_dir.hpp"
 #include "experiments/yaml_json.hpp"
 #include "experiments/yaml_reader.hpp"
 #include "perception/camera_rig_json.hpp"
@@ -24,7 +25,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 std::string DefaultPerceptionConfig(const std::string& model) {
-  return (fs::path(SD_SOURCE_DIR) / "experiments" / "configs" / ("perception_" + model + ".yaml")).string();
+  return DataPath("experiments/configs/perception_" + model + ".yaml");
 }
 
 namespace {

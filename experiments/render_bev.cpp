@@ -19,7 +19,9 @@ int RunRenderBev(const RenderBevOptions& opt) {
   std::unique_ptr<Agent> agent = MakeAgent(opt.agent, config);
   // The colour picture needs all 15 planes; a policy trained on fewer cannot be shown here.
   for (auto& [key, source] : config.env.observation.sources)
-    if (source != "gt") throw ConfigError(opt.config_file, "observation." + key, "render-bev draws the full gt BEV", "use gt sources");
+    if (source != SourceKind::Gt)
+      throw ConfigError(opt.config_file, std::string("observation.") + ChannelKeyName(key),
+                        "render-bev draws the full gt BEV", "use gt sources");
   DrivingEnv env(config.env);
   const std::vector<Route> routes = PlanRoutes(config, env.traffic());
   if (opt.route < 0 || opt.route >= static_cast<int>(routes.size()))

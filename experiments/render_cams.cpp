@@ -18,7 +18,7 @@ namespace sd {
 int RunRenderCams(const RenderCamsOptions& opt) {
   ExperimentConfig config = LoadExperimentConfig(opt.config_file);
   config.env.monitors = DefaultLeaderboardMonitors();
-  for (auto& [key, source] : config.env.observation.sources) source = "gt";  // the full 15 planes
+  for (auto& [key, source] : config.env.observation.sources) source = SourceKind::Gt;  // the full 15 planes
   config.env.cameras.enabled = true;
   if (!opt.detail.empty()) config.env.cameras.detail = ParseDetailLevel(opt.detail, "", "--detail");
   if (opt.weather == "dynamic") {

@@ -7,6 +7,7 @@ pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 find_package(Threads REQUIRED)
 file(GLOB SD_PERCEPTION_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(sd_perception STATIC ${SD_PERCEPTION_SRC})
+sd_include_root(sd_perception perception)
 target_link_libraries(sd_perception PUBLIC sd_core sd_render PkgConfig::HDF5 nlohmann_json::nlohmann_json Threads::Threads
                       ${TORCH_LIBRARIES} Ceres::ceres
                       PRIVATE opencv_imgcodecs)

@@ -3,7 +3,6 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "core/config_error.hpp"
 #include "render/bev/bev_spec.hpp"
 
 namespace sd {
@@ -57,47 +56,38 @@ class PredictedSource final : public ChannelSource {
 
 }  // namespace
 
-bool IsPredictedSource(const std::string& source) {
-  return source == "predicted" || source == "heatmap" || source == "predicted_binary";
-}
-
-std::unique_ptr<ChannelSource> MakePredictedChannelSource(const std::string& key, const std::string& source,
+std::unique_ptr<ChannelSource> MakePredictedChannelSource(ChannelKey key, SourceKind source,
                                                           std::shared_ptr<PerceptionStack> stack) {
   if (!stack) throw std::invalid_argument("MakePredictedChannelSource: stack is null");
-  auto unknown = [&](const char* allowed) {
-    return ConfigError("", "observation." + key, "unknown predicted source '" + source + "'",
-                       std::string("allowed: ") + allowed);
-  };
+  if (!IsPredicted(source) || !SourceAllowed(key, source))
+    throw std::invalid_argument(std::string("MakePredictedChannelSource: '") + SourceKindName(source) +
+                                "' is not a predicted source of '" + ChannelKeyName(key) + "'");
+  const std::string name = ChannelKeyName(key);
   auto bev = [&](const char* cls, Kind kind) {
-    const int index = stack->UseBevClass(cls, key);
-    return std::make_unique<PredictedSource>(key, kind, index, std::move(stack));
+    const int index = stack->UseBevClass(cls, name);
+    return std::make_unique<PredictedSource>(name, kind, index, std::move(stack));
   };
-  if (key == "road" || key == "lane") {
-    if (source != "predicted") throw unknown("predicted (or gt, off)");
-    return bev(key.c_str(), Kind::Static);
+  switch (key) {
+    case ChannelKey::Road:
+      return bev("road", Kind::Static);
+    case ChannelKey::Lane:
+      return bev("lane", Kind::Static);
+    case ChannelKey::Vehicles:
+      return bev("vehicle", Kind::History);
+    case ChannelKey::Pedestrians:
+      return bev("pedestrian", Kind::History);
+    case ChannelKey::Route:
+      if (source == SourceKind::Heatmap) {
+        stack->UseHeatmap(name);
+        return std::make_unique<PredictedSource>(name, Kind::Heatmap, -1, std::move(stack));
+      }
+      stack->UseRouteModel(name);
+      return std::make_unique<PredictedSource>(name, Kind::Route, -1, std::move(stack));
+    case ChannelKey::StopZone:
+      stack->UseStopModel(name);
+      return std::make_unique<PredictedSource>(name, Kind::Stop, -1, std::move(stack));
   }
-  if (key == "vehicles" || key == "pedestrians") {
-    if (source != "predicted") throw unknown("predicted (or gt, off)");
-    return bev(key == "vehicles" ? "vehicle" : "pedestrian", Kind::History);
-  }
-  if (key == "route") {
-    if (source == "predicted") {
-      stack->UseRouteModel(key);
-      return std::make_unique<PredictedSource>(key, Kind::Route, -1, std::move(stack));
-    }
-    if (source == "heatmap") {
-      stack->UseHeatmap(key);
-      return std::make_unique<PredictedSource>(key, Kind::Heatmap, -1, std::move(stack));
-    }
-    throw unknown("predicted, heatmap (or gt, off)");
-  }
-  if (key == "stop_zone") {
-    if (source != "predicted_binary") throw unknown("predicted_binary (or gt, gt_binary, off)");
-    stack->UseStopModel(key);
-    return std::make_unique<PredictedSource>(key, Kind::Stop, -1, std::move(stack));
-  }
-  throw ConfigError("", "observation." + key, "unknown channel key '" + key + "'",
-                    "allowed: road, lane, route, vehicles, pedestrians, stop_zone");
+  throw std::invalid_argument("MakePredictedChannelSource: unknown key");
 }
 
 }  // namespace sd

@@ -12,18 +12,17 @@
 #include <memory>
 #include <string>
 
+#include "core/channel_key.hpp"
 #include "core/channel_source.hpp"
 #include "perception/perception_stack.hpp"
 
 namespace sd {
 
 // Loads what the source needs into `stack` (once per model). Throws ConfigError naming
-// observation.<key> for an unknown key or source (with the allowed values) or when the stack
-// cannot serve it (no cameras, a class the BEV model lacks, ...). `stack` must not be null.
-std::unique_ptr<ChannelSource> MakePredictedChannelSource(const std::string& key, const std::string& source,
+// observation.<key> when the stack cannot serve it (no cameras, a class the BEV model lacks,
+// ...), std::invalid_argument for a pair that is not a predicted source (core/channel_key.hpp
+// says which are). `stack` must not be null.
+std::unique_ptr<ChannelSource> MakePredictedChannelSource(ChannelKey key, SourceKind source,
                                                           std::shared_ptr<PerceptionStack> stack);
-
-// Whether `source` is one of the predicted sources' names (predicted, heatmap, predicted_binary).
-bool IsPredictedSource(const std::string& source);
 
 }  // namespace sd

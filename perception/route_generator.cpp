@@ -59,8 +59,8 @@ TORCH_MODULE(DoubleConv);
 
 // Multi-head scaled dot-product attention, batch first: (N, L, d) queries, (N, S, d) keys/values.
 struct AttentionImpl : torch::nn::Module {
-  AttentionImpl(int d, int heads)
-      : heads(heads),
+  AttentionImpl(int d, int n_heads)
+      : heads(n_heads),
         q(register_module("q", torch::nn::Linear(d, d))),
         k(register_module("k", torch::nn::Linear(d, d))),
         v(register_module("v", torch::nn::Linear(d, d))),

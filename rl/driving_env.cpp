@@ -4,27 +4,14 @@
 #include <cmath>
 #include <cstring>
 
+#include "core/channel_key.hpp"
 #include "core/config_error.hpp"
-#include "core/lane_locator.hpp"
 #include "perception/predicted_channel_sources.hpp"
 #include "render/bev/gt_channel_source.hpp"
 #include "render/camera/camera_renderer.hpp"
 #include "sumo_bridge/sumo_sim.hpp"
 
 namespace sd {
-
-namespace {
-// The sources each channel key accepts (SPEC.md "Observation channel sources").
-const char* AllowedSources(const std::string& key) {
-  if (key == "route") return "gt, predicted, heatmap, off";
-  if (key == "stop_zone") return "gt, gt_binary, predicted_binary, off";
-  return "gt, predicted, off";
-}
-bool Allowed(const std::string& key, const std::string& source) {
-  const std::string list = std::string(", ") + AllowedSources(key) + ",";
-  return list.find(", " + source + ",") != std::string::npos;
-}
-}  // namespace
 
 EgoControl ActionToControl(const std::array<double, 2>& action) {
   EgoControl c;
@@ -40,50 +27,59 @@ DrivingEnv::DrivingEnv(EnvConfig config, std::unique_ptr<TrafficSim> sim)
   // One definition of the stop-sign zone and of "affected by a red light" for every part.
   config_.bev.stop_zone_length = config_.monitors.stop_zone_length;
   config_.bev.red_light_distance = config_.monitors.light_distance;
+  config_.traffic.dt = config_.dt;  // SUMO steps as long as the ego's tick
   if (!sim_) sim_ = MakeTrafficSim(config_.net_file, config_.traffic);
-  monitor_ = std::make_unique<EpisodeMonitor>(sim_->map(), config_.monitors);
-  roads_ = std::make_unique<LaneLocator>(sim_->map());
-  bev_ = std::make_shared<BevRasterizer>(sim_->map(), config_.bev);
-  for (const auto& [key, source] : config_.observation.sources)
-    if (std::find(ChannelKeyOrder().begin(), ChannelKeyOrder().end(), key) == ChannelKeyOrder().end())
-      throw ConfigError("", "observation." + key, "unknown channel key",
-                        "use road, lane, route, vehicles, pedestrians, stop_zone");
+  town_ = sim_->town();  // read and indexed once per net in this process
+  monitor_ = std::make_unique<EpisodeMonitor>(town_, config_.monitors);
+  bev_ = std::make_shared<BevRasterizer>(town_->map, config_.bev);
   if (config_.cameras.enabled) ValidateCameraConfig(config_.cameras, "");
-  // gt / gt_binary: the shared rasterizer; predicted / heatmap / predicted_binary: one shared
-  // PerceptionStack, made when the first such source asks, reading this env's sensor readings.
-  for (const std::string& key : ChannelKeyOrder()) {
-    auto it = config_.observation.sources.find(key);
-    const std::string source = it == config_.observation.sources.end() ? "gt" : it->second;
-    if (!Allowed(key, source))
-      throw ConfigError("", "observation." + key, "unknown source '" + source + "'",
-                        std::string("allowed: ") + AllowedSources(key));
-    if (source == "off") continue;
-    if (!IsPredictedSource(source)) {
-      sources_.push_back(MakeGtChannelSource(key, source, bev_));
-      continue;
-    }
-    if (!perception_) {
-      PerceptionInputs in;
-      in.gnss = &obs_.gnss;
-      in.imu = &obs_.imu;
-      in.speed = &obs_.speed;
-      in.cameras = &obs_.cameras;
-      if (config_.cameras.enabled) in.rig = config_.cameras.rig;
-      in.map = &sim_->map();
-      in.bev = config_.bev;
-      in.gt = bev_;
-      perception_ = std::make_shared<PerceptionStack>(config_.observation.perception, std::move(in));
-    }
-    sources_.push_back(MakePredictedChannelSource(key, source, perception_));
-  }
+  BuildSources();
   obs_.height = config_.bev.height;
   obs_.width = config_.bev.width;
   obs_.channels = 0;
   for (const auto& s : sources_) obs_.channels += s->num_planes();
   obs_.bev.assign(static_cast<std::size_t>(obs_.channels) * obs_.height * obs_.width, 0);
+  obs_.measurements.assign(kRoachMeasurements + (red_light_measurement_ ? 1 : 0), 0.f);
   world_.dt = config_.dt;
   WeatherPreset(config_.weather.preset);  // ConfigError for an unknown name, now rather than at Reset
   if (config_.cameras.enabled) cameras_ = std::make_unique<CameraRenderer>(sim_->map(), config_.cameras);
+}
+
+// gt / gt_binary: the shared rasterizer; predicted / heatmap / predicted_binary: one shared
+// PerceptionStack; measurement_binary: a measurement, no planes; off: nothing.
+void DrivingEnv::BuildSources() {
+  for (ChannelKey key : AllChannelKeys()) {
+    const SourceKind source = config_.observation.source(key);
+    if (!SourceAllowed(key, source))
+      throw ConfigError("", std::string("observation.") + ChannelKeyName(key),
+                        std::string("unknown source '") + SourceKindName(source) + "'",
+                        "allowed: " + AllowedSourceNames(key));
+    if (source == SourceKind::Off) continue;
+    if (source == SourceKind::MeasurementBinary) {
+      red_light_measurement_ = true;
+      continue;
+    }
+    if (IsPredicted(source))
+      sources_.push_back(MakePredictedChannelSource(key, source, Perception()));
+    else
+      sources_.push_back(MakeGtChannelSource(key, source, bev_));
+  }
+}
+
+// The predictors, made when the first predicted source asks, reading this env's sensors.
+std::shared_ptr<PerceptionStack> DrivingEnv::Perception() {
+  if (perception_) return perception_;
+  PerceptionInputs in;
+  in.gnss = &obs_.gnss;
+  in.imu = &obs_.imu;
+  in.speed = &obs_.speed;
+  in.cameras = &obs_.cameras;
+  if (config_.cameras.enabled) in.rig = config_.cameras.rig;
+  in.map = &sim_->map();
+  in.bev = config_.bev;
+  in.gt = bev_;
+  perception_ = std::make_shared<PerceptionStack>(config_.observation.perception, std::move(in));
+  return perception_;
 }
 
 DrivingEnv::~DrivingEnv() = default;
@@ -139,34 +135,59 @@ StepResult DrivingEnv::Step(const std::array<double, 2>& action) {
   return StepControl(ActionToControl(action));
 }
 
+// One tick, as the header lists its phases.
 StepResult DrivingEnv::StepControl(const EgoControl& control) {
+  if (monitor_->done()) return AfterTheEnd();
+  if (ApplyControl(control)) StepTraffic();  // 1-2, then 3-5
+  AdvanceClock();
   StepResult result;
-  if (monitor_->done()) {
-    result.terminated = true;
-    result.info.end = monitor_->end();
-    return result;
-  }
-  // 1-2: apply control, integrate the ego. A non-finite control or state ends the episode.
+  result.info.events = RunMonitors();  // 6
+  BuildObservation();                  // 7-8
+  ScoreStep(result);                   // 9
+  return result;
+}
+
+// A step after the episode ended changes nothing and says so.
+StepResult DrivingEnv::AfterTheEnd() const {
+  StepResult result;
+  result.terminated = true;
+  result.info.end = monitor_->end();
+  return result;
+}
+
+// 1-2: apply the control and integrate the ego; a non-finite control or state is reported as a
+// numerical error (the episode ends) and the traffic is not stepped.
+bool DrivingEnv::ApplyControl(const EgoControl& control) {
   const bool finite = std::isfinite(control.throttle) && std::isfinite(control.steer) && std::isfinite(control.brake);
-  if (!finite || !StepVehicle(config_.vehicle, control, config_.dt, world_.ego)) {
-    monitor_->ReportNumericalError(world_);
-  } else {
-    // 3-5: push the ego into SUMO, step SUMO, read actors and signals.
-    sim_->SetEgo(world_.ego, monitor_->progress().s);
-    sim_->Step();
-    sim_->Read(world_);
-  }
+  if (finite && StepVehicle(config_.vehicle, control, config_.dt, world_.ego)) return true;
+  monitor_->ReportNumericalError(world_);
+  return false;
+}
+
+// 3-5: push the ego into SUMO, step SUMO, read actors and signals.
+void DrivingEnv::StepTraffic() {
+  sim_->SetEgo(world_.ego, monitor_->progress().s);
+  sim_->Step();
+  sim_->Read(world_);
+}
+
+// The integer tick count advances; the weather drifts with the time derived from it.
+void DrivingEnv::AdvanceClock() {
   ++world_.tick;
   if (weather_drift_) world_.weather = weather_drift_->At(world_.time());
-  // 6: monitors.
-  result.info.events = monitor_->Update(world_);
-  if (monitor_->end() == EpisodeEnd::NumericalError && result.info.events.empty())
-    result.info.events.push_back(monitor_->all_events().back());  // reported before Update
-  const EventList& events = result.info.events;
-  // 7-8: sensors and the observation.
-  BuildObservation();
-  // 9: reward and termination.
-  result.info.reward = RoachReward(config_.reward, world_, *monitor_, events, prev_steer_, roads_.get());
+}
+
+// 6: the monitors' events of this tick (with a numerical error reported before them).
+EventList DrivingEnv::RunMonitors() {
+  EventList events = monitor_->Update(world_);
+  if (monitor_->end() == EpisodeEnd::NumericalError && events.empty())
+    events.push_back(monitor_->all_events().back());
+  return events;
+}
+
+// 9: reward, the step's info and the terminations.
+void DrivingEnv::ScoreStep(StepResult& result) {
+  result.info.reward = RoachReward(config_.reward, world_, *monitor_, result.info.events, prev_steer_, &town_->lanes);
   prev_steer_ = world_.ego.control.steer;
   result.reward = result.info.reward.total();
   result.info.end = monitor_->end();
@@ -174,7 +195,6 @@ StepResult DrivingEnv::StepControl(const EgoControl& control) {
   result.info.affected_by_red_light = monitor_->affected_by_red_light(world_);
   result.truncated = monitor_->end() == EpisodeEnd::Timeout;
   result.terminated = monitor_->done() && !result.truncated;
-  return result;
 }
 
 // Sensors first, then the channel sources: predicted sources read this tick's GNSS, IMU,
@@ -194,12 +214,14 @@ void DrivingEnv::BuildObservation() {
     s->Fill(ctx, out, obs_.height, obs_.width);
     out += static_cast<std::ptrdiff_t>(s->num_planes()) * plane;
   }
-  obs_.measurements = {static_cast<float>(ego.control.throttle),
-                       static_cast<float>(ego.control.steer),
-                       static_cast<float>(ego.control.brake),
-                       static_cast<float>(ego.gear / 5.0),
-                       static_cast<float>(ego.vx),
-                       static_cast<float>(ego.vy)};
+  float* m = obs_.measurements.data();
+  m[0] = static_cast<float>(ego.control.throttle);
+  m[1] = static_cast<float>(ego.control.steer);
+  m[2] = static_cast<float>(ego.control.brake);
+  m[3] = static_cast<float>(ego.gear / 5.0);
+  m[4] = static_cast<float>(ego.vx);
+  m[5] = static_cast<float>(ego.vy);
+  if (red_light_measurement_) m[kRoachMeasurements] = monitor_->affected_by_red_light(world_) ? 1.f : 0.f;
 }
 
 }  // namespace sd

@@ -3,10 +3,13 @@
 // reward, terminated, truncated, info. The observation is composed from ChannelSources
 // (one per SPEC.md key, chosen in config) plus ROACH's measurement vector.
 //
-// One tick, in this fixed order (Step's body reads as this list):
-//   1 apply control  2 integrate ego dynamics  3 push ego into SUMO  4 step SUMO
-//   5 read actors and signals (and the weather)  6 run monitors  7 read sensors (GNSS, IMU,
-//   speed; the cameras when due)  8 build observation  9 reward
+// One tick, in this fixed order (StepControl's body is this list of calls):
+//   1-2 ApplyControl: apply control, integrate the ego's dynamics
+//   3-5 StepTraffic: push the ego into SUMO, step SUMO (dt s), read actors and signals
+//       AdvanceClock: the integer tick count, and the weather drift at its time
+//   6   RunMonitors: collisions, lights, route, blocked, timeout
+//   7-8 BuildObservation: sensors (GNSS, IMU, speed; the cameras when due), then the channels
+//   9   ScoreStep: reward, info, terminated/truncated
 #pragma once
 
 #include <array>
@@ -31,6 +34,9 @@ namespace sd {
 
 class CameraRenderer;
 class PerceptionStack;
+
+// ROACH's measurement vector: throttle, steer, brake, gear/5, vx, vy.
+inline constexpr int kRoachMeasurements = 6;
 
 struct EnvConfig {
   std::string net_file;  // path of the town's .net.xml
@@ -77,8 +83,11 @@ class DrivingEnv {
 
   const Observation& observation() const { return obs_; }
   const WorldState& world() const { return world_; }
+  // SUMO's own clock since Reset, s (equals world().time() when SUMO honours dt).
+  double traffic_seconds() const { return sim_->SimSeconds(); }
   const Route& route() const { return route_; }
-  const RoadMap& map() const { return sim_->map(); }
+  const RoadMap& map() const { return town_->map; }
+  const std::shared_ptr<const TownModel>& town() const { return town_; }
   const EpisodeMonitor& monitor() const { return *monitor_; }
   const EnvConfig& config() const { return config_; }
   // Weather (preset and drift) from the next Reset on; an unknown preset is a ConfigError there.
@@ -92,13 +101,22 @@ class DrivingEnv {
   const PerceptionStack* perception() const { return perception_.get(); }
 
  private:
+  void BuildSources();
+  std::shared_ptr<PerceptionStack> Perception();
+  // The tick's phases, in order.
+  StepResult AfterTheEnd() const;
+  bool ApplyControl(const EgoControl& control);
+  void StepTraffic();
+  void AdvanceClock();
+  EventList RunMonitors();
   void BuildObservation();
+  void ScoreStep(StepResult& result);
   TickContext Context() const;
 
   EnvConfig config_;
   std::unique_ptr<TrafficSim> sim_;
+  std::shared_ptr<const TownModel> town_;  // sim_'s, shared read-only
   std::unique_ptr<EpisodeMonitor> monitor_;
-  std::unique_ptr<LaneLocator> roads_;
   std::shared_ptr<BevRasterizer> bev_;
   std::vector<std::unique_ptr<ChannelSource>> sources_;
   std::shared_ptr<PerceptionStack> perception_;  // shared by the predicted sources (made on demand)
@@ -109,6 +127,7 @@ class DrivingEnv {
   Observation obs_;
   std::mt19937_64 sensor_rng_;
   double prev_steer_ = 0;
+  bool red_light_measurement_ = false;  // stop_zone: measurement_binary
 };
 
 // ROACH's action -> control mapping (SPEC.md "Action").

@@ -7,18 +7,24 @@
 #include <string>
 #include <vector>
 
+#include "core/channel_key.hpp"
 #include "core/sensors.hpp"
 #include "perception/perception_stack.hpp"
 #include "render/camera/camera_images.hpp"
 
 namespace sd {
 
-// Per channel key (road, lane, route, vehicles, pedestrians, stop_zone) its source
-// (gt | off | gt_binary | predicted | heatmap | predicted_binary). Keys follow SPEC.md
-// "Observation channel sources".
+// Per channel key its source (SPEC.md "Observation channel sources"); a key missing from the
+// map is gt. Keys iterate in the stacked BEV's order.
 struct ObservationConfig {
-  std::map<std::string, std::string> sources = {{"road", "gt"},     {"lane", "gt"},        {"route", "gt"},
-                                                {"vehicles", "gt"}, {"pedestrians", "gt"}, {"stop_zone", "gt"}};
+  std::map<ChannelKey, SourceKind> sources = {
+      {ChannelKey::Road, SourceKind::Gt},     {ChannelKey::Route, SourceKind::Gt},
+      {ChannelKey::Lane, SourceKind::Gt},     {ChannelKey::Vehicles, SourceKind::Gt},
+      {ChannelKey::Pedestrians, SourceKind::Gt}, {ChannelKey::StopZone, SourceKind::Gt}};
+  SourceKind source(ChannelKey key) const {
+    auto it = sources.find(key);
+    return it == sources.end() ? SourceKind::Gt : it->second;
+  }
   int height = 192, width = 192;  // px
   // The predicted sources' models, heatmap, localiser and device (observation.models.*,
   // observation.heatmap_sigma_m, observation.localization, observation.device); unused when
@@ -26,13 +32,11 @@ struct ObservationConfig {
   PerceptionConfig perception;
 };
 
-// The canonical order of the keys in the stacked BEV (SPEC.md channel order).
-const std::vector<std::string>& ChannelKeyOrder();
-
 struct Observation {
   std::vector<std::uint8_t> bev;  // (channels, height, width), uint8, channel-first
   int channels = 0, height = 192, width = 192;
-  // ROACH's 6 values: throttle, steer, brake, gear/5, vx, vy (ego frame, m/s).
+  // ROACH's 6 values: throttle, steer, brake, gear/5, vx, vy (ego frame, m/s), then with
+  // stop_zone: measurement_binary a 7th, 1 when the ego is affected by a red light, else 0.
   std::vector<float> measurements = std::vector<float>(6, 0.f);
   GnssReading gnss;
   ImuReading imu;

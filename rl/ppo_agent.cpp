@@ -2,6 +2,10 @@
 
 #include <torch/torch.h>
 
+#include <map>
+#include <optional>
+
+#include "core/channel_key.hpp"
 #include "core/config_error.hpp"
 #include "rl/policy_checkpoint.hpp"
 
@@ -34,8 +38,32 @@ std::array<double, 2> PpoAgent::Act(const DrivingEnv& env) {
   return PolicyModeAction(impl_->policy, obs);
 }
 
+namespace {
+
+nlohmann::json SourcesToJson(const ObservationConfig& o) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [key, source] : o.sources) j[ChannelKeyName(key)] = SourceKindName(source);
+  return j;
+}
+
+std::map<ChannelKey, SourceKind> SourcesFromJson(const nlohmann::json& j) {
+  std::map<ChannelKey, SourceKind> out;
+  for (const auto& [name, value] : j.items()) {
+    const std::optional<ChannelKey> key = ParseChannelKey(name);
+    const std::optional<SourceKind> source = ParseSourceKind(value.get<std::string>());
+    if (!key || !source || !SourceAllowed(*key, *source))
+      throw ConfigError("checkpoint", "observation.sources." + name,
+                        "unknown channel or source '" + value.get<std::string>() + "'",
+                        "a checkpoint written by another sumodrive version? retrain it");
+    out[*key] = *source;
+  }
+  return out;
+}
+
+}  // namespace
+
 nlohmann::json ObservationMeta(const EnvConfig& env) {
-  return {{"sources", env.observation.sources},
+  return {{"sources", SourcesToJson(env.observation)},
           {"bev", {{"width", env.bev.width}, {"height", env.bev.height},
                    {"pixels_per_meter", env.bev.pixels_per_meter}, {"ego_col", env.bev.ego_col},
                    {"ego_from_bottom", env.bev.ego_from_bottom}, {"route_width_px", env.bev.route_width_px},
@@ -46,7 +74,7 @@ nlohmann::json ObservationMeta(const EnvConfig& env) {
 void ApplyCheckpointObservation(const nlohmann::json& meta, EnvConfig& env) {
   if (!meta.contains("observation")) return;
   const nlohmann::json& o = meta.at("observation");
-  env.observation.sources = o.at("sources").get<std::map<std::string, std::string>>();
+  env.observation.sources = SourcesFromJson(o.at("sources"));
   const nlohmann::json& b = o.at("bev");
   env.bev.width = b.at("width").get<int>();
   env.bev.height = b.at("height").get<int>();

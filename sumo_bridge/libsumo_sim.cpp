@@ -59,12 +59,14 @@ class LibsumoSim final : public TrafficSim {
     g_libsumo_claimed = false;
   }
   const RoadMap& map() const override { return impl_->map(); }
+  std::shared_ptr<const TownModel> town() const override { return impl_->town(); }
   const char* backend_name() const override { return impl_->backend_name(); }
   void Reset(std::uint64_t seed, const sd::Route& route, const EgoState& ego) override {
     impl_->Reset(seed, route, ego);
   }
   void SetEgo(const EgoState& ego, double s) override { impl_->SetEgo(ego, s); }
   void Step() override { impl_->Step(); }
+  double SimSeconds() override { return impl_->SimSeconds(); }
   void Read(WorldState& world) override { impl_->Read(world); }
   void SetPopulation(int v, int p) override { impl_->SetPopulation(v, p); }
   void Population(int* v, int* p) override { impl_->Population(v, p); }

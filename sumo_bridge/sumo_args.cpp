@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -27,13 +28,22 @@ SignalState SumoSignalChar(char c) {
   }
 }
 
+std::string SumoSeconds(double seconds) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3f", seconds);  // SUMO's clock counts milliseconds
+  std::string s(buf);
+  s.erase(s.find_last_not_of('0') + 1);  // "0.100" -> "0.1", as SUMO's own defaults read
+  if (s.back() == '.') s.pop_back();
+  return s;
+}
+
 std::vector<std::string> SumoArgs(const std::string& net_file, const TrafficConfig& config, std::uint64_t seed,
                                   const std::string& additional_file) {
   std::vector<std::string> args = {"sumo",
                                    "-n",
                                    net_file,
                                    "--step-length",
-                                   "0.1",
+                                   SumoSeconds(config.dt),
                                    "--seed",
                                    std::to_string(seed % 2147483647),
                                    "--collision.action",
@@ -55,7 +65,7 @@ std::vector<std::string> SumoArgs(const std::string& net_file, const TrafficConf
                                    "--duration-log.disable",
                                    "true",
                                    "--default.action-step-length",
-                                   "0.1",
+                                   SumoSeconds(config.dt),
                                    "--begin",
                                    "0"};
   if (!config.sumo_warnings) {

@@ -22,6 +22,9 @@ inline double YawToSumoAngle(double yaw) {
 
 SignalState SumoSignalChar(char c);
 
+// A time in s as SUMO's command line takes it: milliseconds, trailing zeros dropped ("0.1", "0.05").
+std::string SumoSeconds(double seconds);
+
 std::vector<std::string> SumoArgs(const std::string& net_file, const TrafficConfig& config, std::uint64_t seed,
                                   const std::string& additional_file);
 

@@ -18,8 +18,8 @@
 #include <vector>
 
 #include "core/config_error.hpp"
-#include "sumo_bridge/net_reader.hpp"
 #include "sumo_bridge/sumo_args.hpp"
+#include "sumo_bridge/town_loader.hpp"
 
 namespace sd {
 
@@ -27,7 +27,7 @@ template <class Api>
 class SumoBackend final : public TrafficSim {
  public:
   SumoBackend(const std::string& net_file, const TrafficConfig& config)
-      : net_file_(net_file), config_(config), map_(ReadSumoNet(net_file)) {
+      : net_file_(net_file), config_(config), town_(LoadTown(net_file)), map_(town_->map) {
     for (std::size_t e = 0; e < map_.edges.size(); ++e) {
       const Edge& edge = map_.edges[e];
       if (edge.kind != EdgeKind::Normal) continue;
@@ -53,6 +53,7 @@ class SumoBackend final : public TrafficSim {
   }
 
   const RoadMap& map() const override { return map_; }
+  std::shared_ptr<const TownModel> town() const override { return town_; }
   const char* backend_name() const override { return Api::kName; }
 
   void Reset(std::uint64_t seed, const Route& route, const EgoState& ego) override {
@@ -88,9 +89,9 @@ class SumoBackend final : public TrafficSim {
     for (int i = 0; i < config_.pedestrians; ++i) SpawnPedestrian();
     // The ego's arc length along its route (it may start some way in): the nearest waypoint.
     double s0 = 0, best = 1e18;
-    for (std::size_t i = 0; i < route.waypoints.size(); ++i) {
-      const double d = (route.waypoints[i].position - ego.pose.position()).squaredNorm();
-      if (d < best) best = d, s0 = static_cast<double>(i) - 0.5 * ego.length;
+    for (const RouteWaypoint& w : route.waypoints) {
+      const double d = (w.position - ego.pose.position()).squaredNorm();
+      if (d < best) best = d, s0 = w.s - 0.5 * ego.length;
     }
     SetEgo(ego, std::max(0.0, s0));
     Api::Simulation::step();
@@ -105,6 +106,8 @@ class SumoBackend final : public TrafficSim {
     for (const TrafficLight& tl : map_.traffic_lights)
       Api::TrafficLight::subscribe(tl.id, {libsumo::TL_RED_YELLOW_GREEN_STATE});
     tick_ = 0;
+    respawn_every_ = std::max<std::int64_t>(1, std::llround(1.0 / config_.dt));
+    reset_time_ = Api::Simulation::getTime();
   }
 
   void SetEgo(const EgoState& ego, double route_s) override {
@@ -113,10 +116,7 @@ class SumoBackend final : public TrafficSim {
     std::string edge;
     int lane = -1;
     if (route_ && !route_->waypoints.empty()) {
-      const auto& wps = route_->waypoints;
-      const std::size_t k =
-          std::min(wps.size() - 1, static_cast<std::size_t>(std::max(0.0, route_s + 0.5 * ego.length)));
-      const Lane& l = map_.lanes[wps[k].lane];
+      const Lane& l = map_.lanes[WaypointAt(route_s + 0.5 * ego.length).lane];
       if (!l.internal) {
         edge = map_.edges[l.edge].id;
         lane = l.index_in_edge;
@@ -134,7 +134,7 @@ class SumoBackend final : public TrafficSim {
     Api::Activate(conn_);
     Api::Simulation::step();
     ++tick_;
-    if (tick_ % 10 == 0) {  // hold the densities once a second
+    if (tick_ % respawn_every_ == 0) {  // hold the densities once a second
       const int vehicles = Api::Vehicle::getIDCount() - 1;
       for (int i = vehicles; i < config_.vehicles; ++i) SpawnVehicle(false);
       const int persons = Api::Person::getIDCount();
@@ -162,6 +162,11 @@ class SumoBackend final : public TrafficSim {
       if (sl.link_index >= 0 && sl.link_index < static_cast<int>(s.size()))
         world.stop_lines[i] = SumoSignalChar(s[sl.link_index]);
     }
+  }
+
+  double SimSeconds() override {
+    Api::Activate(conn_);
+    return Api::Simulation::getTime() - reset_time_;
   }
 
   void SetPopulation(int vehicles, int pedestrians) override {
@@ -194,6 +199,13 @@ class SumoBackend final : public TrafficSim {
       return;
     }
     Api::Start(SumoArgs(net_file_, config_, 0, additional_), conn_);
+  }
+
+  // The last route waypoint at or before arc length `s` (m), the first one before the route.
+  const RouteWaypoint& WaypointAt(double s) const {
+    const auto& wps = route_->waypoints;
+    auto it = std::upper_bound(wps.begin(), wps.end(), s, [](double v, const RouteWaypoint& w) { return v < w.s; });
+    return it == wps.begin() ? wps.front() : *(it - 1);
   }
 
   int Uid(const std::string& id) {
@@ -306,7 +318,8 @@ class SumoBackend final : public TrafficSim {
 
   std::string net_file_;
   TrafficConfig config_;
-  RoadMap map_;
+  std::shared_ptr<const TownModel> town_;  // shared with every env on this net
+  const RoadMap& map_;                     // town_->map
   std::string additional_;
   std::vector<int> car_edges_, walk_edges_;
   std::mt19937_64 rng_;
@@ -314,6 +327,8 @@ class SumoBackend final : public TrafficSim {
   int next_uid_ = 0;
   long spawned_ = 0;
   std::int64_t tick_ = 0;
+  std::int64_t respawn_every_ = 10;  // ticks per second
+  double reset_time_ = 0;            // s, SUMO's clock at the end of Reset
   typename Api::Connection conn_;  // this backend's simulation (and server, for libtraci)
   const Route* route_ = nullptr;
   std::vector<std::string> tls_state_;

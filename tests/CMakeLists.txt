@@ -6,6 +6,7 @@ function(sd_test name)
   if(_src)
     add_executable(test_${name} ${_src})
     target_link_libraries(test_${name} PRIVATE ${ARGN} GTest::gtest_main)
+    target_include_directories(test_${name} PRIVATE ${SD_ROOT})  # tests may include any folder
     target_compile_definitions(test_${name} PRIVATE SD_SOURCE_DIR="${SD_ROOT}" SD_BINARY_DIR="${CMAKE_BINARY_DIR}")
     gtest_discover_tests(test_${name} WORKING_DIRECTORY ${SD_ROOT} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
   endif()
@@ -17,15 +18,34 @@ sd_test(perception sd_perception)
 sd_test(rl sd_rl)
 sd_test(experiments sd_experiments)
 add_dependencies(test_experiments sumodrive)
+target_compile_definitions(test_experiments PRIVATE SD_CMAKE_COMMAND="${CMAKE_COMMAND}")
+
+# The layering guard: each probe includes a header of a folder its library may not see, and
+# must fail to compile; the control includes an allowed one and must compile (so a failure
+# means the include, nothing else). Built only by these tests.
+function(sd_layering_probe name lib)
+  add_library(layering_${name} OBJECT EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/layering/${name}.cpp)
+  target_link_libraries(layering_${name} PRIVATE ${lib})
+  add_test(NAME Layering.${name}
+           COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target layering_${name})
+  set_tests_properties(Layering.${name} PROPERTIES TIMEOUT 300 ${ARGN})
+endfunction()
+sd_layering_probe(core_includes_rl sd_core WILL_FAIL TRUE)
+sd_layering_probe(render_includes_perception sd_render WILL_FAIL TRUE)
+sd_layering_probe(sumo_bridge_includes_render sd_sumo_bridge WILL_FAIL TRUE)
+sd_layering_probe(render_includes_core sd_render)
 
 # Google Benchmark targets (not run by CTest): build/tests/bench_*
 if(SUMODRIVE_BENCH)
   find_package(benchmark REQUIRED)
   add_executable(bench_bev ${CMAKE_CURRENT_SOURCE_DIR}/bench/bev_bench.cpp)
   target_link_libraries(bench_bev PRIVATE sd_render benchmark::benchmark_main)
+  target_include_directories(bench_bev PRIVATE ${SD_ROOT})
   add_executable(bench_env ${CMAKE_CURRENT_SOURCE_DIR}/bench/env_bench.cpp)
   target_link_libraries(bench_env PRIVATE sd_rl benchmark::benchmark_main)
+  target_include_directories(bench_env PRIVATE ${SD_ROOT})
   target_compile_definitions(bench_env PRIVATE SD_SOURCE_DIR="${SD_ROOT}")
   add_executable(bench_perception ${CMAKE_CURRENT_SOURCE_DIR}/bench/perception_bench.cpp)
   target_link_libraries(bench_perception PRIVATE sd_perception benchmark::benchmark_main)
+  target_include_directories(bench_perception PRIVATE ${SD_ROOT})
 endif()

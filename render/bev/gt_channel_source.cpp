@@ -3,23 +3,28 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "core/config_error.hpp"
 
 namespace sd {
 namespace {
 
-struct KeyPlanes {
-  const char* key;
-  int first, count;
-};
-constexpr KeyPlanes kKeys[] = {
-    {"road", bev::kRoad, 1},
-    {"lane", bev::kLane, 1},
-    {"route", bev::kRoute, 1},
-    {"vehicles", bev::kVehicles, bev::kHistory},
-    {"pedestrians", bev::kPedestrians, bev::kHistory},
-    {"stop_zone", bev::kStopLines, bev::kHistory},
-};
+// The first plane of each key in the rasterizer's 15 (its count is the key's gt planes).
+int FirstPlane(ChannelKey key) {
+  switch (key) {
+    case ChannelKey::Road:
+      return bev::kRoad;
+    case ChannelKey::Lane:
+      return bev::kLane;
+    case ChannelKey::Route:
+      return bev::kRoute;
+    case ChannelKey::Vehicles:
+      return bev::kVehicles;
+    case ChannelKey::Pedestrians:
+      return bev::kPedestrians;
+    case ChannelKey::StopZone:
+      return bev::kStopLines;
+  }
+  return 0;
+}
 
 class GtSource final : public ChannelSource {
  public:
@@ -54,20 +59,15 @@ class GtSource final : public ChannelSource {
 
 }  // namespace
 
-std::unique_ptr<ChannelSource> MakeGtChannelSource(const std::string& key, const std::string& source_name,
+std::unique_ptr<ChannelSource> MakeGtChannelSource(ChannelKey key, SourceKind source,
                                                    std::shared_ptr<BevRasterizer> rasterizer) {
   if (!rasterizer) throw std::invalid_argument("MakeGtChannelSource: rasterizer is null");
-  for (const KeyPlanes& k : kKeys) {
-    if (key != k.key) continue;
-    const bool is_stop = key == "stop_zone";
-    if (source_name == "gt") return std::make_unique<GtSource>(key, k.first, k.count, false, std::move(rasterizer));
-    if (is_stop && source_name == "gt_binary")
-      return std::make_unique<GtSource>(key, k.first, k.count, true, std::move(rasterizer));
-    throw ConfigError("", key, "unknown ground-truth source '" + source_name + "' for channel '" + key + "'",
-                      is_stop ? "allowed: gt, gt_binary" : "allowed: gt");
-  }
-  throw ConfigError("", key, "unknown channel key '" + key + "'",
-                    "allowed: road, lane, route, vehicles, pedestrians, stop_zone");
+  const bool binary = source == SourceKind::GtBinary && key == ChannelKey::StopZone;
+  if (source != SourceKind::Gt && !binary)
+    throw std::invalid_argument(std::string("MakeGtChannelSource: '") + SourceKindName(source) +
+                                "' is not a ground-truth source of '" + ChannelKeyName(key) + "'");
+  return std::make_unique<GtSource>(ChannelKeyName(key), FirstPlane(key), SourcePlanes(key, source), binary,
+                                    std::move(rasterizer));
 }
 
 }  // namespace sd

@@ -123,7 +123,7 @@ void MeshBuilder::Prism(const Eigen::Vector3f& base, float r, float r_top, float
   if (r_top > 0 && cap)
     for (int i = 1; i + 1 < sides; ++i) {
       const Eigen::Vector3f top = base + Eigen::Vector3f(0, 0, height);
-      auto d = [&](int k) {
+      auto d = [&](int k) -> Eigen::Vector3f {  // a value: an Eigen expression would outlive its temporary
         const float a = 2.0f * static_cast<float>(kPi) * k / sides;
         return top + Eigen::Vector3f(std::cos(a), std::sin(a), 0) * r_top;
       };

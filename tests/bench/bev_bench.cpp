@@ -81,8 +81,7 @@ void BM_BevGtSources(benchmark::State& state) {
   Scene s;
   auto r = std::make_shared<BevRasterizer>(s.map);
   std::vector<std::unique_ptr<ChannelSource>> sources;
-  for (const char* k : {"road", "route", "lane", "vehicles", "pedestrians", "stop_zone"})
-    sources.push_back(MakeGtChannelSource(k, "gt", r));
+  for (ChannelKey k : AllChannelKeys()) sources.push_back(MakeGtChannelSource(k, SourceKind::Gt, r));
   std::vector<std::uint8_t> out(bev::kNumPlanes * 192 * 192);
   std::int64_t tick = 0;
   for (auto _ : state) {

@@ -33,7 +33,11 @@ struct Episode {
     route = BuildRoute(t.map, edges, "test");
     world.dt = 0.1;
     world.stop_lines.assign(t.map.stop_lines.size(), SignalState::Green);
-    monitor = std::make_unique<EpisodeMonitor>(t.map, std::move(config));
+    monitor = std::make_unique<EpisodeMonitor>(std::make_shared<const TownModel>(t.map), std::move(config));
+  }
+  // A new monitor over the map as edited since (the town model is read-only).
+  void Rebuild(MonitorConfig config) {
+    monitor = std::make_unique<EpisodeMonitor>(std::make_shared<const TownModel>(t.map), std::move(config));
   }
   void Place(double x, double y, double yaw, double speed) {
     world.ego.pose = {x, y, yaw};
@@ -164,6 +168,7 @@ TEST(EpisodeMonitor, EventsSayWhetherTheEgoStoodOnACrossing) {
   zebra.shape = {{60, -4}, {60, 4}};  // across lane A at x = 60, 4 m wide
   zebra.width = 4;
   ep.t.map.crossings.push_back(zebra);
+  ep.Rebuild(DefaultLeaderboardMonitors());
   ep.Reset(50);
   Actor ped;
   ped.uid = 3;

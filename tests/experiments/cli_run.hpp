@@ -17,8 +17,9 @@ struct RunResult {
   std::string output;  // stdout + stderr
 };
 
-inline RunResult Sumodrive(const std::string& args) {
-  const std::string cmd = std::string(SD_BINARY_DIR) + "/sumodrive " + args + " 2>&1";
+// Runs a shell command line; its stdout and stderr together.
+inline RunResult Shell(const std::string& command) {
+  const std::string cmd = command + " 2>&1";
   RunResult r;
   std::FILE* p = popen(cmd.c_str(), "r");
   std::array<char, 4096> buf{};
@@ -27,6 +28,8 @@ inline RunResult Sumodrive(const std::string& args) {
   r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   return r;
 }
+
+inline RunResult Sumodrive(const std::string& args) { return Shell(std::string(SD_BINARY_DIR) + "/sumodrive " + args); }
 
 inline fs::path TempDir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("sumodrive_cli_test_" + name);

@@ -35,8 +35,10 @@ TEST(Cli, SmokeScenarioDrivesWithoutCollision) {
     EXPECT_EQ(e["infractions"]["collision_pedestrian"].get<int>(), 0) << e.dump();
     EXPECT_EQ(e["end"], "completed");
     for (const char* k :
-         {"route", "seed", "driving_score", "route_completion", "infraction_score", "events", "sim_seconds", "steps"})
+         {"route", "seed", "driving_score", "route_completion", "infraction_score", "events", "sim_seconds",
+          "sumo_seconds", "steps"})
       EXPECT_TRUE(e.contains(k)) << k;
+    EXPECT_NEAR(e["sumo_seconds"].get<double>(), e["steps"].get<long>() * 0.1, 1e-6) << e.dump();
   }
   for (const char* k : {"config", "agent", "run", "aggregate", "per_seed"}) EXPECT_TRUE(s.contains(k)) << k;
   EXPECT_TRUE(s["run"].contains("git"));
@@ -51,6 +53,36 @@ TEST(Cli, SmokeScenarioDrivesWithoutCollision) {
   EXPECT_EQ(again.output.find("[1/2]"), std::string::npos) << again.output;
   std::ifstream in2(out / "summary.json");
   EXPECT_EQ(nlohmann::json::parse(in2)["episodes"].size(), 2u);
+}
+
+// dt reaches SUMO: at 0.05 s SUMO's own clock and the env's both read steps x 0.05, and the
+// smoke scenario still meets its expect: bound.
+TEST(Cli, SmokeScenarioAtAShorterTickRunsSumoAtThatTick) {
+  const fs::path d = TempDir("smoke_dt");
+  std::ifstream in(kSource + "/experiments/configs/smoke.yaml");
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  const fs::path cfg = Write(d / "smoke_dt.yaml", text + "dt: 0.05\n");
+  const RunResult r = Sumodrive("batch --quiet --config " + cfg.string() + " --out " + (d / "out").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream sin(d / "out" / "summary.json");
+  const nlohmann::json s = nlohmann::json::parse(sin);
+  ASSERT_EQ(s["episodes"].size(), 2u);
+  for (const auto& e : s["episodes"]) {
+    const double want = e["steps"].get<long>() * 0.05;
+    EXPECT_NEAR(e["sim_seconds"].get<double>(), want, 1e-6) << e.dump();
+    EXPECT_NEAR(e["sumo_seconds"].get<double>(), want, 1e-6) << e.dump();
+    EXPECT_EQ(e["end"], "completed") << e.dump();
+  }
+}
+
+TEST(Cli, UnknownObservationSourceExitsTwoNamingFileAndKey) {
+  const fs::path d = TempDir("obs_source");
+  const fs::path cfg = Write(d / "psychic.yaml", "network: town01\nobservation: {road: bogus}\n");
+  const RunResult r = Sumodrive("batch --config " + cfg.string() + " --out " + (d / "out").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("psychic.yaml"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("observation.road"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("gt, predicted, off"), std::string::npos) << r.output;
 }
 
 TEST(Cli, MissedExpectBoundExitsOne) {

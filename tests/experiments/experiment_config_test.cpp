@@ -46,8 +46,8 @@ TEST(ExperimentConfig, KeysLandInTheirStructs) {
   EXPECT_TRUE(c.autopilot.perturbation.enabled);  // on with its section
   EXPECT_DOUBLE_EQ(c.autopilot.perturbation.probability, 0.05);
   EXPECT_DOUBLE_EQ(c.autopilot.perturbation.steer_max, 0.3);
-  EXPECT_EQ(c.env.observation.sources.at("road"), "off");
-  EXPECT_EQ(c.env.observation.sources.at("stop_zone"), "gt_binary");
+  EXPECT_EQ(c.env.observation.sources.at(ChannelKey::Road), SourceKind::Off);
+  EXPECT_EQ(c.env.observation.sources.at(ChannelKey::StopZone), SourceKind::GtBinary);
   EXPECT_EQ(c.seeds, (std::vector<int>{3, 4}));
   ASSERT_EQ(c.expect.size(), 1u);
   EXPECT_TRUE(c.expect[0].has_min);
@@ -89,6 +89,33 @@ TEST(ExperimentConfig, BadValuesAreNamed) {
   EXPECT_EQ(error_of("network: town01\nexpect: {happiness: {min: 1}}\n"), "expect.happiness");
   EXPECT_EQ(error_of("network: town01\nseeds: []\n"), "seeds");
   EXPECT_EQ(error_of("network: town01\nautopilot: {time_gapp: 1}\n"), "autopilot.time_gapp");
+  EXPECT_EQ(error_of("network: town01\ndt: .nan\n"), "dt");
+  EXPECT_EQ(error_of("network: town01\ndt: 0.0333\n"), "dt");  // SUMO counts whole milliseconds
+}
+
+// Channel keys and sources are checked against the one table, with the file and key named.
+TEST(ExperimentConfig, ObservationSourcesAreCheckedWhereTheyAreRead) {
+  auto message_of = [](const std::string& text) {
+    const std::string file = WriteConfig("obs.yaml", text).string();
+    try {
+      LoadExperimentConfig(file);
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.file(), file);
+      return e.key() + ": " + e.what();
+    }
+    return std::string("accepted");
+  };
+  const std::string bogus = message_of("network: town01\nobservation: {road: bogus}\n");
+  EXPECT_EQ(bogus.rfind("observation.road: ", 0), 0u) << bogus;
+  EXPECT_NE(bogus.find("gt, predicted, off"), std::string::npos) << bogus;
+  EXPECT_EQ(message_of("network: town01\nobservation: {route: gt_binary}\n").rfind("observation.route: ", 0), 0u);
+  EXPECT_EQ(message_of("network: town01\nobservation: {wheels: gt}\n").rfind("observation.wheels: ", 0), 0u);
+  const ExperimentConfig c = LoadExperimentConfig(
+      WriteConfig("obs.yaml", "network: town01\nobservation: {stop_zone: measurement_binary, route: heatmap}\n")
+          .string());
+  EXPECT_EQ(c.env.observation.source(ChannelKey::StopZone), SourceKind::MeasurementBinary);
+  EXPECT_EQ(c.env.observation.source(ChannelKey::Route), SourceKind::Heatmap);
+  EXPECT_EQ(c.env.observation.source(ChannelKey::Road), SourceKind::Gt);
 }
 
 }  // namespace

@@ -79,6 +79,34 @@ TEST(Train, ResumeWithAnotherObservationIsRefusedWithTheDifference) {
   EXPECT_NE(r.output.find("11x48x48"), std::string::npos) << r.output;
 }
 
+// stop_zone: measurement_binary: no stop planes, a 7th measurement; the checkpoint records the
+// width, batch evaluates with it, and a config that asks this policy for stop planes is refused.
+TEST(Train, MeasurementBinaryTrainsEvaluatesAndRefusesAnotherWidth) {
+  const fs::path d = TempDir("train_measurement_binary");
+  std::ifstream in(kTiny);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  const fs::path cfg = Write(d / "mb.yaml", text + "observation: {stop_zone: measurement_binary}\n");
+  auto r = Sumodrive("train --quiet --config " + cfg.string() + " --out " + (d / "run").string() + " --updates 1");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream meta_in(d / "run" / "last.pt", std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(meta_in)), {});
+  EXPECT_NE(bytes.find("measurement_binary"), std::string::npos);  // the checkpoint records the source
+  const std::string eval = "scenario: {network: town01, routes: test, route_limit: 1}\n"
+                           "traffic: {vehicles: 5, pedestrians: 5}\nseeds: [0]\n";
+  const fs::path ok = Write(d / "eval.yaml", eval);
+  const std::string agent = " --agent ppo:" + (d / "run" / "last.pt").string();
+  r = Sumodrive("batch --quiet --config " + ok.string() + agent + " --out " + (d / "eval").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream sin(d / "eval" / "summary.json");
+  EXPECT_GT(nlohmann::json::parse(sin)["episodes"][0]["steps"].get<long>(), 0);
+  const fs::path other = Write(d / "other.yaml", eval + "observation: {stop_zone: gt_binary}\n");
+  r = Sumodrive("batch --quiet --config " + other.string() + agent + " --out " + (d / "eval2").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("observation.stop_zone"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("other.yaml"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(d / "eval2" / "summary.json"));
+}
+
 TEST(Train, ImitationLabelsComeFromTheWorkersAutopilotAndDecay) {
   const fs::path d = TempDir("train_imitation");
   std::ifstream in(kTiny);

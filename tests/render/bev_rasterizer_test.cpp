@@ -317,7 +317,7 @@ TEST(BevRasterizer, RedLightAffectedForGtBinary) {
   Route route = test::StraightRoute({0, 0}, 0, 60);
   route.stops.push_back({sl, 30.0});
   auto r = std::make_shared<BevRasterizer>(map);
-  auto src = MakeGtChannelSource("stop_zone", "gt_binary", r);
+  auto src = MakeGtChannelSource(ChannelKey::StopZone, SourceKind::GtBinary, r);
   ASSERT_EQ(src->num_planes(), 4);
   std::vector<std::uint8_t> planes(4 * kP);
   WorldState w;
@@ -344,36 +344,26 @@ TEST(BevRasterizer, RedLightAffectedForGtBinary) {
 TEST(GtChannelSource, FactoryKeysPlanesAndErrors) {
   const RoadMap map = test::StraightRoad();
   auto r = std::make_shared<BevRasterizer>(map);
-  const std::pair<const char*, int> keys[] = {{"road", 1},     {"lane", 1},        {"route", 1},
-                                              {"vehicles", 4}, {"pedestrians", 4}, {"stop_zone", 4}};
+  const std::pair<ChannelKey, int> keys[] = {{ChannelKey::Road, 1},        {ChannelKey::Lane, 1},
+                                             {ChannelKey::Route, 1},       {ChannelKey::Vehicles, 4},
+                                             {ChannelKey::Pedestrians, 4}, {ChannelKey::StopZone, 4}};
   for (auto [k, n] : keys) {
-    auto s = MakeGtChannelSource(k, "gt", r);
-    EXPECT_EQ(s->key(), k);
+    auto s = MakeGtChannelSource(k, SourceKind::Gt, r);
+    EXPECT_EQ(s->key(), ChannelKeyName(k));
     EXPECT_EQ(s->num_planes(), n);
   }
-  try {
-    MakeGtChannelSource("cars", "gt", r);
-    FAIL();
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.key(), "cars");
-    EXPECT_NE(std::string(e.what()).find("vehicles"), std::string::npos);
-  }
-  try {
-    MakeGtChannelSource("road", "gt_binary", r);
-    FAIL();
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.key(), "road");
-    EXPECT_NE(std::string(e.what()).find("gt"), std::string::npos);
-  }
-  EXPECT_THROW(MakeGtChannelSource("stop_zone", "predicted", r), ConfigError);
+  // Only gt, and gt_binary for stop_zone, are ground-truth sources.
+  EXPECT_EQ(MakeGtChannelSource(ChannelKey::StopZone, SourceKind::GtBinary, r)->num_planes(), 4);
+  EXPECT_THROW(MakeGtChannelSource(ChannelKey::Road, SourceKind::GtBinary, r), std::invalid_argument);
+  EXPECT_THROW(MakeGtChannelSource(ChannelKey::StopZone, SourceKind::Predicted, r), std::invalid_argument);
+  EXPECT_THROW(MakeGtChannelSource(ChannelKey::Road, SourceKind::Gt, nullptr), std::invalid_argument);
 }
 
 TEST(GtChannelSource, SourcesCopyTheSharedRender) {
   const RoadMap map = test::StraightRoad();
   auto r = std::make_shared<BevRasterizer>(map);
-  const char* keys[] = {"road", "route", "lane", "vehicles", "pedestrians", "stop_zone"};
   std::vector<std::unique_ptr<ChannelSource>> sources;
-  for (const char* k : keys) sources.push_back(MakeGtChannelSource(k, "gt", r));
+  for (ChannelKey k : AllChannelKeys()) sources.push_back(MakeGtChannelSource(k, SourceKind::Gt, r));
   WorldState w;
   w.actors = {test::MakeActor(1, ActorKind::Vehicle, {10, -5}, 0.3, 4.5, 1.8),
               test::MakeActor(2, ActorKind::Pedestrian, {8, 5}, 0, 0.5, 0.5)};

@@ -169,9 +169,9 @@ TEST(DrivingEnv, ChannelSourcesComeFromConfig) {
   // A second env would need a second libsumo: use the libtraci backend.
   EnvConfig c = Config();
   c.traffic.backend = "libtraci";
-  c.observation.sources["road"] = "off";
-  c.observation.sources["lane"] = "off";
-  c.observation.sources["stop_zone"] = "gt_binary";
+  c.observation.sources[ChannelKey::Road] = SourceKind::Off;
+  c.observation.sources[ChannelKey::Lane] = SourceKind::Off;
+  c.observation.sources[ChannelKey::StopZone] = SourceKind::GtBinary;
   DrivingEnv env(c);
   const Route route = BuildRoute(env.map(), kEdges, "r");
   const Observation& obs = env.Reset(1, route);
@@ -184,8 +184,29 @@ TEST(DrivingEnv, ChannelSourcesComeFromConfig) {
   }
   EnvConfig bad = Config();
   bad.traffic.backend = "libtraci";
-  bad.observation.sources["route"] = "psychic";
-  EXPECT_THROW(DrivingEnv{bad}, ConfigError);
+  bad.observation.sources[ChannelKey::Route] = SourceKind::GtBinary;  // stop_zone only
+  try {
+    DrivingEnv refused(bad);
+    ADD_FAILURE() << "route: gt_binary was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("observation.route"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("gt, predicted, heatmap, off"), std::string::npos) << e.what();
+  }
+}
+
+TEST(DrivingEnv, MeasurementBinaryAddsTheRedLightAsASeventhMeasurement) {
+  EnvConfig c = Config();
+  c.traffic.backend = "libtraci";
+  c.observation.sources[ChannelKey::StopZone] = SourceKind::MeasurementBinary;
+  DrivingEnv env(c);
+  EXPECT_EQ(env.observation_channels(), 11);  // no stop planes
+  const Observation& obs = env.Reset(1, BuildRoute(env.map(), kEdges, "r"));
+  ASSERT_EQ(obs.measurements.size(), 7u);
+  for (int t = 0; t < 30; ++t) {
+    const StepResult r = env.Step({0.6, 0.0});
+    EXPECT_EQ(obs.measurements[6], r.info.affected_by_red_light ? 1.f : 0.f) << "tick " << t;
+    if (r.terminated || r.truncated) break;
+  }
 }
 
 }  // namespace

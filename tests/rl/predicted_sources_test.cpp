@@ -114,14 +114,16 @@ EnvConfig Config(bool cameras) {
 // so the refusals below start no SUMO.
 class MapOnlySim final : public TrafficSim {
  public:
-  const RoadMap& map() const override {
-    static const RoadMap m = ReadSumoNet(kTown01);
-    return m;
+  const RoadMap& map() const override { return town()->map; }
+  std::shared_ptr<const TownModel> town() const override {
+    static const auto t = std::make_shared<const TownModel>(ReadSumoNet(kTown01));
+    return t;
   }
   const char* backend_name() const override { return "map-only"; }
   void Reset(std::uint64_t, const Route&, const EgoState&) override {}
   void SetEgo(const EgoState&, double) override {}
   void Step() override {}
+  double SimSeconds() override { return 0; }
   void Read(WorldState&) override {}
   void SetPopulation(int, int) override {}
   void Population(int* v, int* p) override { *v = *p = 0; }
@@ -148,8 +150,10 @@ bool Constant(const std::uint8_t* p, int n) {
 TEST(PredictedSources, FillEveryChannelFromTheModels) {
   EnvConfig c = Config(true);
   c.observation.perception.bev_model = TinyCheckpoints().bev_four;
-  for (const char* key : {"road", "lane", "vehicles", "pedestrians", "route"}) c.observation.sources[key] = "predicted";
-  c.observation.sources["stop_zone"] = "predicted_binary";
+  for (ChannelKey key : {ChannelKey::Road, ChannelKey::Lane, ChannelKey::Vehicles, ChannelKey::Pedestrians,
+                         ChannelKey::Route})
+    c.observation.sources[key] = SourceKind::Predicted;
+  c.observation.sources[ChannelKey::StopZone] = SourceKind::PredictedBinary;
   DrivingEnv env(c);
   ASSERT_NE(env.perception(), nullptr);
   EXPECT_TRUE(env.perception()->route_input_predicted());
@@ -202,7 +206,7 @@ TEST(PredictedSources, FillEveryChannelFromTheModels) {
 
 TEST(PredictedSources, HeatmapPeaksAtTheNextTarget) {
   EnvConfig c = Config(false);  // the heatmap needs no camera
-  c.observation.sources["route"] = "heatmap";
+  c.observation.sources[ChannelKey::Route] = SourceKind::Heatmap;
   c.observation.perception.heatmap_sigma_m = 2.0;
   DrivingEnv env(c);
   EXPECT_EQ(env.observation_channels(), 15);  // the GT channels and the heatmap
@@ -248,7 +252,7 @@ TEST(PredictedSources, HeatmapPeaksAtTheNextTarget) {
 
 TEST(PredictedSources, RouteModelReadsGtPlanesWhenRoadAndLaneAreNotPredicted) {
   EnvConfig c = Config(false);  // no cameras: the route model reads the privileged road and lane
-  c.observation.sources["route"] = "predicted";
+  c.observation.sources[ChannelKey::Route] = SourceKind::Predicted;
   DrivingEnv env(c);
   ASSERT_NE(env.perception(), nullptr);
   EXPECT_FALSE(env.perception()->route_input_predicted());
@@ -258,7 +262,7 @@ TEST(PredictedSources, RouteModelReadsGtPlanesWhenRoadAndLaneAreNotPredicted) {
     if (t > 0) env.Step({0.5, 0.0});
     EXPECT_TRUE(Binary(obs.bev.data() + kPlane, kPlane)) << "tick " << t;
   }
-  c.observation.sources["route"] = "off";
+  c.observation.sources[ChannelKey::Route] = SourceKind::Off;
   DrivingEnv gt_only(c, std::make_unique<MapOnlySim>());
   EXPECT_EQ(gt_only.perception(), nullptr);  // no predicted source, no models loaded
 }
@@ -270,37 +274,37 @@ TEST(PredictedSources, RefuseWhatTheStackCannotServe) {
     for (const char* p : parts) EXPECT_NE(msg.find(p), std::string::npos) << msg << "\n  (expected '" << p << "')";
   };
   EnvConfig c = Config(true);
-  c.observation.sources["vehicles"] = "predicted";  // the static model has no vehicle class
+  c.observation.sources[ChannelKey::Vehicles] = SourceKind::Predicted;  // the static model has no vehicle class
   expect(c, {"observation.vehicles", "vehicle", "four-class"});
 
   c = Config(false);
-  c.observation.sources["road"] = "predicted";
+  c.observation.sources[ChannelKey::Road] = SourceKind::Predicted;
   expect(c, {"observation.road", "predicted needs the cameras", "set cameras.enabled: true"});
   c = Config(false);
-  c.observation.sources["stop_zone"] = "predicted_binary";
+  c.observation.sources[ChannelKey::StopZone] = SourceKind::PredictedBinary;
   expect(c, {"observation.stop_zone", "cameras.enabled: true"});
 
   c = Config(true);
-  c.observation.sources["lane"] = "predicted";
+  c.observation.sources[ChannelKey::Lane] = SourceKind::Predicted;
   c.observation.perception.bev_model = TinyCheckpoints().bev_other_rig;
   expect(c, {"observation.lane", "camera rig", "yaw_deg"});
 
   c = Config(true);
-  c.observation.sources["road"] = "predicted";
+  c.observation.sources[ChannelKey::Road] = SourceKind::Predicted;
   c.observation.perception.bev_model = "/nonexistent/bev.pt";
   expect(c, {"observation.road", "/nonexistent/bev.pt", "observation.models.bev"});
 
   c = Config(true);
-  c.observation.sources["road"] = "heatmap";
+  c.observation.sources[ChannelKey::Road] = SourceKind::Heatmap;
   expect(c, {"observation.road", "allowed: gt, predicted, off"});
   c = Config(true);
-  c.observation.sources["route"] = "psychic";
+  c.observation.sources[ChannelKey::Route] = SourceKind::PredictedBinary;
   expect(c, {"observation.route", "gt, predicted, heatmap, off"});
   c = Config(true);
-  c.observation.sources["stop_zone"] = "predicted";
+  c.observation.sources[ChannelKey::StopZone] = SourceKind::Predicted;
   expect(c, {"observation.stop_zone", "predicted_binary"});
 
-  // The factory names the key for combinations the env would not pass either.
+  // The factory refuses pairs that are not predicted sources (the env never passes them).
   PerceptionInputs in;
   GnssReading g;
   ImuReading imu;
@@ -314,8 +318,8 @@ TEST(PredictedSources, RefuseWhatTheStackCannotServe) {
   in.map = &sim.map();
   const PerceptionConfig defaults;
   auto stack = std::make_shared<PerceptionStack>(defaults, std::move(in));
-  EXPECT_THROW(MakePredictedChannelSource("lane", "heatmap", stack), ConfigError);
-  EXPECT_THROW(MakePredictedChannelSource("wheels", "predicted", stack), ConfigError);
+  EXPECT_THROW(MakePredictedChannelSource(ChannelKey::Lane, SourceKind::Heatmap, stack), std::invalid_argument);
+  EXPECT_THROW(MakePredictedChannelSource(ChannelKey::Road, SourceKind::Gt, stack), std::invalid_argument);
 }
 
 TEST(PredictedSources, WarpMovesThePlaneWithTheEgo) {
@@ -374,20 +378,20 @@ TEST(PredictedSources, DISABLED_LatencyPerTick) {
   const std::string stop = shipped_or("stop.pt", "stop", json::object());
   struct Case {
     const char* name;
-    std::map<std::string, std::string> sources;
+    std::map<ChannelKey, SourceKind> sources;
     std::string bev;
     bool cameras;
   };
   const std::vector<Case> cases = {
       {"all gt (baseline)", {}, stat, true},
-      {"road+lane predicted (static BEV)", {{"road", "predicted"}, {"lane", "predicted"}}, stat, true},
+      {"road+lane predicted (static BEV)", {{ChannelKey::Road, SourceKind::Predicted}, {ChannelKey::Lane, SourceKind::Predicted}}, stat, true},
       {"road+lane+vehicles+pedestrians predicted (four-class BEV)",
-       {{"road", "predicted"}, {"lane", "predicted"}, {"vehicles", "predicted"}, {"pedestrians", "predicted"}},
+       {{ChannelKey::Road, SourceKind::Predicted}, {ChannelKey::Lane, SourceKind::Predicted}, {ChannelKey::Vehicles, SourceKind::Predicted}, {ChannelKey::Pedestrians, SourceKind::Predicted}},
        four,
        true},
-      {"route predicted (GT road/lane input)", {{"route", "predicted"}}, stat, true},
-      {"route heatmap", {{"route", "heatmap"}}, stat, true},
-      {"stop_zone predicted_binary", {{"stop_zone", "predicted_binary"}}, stat, true},
+      {"route predicted (GT road/lane input)", {{ChannelKey::Route, SourceKind::Predicted}}, stat, true},
+      {"route heatmap", {{ChannelKey::Route, SourceKind::Heatmap}}, stat, true},
+      {"stop_zone predicted_binary", {{ChannelKey::StopZone, SourceKind::PredictedBinary}}, stat, true},
   };
   for (const Case& k : cases) {
     EnvConfig c = Config(k.cameras);

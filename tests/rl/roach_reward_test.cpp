@@ -14,7 +14,7 @@ struct Tick {
   test::TMap t = test::MakeTMap();
   Route route = BuildRoute(t.map, {"A", "B"}, "r");
   WorldState world;
-  EpisodeMonitor monitor{t.map, DefaultTrainingMonitors()};
+  EpisodeMonitor monitor{std::make_shared<const TownModel>(t.map), DefaultTrainingMonitors()};
   LaneLocator roads{t.map};
   Tick(double x, double y, double yaw, double speed) {
     world.stop_lines.assign(t.map.stop_lines.size(), SignalState::Green);

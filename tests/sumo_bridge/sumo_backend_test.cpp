@@ -96,6 +96,31 @@ TEST(SumoBackend, LibsumoAndLibtraciGiveTheSameEpisode) {
   EXPECT_EQ(a.max_vehicles, b.max_vehicles);
 }
 
+// SUMO's clock advances by the configured tick, and the densities are still held once a second.
+TEST(SumoBackend, SumoStepsAsLongAsTheTick) {
+  for (double dt : {0.05, 0.1}) {
+    TrafficConfig c = Busy("libsumo");
+    c.dt = dt;
+    auto sim = MakeTrafficSim(kTown01, c);
+    Route route = BuildRoute(sim->map(), kRouteEdges, "t");
+    EgoState ego;
+    const RouteWaypoint& w = route.waypoints[5];
+    ego.pose = {w.position.x(), w.position.y(), w.yaw};
+    sim->Reset(4, route, ego);
+    EXPECT_DOUBLE_EQ(sim->SimSeconds(), 0.0);
+    const int ticks = static_cast<int>(std::lround(12.0 / dt));  // 12 s
+    int vehicles = 0, pedestrians = 0;
+    for (int t = 0; t < ticks; ++t) {
+      sim->SetEgo(ego, 5);
+      sim->Step();
+      EXPECT_NEAR(sim->SimSeconds(), (t + 1) * dt, 1e-9) << "dt " << dt << ", tick " << t + 1;
+    }
+    sim->Population(&vehicles, &pedestrians);
+    EXPECT_GE(vehicles, 36) << "dt " << dt;  // 40 kept alive, a few may be waiting to enter
+    EXPECT_GE(pedestrians, 36) << "dt " << dt;
+  }
+}
+
 TEST(SumoBackend, SameSeedSameEpisodeDifferentSeedDifferent) {
   auto sim = MakeTrafficSim(kTown01, Busy("libsumo"));
   const EpisodeTrace a = RunEpisode(*sim, 11, 150, 4.0);
