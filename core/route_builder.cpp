@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "core/config_error.hpp"
 
@@ -14,7 +17,7 @@ struct Piece {
   int lane;
 };
 
-// The connection of `from_lane` whose target lane lies on `to_edge`, -1 if none.
+// The connection of `from_lane` that leads to `to_lane`, nullptr if none.
 const Connection* FindLink(const RoadMap& map, int from_lane, int to_lane) {
   for (const Connection& c : map.lanes[from_lane].out)
     if (c.to_lane == to_lane) return &c;
@@ -42,199 +45,318 @@ void Append(std::vector<Piece>& pieces, Polyline line, int lane) {
   if (line.size() >= 2) pieces.push_back({std::move(line), lane});
 }
 
+// One BuildRoute call as its steps; each step fills the members the next one reads.
+class RouteAssembler {
+ public:
+  RouteAssembler(const RoadMap& map, const std::vector<std::string>& edge_ids, const std::string& name,
+                 const RouteBuildOptions& opt, const std::string& where)
+      : map_(map), edge_ids_(edge_ids), name_(name), opt_(opt), where_(where), n_(edge_ids.size()) {}
+
+  Route Build();
+
+ private:
+  [[noreturn]] void Fail(const std::string& problem, const std::string& hint = "") const {
+    throw ConfigError(where_, "route " + name_, problem, hint);
+  }
+  // Input checks.
+  void ResolveEdges();
+  void RejectRepeatedEdges() const;
+  void CollectDrivableLanes();
+  // Lane choice: dynamic programme over (edge, entry lane) -> (exit lane), cost = lane changes.
+  void ChooseLanes();
+  void InitLaneCosts();
+  void RelaxWithinEdge(std::size_t i);
+  bool RelaxIntoNextEdge(std::size_t i);
+  void Backtrack();
+  // Geometry.
+  void BuildPieces();
+  void AppendEdgePiece(std::size_t i);
+  void AppendJunctionPieces(std::size_t i);
+  void JoinPieces();
+  void ResampleWaypoints();
+  void AddStops();
+  // GNSS targets.
+  void AddTargets();
+  void AddTarget(std::vector<GnssTarget>& targets, double s, RouteCommand cmd) const;
+  void AddJunctionTargets(std::vector<GnssTarget>& targets, std::size_t k) const;
+  void FillTargetGaps(const std::vector<GnssTarget>& targets);
+
+  const RoadMap& map_;
+  const std::vector<std::string>& edge_ids_;
+  const std::string& name_;
+  const RouteBuildOptions& opt_;
+  const std::string& where_;
+  const std::size_t n_;  // number of edges
+  Route route_;
+  std::vector<std::vector<int>> lanes_;  // drivable lanes per edge
+  // Per edge i and lane index into lanes_[i]: lane changes needed to enter / leave edge i
+  // on that lane; the entry lane an exit comes from, the previous edge's exit an entry comes from.
+  std::vector<std::vector<double>> entry_cost_, exit_cost_;
+  std::vector<std::vector<int>> exit_from_, entry_from_;
+  std::vector<int> entry_, exit_;  // chosen entry and exit lane per edge (index into lanes_[i])
+  std::vector<Piece> pieces_;
+  std::vector<std::pair<std::size_t, const Connection*>> links_;  // piece index after which a link starts
+  Polyline all_;                                                  // the joined pieces
+  std::vector<int> seg_lane_;                                     // lane of segment k (all_[k] -> all_[k+1])
+  std::vector<double> piece_end_s_;                               // m of the joined line at the end of each piece
+};
+
+Route RouteAssembler::Build() {
+  route_.name = name_;
+  route_.edges = edge_ids_;
+  if (edge_ids_.empty()) Fail("route has no edges");
+  ResolveEdges();
+  RejectRepeatedEdges();
+  CollectDrivableLanes();
+  ChooseLanes();
+  BuildPieces();
+  JoinPieces();
+  ResampleWaypoints();
+  AddStops();
+  AddTargets();
+  return std::move(route_);
+}
+
+void RouteAssembler::ResolveEdges() {
+  for (const std::string& id : edge_ids_) {
+    const int e = map_.FindEdge(id);
+    if (e < 0)
+      Fail("edge '" + id + "' is not in the network " + map_.source_file,
+           "check the route's edge ids against the .net.xml");
+    route_.edge_indices.push_back(e);
+  }
+}
+
+void RouteAssembler::RejectRepeatedEdges() const {
+  for (std::size_t i = 0; i + 1 < n_; ++i)
+    for (std::size_t j = i + 1; j < n_; ++j)
+      if (route_.edge_indices[i] == route_.edge_indices[j])
+        Fail("edge '" + edge_ids_[i] + "' appears twice", "split the route so that no edge is driven twice");
+}
+
+void RouteAssembler::CollectDrivableLanes() {
+  lanes_.resize(n_);
+  for (std::size_t i = 0; i < n_; ++i) {
+    for (int l : map_.edges[route_.edge_indices[i]].lanes)
+      if (map_.lanes[l].drivable) lanes_[i].push_back(l);
+    if (lanes_[i].empty())
+      Fail("edge '" + edge_ids_[i] + "' has no lane for cars", "routes may use only edges that allow passenger cars");
+  }
+}
+
+void RouteAssembler::ChooseLanes() {
+  InitLaneCosts();
+  for (std::size_t i = 0; i < n_; ++i) {
+    RelaxWithinEdge(i);
+    if (i + 1 == n_) break;
+    if (!RelaxIntoNextEdge(i))
+      Fail("edges '" + edge_ids_[i] + "' and '" + edge_ids_[i + 1] + "' do not connect",
+           "consecutive route edges must be joined by a junction connection for cars");
+  }
+  Backtrack();
+}
+
+void RouteAssembler::InitLaneCosts() {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  entry_cost_.resize(n_);
+  exit_cost_.resize(n_);
+  exit_from_.resize(n_);
+  entry_from_.resize(n_);
+  for (std::size_t i = 0; i < n_; ++i) {
+    entry_cost_[i].assign(lanes_[i].size(), kInf);
+    exit_cost_[i].assign(lanes_[i].size(), kInf);
+    exit_from_[i].assign(lanes_[i].size(), -1);
+    entry_from_[i].assign(lanes_[i].size(), -1);
+  }
+  for (std::size_t a = 0; a < lanes_[0].size(); ++a) entry_cost_[0][a] = 0.01 * a;  // prefer right
+}
+
+// Exit lane b of edge i from its best entry lane a: one unit of cost per lane changed.
+void RouteAssembler::RelaxWithinEdge(std::size_t i) {
+  for (std::size_t b = 0; b < lanes_[i].size(); ++b)
+    for (std::size_t a = 0; a < lanes_[i].size(); ++a) {
+      const double c = entry_cost_[i][a] + std::abs(static_cast<double>(a) - static_cast<double>(b));
+      if (c < exit_cost_[i][b]) {
+        exit_cost_[i][b] = c;
+        exit_from_[i][b] = static_cast<int>(a);
+      }
+    }
+}
+
+// Entry lanes of edge i + 1 reached through a connection from a reachable exit lane of
+// edge i; false when there is none.
+bool RouteAssembler::RelaxIntoNextEdge(std::size_t i) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  bool any = false;
+  for (std::size_t b = 0; b < lanes_[i].size(); ++b) {
+    if (exit_cost_[i][b] == kInf) continue;
+    for (std::size_t c = 0; c < lanes_[i + 1].size(); ++c)
+      if (FindLink(map_, lanes_[i][b], lanes_[i + 1][c]) && exit_cost_[i][b] < entry_cost_[i + 1][c]) {
+        entry_cost_[i + 1][c] = exit_cost_[i][b];
+        entry_from_[i + 1][c] = static_cast<int>(b);
+        any = true;
+      }
+  }
+  return any;
+}
+
+void RouteAssembler::Backtrack() {
+  entry_.resize(n_);
+  exit_.resize(n_);
+  const std::vector<double>& last = exit_cost_[n_ - 1];
+  int b = static_cast<int>(std::min_element(last.begin(), last.end()) - last.begin());
+  for (std::size_t k = n_; k-- > 0;) {
+    exit_[k] = b;
+    entry_[k] = exit_from_[k][b];
+    if (k > 0) b = entry_from_[k][entry_[k]];
+  }
+}
+
+// Geometry pieces: lane (with blended lane change), then the junction's internal lanes.
+void RouteAssembler::BuildPieces() {
+  for (std::size_t i = 0; i < n_; ++i) {
+    AppendEdgePiece(i);
+    if (i + 1 == n_) break;
+    AppendJunctionPieces(i);
+  }
+}
+
+void RouteAssembler::AppendEdgePiece(std::size_t i) {
+  const Lane& la = map_.lanes[lanes_[i][entry_[i]]];
+  const Lane& lb = map_.lanes[lanes_[i][exit_[i]]];
+  if (entry_[i] == exit_[i] || la.length < opt_.lane_change_min)
+    Append(pieces_, (entry_[i] == exit_[i] ? la : lb).shape, lanes_[i][exit_[i]]);
+  else
+    Append(pieces_, BlendLanes(la.shape, lb.shape, opt_.waypoint_spacing), lanes_[i][exit_[i]]);
+}
+
+// The link from edge i's exit lane to edge i + 1's entry lane and its internal lanes.
+void RouteAssembler::AppendJunctionPieces(std::size_t i) {
+  const int from = lanes_[i][exit_[i]], to = lanes_[i + 1][entry_[i + 1]];
+  const Connection* link = FindLink(map_, from, to);
+  links_.emplace_back(pieces_.size(), link);
+  int via = link->via_lane;
+  for (int guard = 0; via >= 0 && guard < 8; ++guard) {
+    Append(pieces_, map_.lanes[via].shape, via);
+    int next = -1;
+    for (const Connection& c : map_.lanes[via].out)
+      if (c.to_lane == to) next = c.via_lane;
+    via = next;
+  }
+}
+
+// Concatenates the pieces, dropping duplicate joints.
+void RouteAssembler::JoinPieces() {
+  for (const Piece& p : pieces_) {
+    for (std::size_t k = 0; k < p.line.size(); ++k) {
+      if (!all_.empty() && (p.line[k] - all_.back()).norm() < 1e-3) continue;
+      if (!all_.empty()) seg_lane_.push_back(p.lane);
+      all_.push_back(p.line[k]);
+    }
+    piece_end_s_.push_back(PolylineLength(all_));
+  }
+  if (all_.size() < 2) Fail("route geometry is empty");
+}
+
+// Dense waypoints every `spacing` metres, plus the route's exact end when the last step
+// falls short of it.
+void RouteAssembler::ResampleWaypoints() {
+  const std::vector<double> cum = CumulativeLength(all_);
+  route_.length = cum.back();
+  int count = std::max(2, static_cast<int>(std::floor(route_.length / opt_.waypoint_spacing)) + 1);
+  if (route_.length - (count - 1) * opt_.waypoint_spacing > 0.05 * opt_.waypoint_spacing) ++count;
+  std::size_t seg = 0;
+  for (int k = 0; k < count; ++k) {
+    const double s = std::min(route_.length, k * opt_.waypoint_spacing);
+    while (seg + 2 < all_.size() && cum[seg + 1] < s) ++seg;
+    RouteWaypoint w;
+    const Pose2 pose = PoseAtArcLength(all_, s);
+    w.position = pose.position();
+    w.yaw = pose.yaw;
+    w.s = s;
+    w.lane = seg_lane_[std::min(seg, seg_lane_.size() - 1)];
+    w.speed_limit = map_.lanes[w.lane].speed_limit;
+    route_.waypoints.push_back(w);
+  }
+}
+
+// Stop lines the route crosses (signals and stop signs) at the end of the lane piece.
+void RouteAssembler::AddStops() {
+  for (const auto& [piece_idx, link] : links_)
+    if (link->stop_line >= 0) route_.stops.push_back({link->stop_line, piece_end_s_[piece_idx - 1]});
+}
+
+// GNSS targets: at every turn (entry and exit of the junction) and every target_spacing m.
+void RouteAssembler::AddTargets() {
+  std::vector<GnssTarget> targets;
+  AddTarget(targets, 0, RouteCommand::LaneFollow);
+  for (std::size_t k = 0; k < links_.size(); ++k) AddJunctionTargets(targets, k);
+  AddTarget(targets, route_.length, RouteCommand::LaneFollow);
+  std::sort(targets.begin(), targets.end(), [](const GnssTarget& a, const GnssTarget& b) { return a.s < b.s; });
+  FillTargetGaps(targets);
+}
+
+void RouteAssembler::AddTarget(std::vector<GnssTarget>& targets, double s, RouteCommand cmd) const {
+  const Pose2 p = PoseAtArcLength(all_, std::clamp(s, 0.0, route_.length));
+  GnssTarget t;
+  t.position = p.position();
+  t.s = std::clamp(s, 0.0, route_.length);
+  t.command = cmd;
+  if (map_.geo.valid()) t.geo = map_.geo.ToGeo(t.position);
+  targets.push_back(t);
+}
+
+// Targets of link k: a turn gets its command at the junction's entry and LaneFollow at its
+// exit; going straight through a junction gets Straight at the entry.
+void RouteAssembler::AddJunctionTargets(std::vector<GnssTarget>& targets, std::size_t k) const {
+  const Connection* link = links_[k].second;
+  const std::size_t before = links_[k].first;  // pieces [0, before) precede the junction
+  const double s_in = piece_end_s_[before - 1];
+  // The junction ends where the next non-internal piece starts.
+  std::size_t after = before;
+  while (after < pieces_.size() && map_.lanes[pieces_[after].lane].internal) ++after;
+  const double s_out = after > 0 ? piece_end_s_[after - 1] : s_in;
+  const bool turn = link->dir == TurnDir::Left || link->dir == TurnDir::Right || link->dir == TurnDir::PartLeft ||
+                    link->dir == TurnDir::PartRight || link->dir == TurnDir::UTurn;
+  if (turn) {
+    const RouteCommand cmd =
+        (link->dir == TurnDir::Right || link->dir == TurnDir::PartRight) ? RouteCommand::Right : RouteCommand::Left;
+    AddTarget(targets, s_in, cmd);
+    AddTarget(targets, s_out, RouteCommand::LaneFollow);
+  } else if (map_.lanes[link->to_lane].edge >= 0 && link->via_lane >= 0) {
+    AddTarget(targets, s_in, RouteCommand::Straight);
+  }
+}
+
+// Copies the sorted targets into the route, filling gaps longer than the spacing and
+// dropping near-duplicates.
+void RouteAssembler::FillTargetGaps(const std::vector<GnssTarget>& targets) {
+  for (const GnssTarget& t : targets) {
+    if (!route_.targets.empty()) {
+      const double gap = t.s - route_.targets.back().s;
+      if (gap < 1.0) continue;
+      const int extra = static_cast<int>(std::ceil(gap / opt_.target_spacing)) - 1;
+      const double s0 = route_.targets.back().s;
+      for (int j = 1; j <= extra; ++j) {
+        const double s = s0 + gap * j / (extra + 1);
+        const Pose2 p = PoseAtArcLength(all_, s);
+        GnssTarget f;
+        f.position = p.position();
+        f.s = s;
+        if (map_.geo.valid()) f.geo = map_.geo.ToGeo(f.position);
+        route_.targets.push_back(f);
+      }
+    }
+    route_.targets.push_back(t);
+  }
+}
+
 }  // namespace
 
 Route BuildRoute(const RoadMap& map, const std::vector<std::string>& edge_ids, const std::string& name,
                  const RouteBuildOptions& opt, const std::string& source) {
-  Route route;
-  route.name = name;
-  route.edges = edge_ids;
   const std::string where = source.empty() ? map.source_file : source;
-  if (edge_ids.empty()) throw ConfigError(where, "route " + name, "route has no edges");
-  for (const std::string& id : edge_ids) {
-    const int e = map.FindEdge(id);
-    if (e < 0)
-      throw ConfigError(where, "route " + name, "edge '" + id + "' is not in the network " + map.source_file,
-                        "check the route's edge ids against the .net.xml");
-    route.edge_indices.push_back(e);
-  }
-  const std::size_t n = route.edge_indices.size();
-  for (std::size_t i = 0; i + 1 < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j)
-      if (route.edge_indices[i] == route.edge_indices[j])
-        throw ConfigError(where, "route " + name, "edge '" + edge_ids[i] + "' appears twice",
-                          "split the route so that no edge is driven twice");
-
-  // Drivable lanes per edge.
-  std::vector<std::vector<int>> lanes(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int l : map.edges[route.edge_indices[i]].lanes)
-      if (map.lanes[l].drivable) lanes[i].push_back(l);
-    if (lanes[i].empty())
-      throw ConfigError(where, "route " + name, "edge '" + edge_ids[i] + "' has no lane for cars",
-                        "routes may use only edges that allow passenger cars");
-  }
-  // Dynamic programme over (edge, entry lane) -> (exit lane): cost = lane changes.
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  std::vector<std::vector<double>> entry_cost(n), exit_cost(n);
-  std::vector<std::vector<int>> exit_from(n), entry_from(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    entry_cost[i].assign(lanes[i].size(), kInf);
-    exit_cost[i].assign(lanes[i].size(), kInf);
-    exit_from[i].assign(lanes[i].size(), -1);
-    entry_from[i].assign(lanes[i].size(), -1);
-  }
-  for (std::size_t a = 0; a < lanes[0].size(); ++a) entry_cost[0][a] = 0.01 * a;  // prefer right
-  for (std::size_t i = 0; i < n; ++i) {
-    for (std::size_t b = 0; b < lanes[i].size(); ++b)
-      for (std::size_t a = 0; a < lanes[i].size(); ++a) {
-        const double c = entry_cost[i][a] + std::abs(static_cast<double>(a) - static_cast<double>(b));
-        if (c < exit_cost[i][b]) {
-          exit_cost[i][b] = c;
-          exit_from[i][b] = static_cast<int>(a);
-        }
-      }
-    if (i + 1 == n) break;
-    bool any = false;
-    for (std::size_t b = 0; b < lanes[i].size(); ++b) {
-      if (exit_cost[i][b] == kInf) continue;
-      for (std::size_t c = 0; c < lanes[i + 1].size(); ++c)
-        if (FindLink(map, lanes[i][b], lanes[i + 1][c]) && exit_cost[i][b] < entry_cost[i + 1][c]) {
-          entry_cost[i + 1][c] = exit_cost[i][b];
-          entry_from[i + 1][c] = static_cast<int>(b);
-          any = true;
-        }
-    }
-    if (!any)
-      throw ConfigError(where, "route " + name,
-                        "edges '" + edge_ids[i] + "' and '" + edge_ids[i + 1] + "' do not connect",
-                        "consecutive route edges must be joined by a junction connection for cars");
-  }
-  // Backtrack.
-  std::vector<int> entry(n), exit(n);
-  {
-    int b =
-        static_cast<int>(std::min_element(exit_cost[n - 1].begin(), exit_cost[n - 1].end()) - exit_cost[n - 1].begin());
-    for (std::size_t k = n; k-- > 0;) {
-      exit[k] = b;
-      entry[k] = exit_from[k][b];
-      if (k > 0) b = entry_from[k][entry[k]];
-    }
-  }
-
-  // Geometry pieces: lane (with blended lane change), then the junction's internal lanes.
-  std::vector<Piece> pieces;
-  std::vector<std::pair<std::size_t, const Connection*>> links;  // piece index after which a link starts
-  for (std::size_t i = 0; i < n; ++i) {
-    const Lane& la = map.lanes[lanes[i][entry[i]]];
-    const Lane& lb = map.lanes[lanes[i][exit[i]]];
-    if (entry[i] == exit[i] || la.length < opt.lane_change_min)
-      Append(pieces, (entry[i] == exit[i] ? la : lb).shape, lanes[i][exit[i]]);
-    else
-      Append(pieces, BlendLanes(la.shape, lb.shape, opt.waypoint_spacing), lanes[i][exit[i]]);
-    if (i + 1 == n) break;
-    const int from = lanes[i][exit[i]], to = lanes[i + 1][entry[i + 1]];
-    const Connection* link = FindLink(map, from, to);
-    links.emplace_back(pieces.size(), link);
-    int via = link->via_lane;
-    for (int guard = 0; via >= 0 && guard < 8; ++guard) {
-      Append(pieces, map.lanes[via].shape, via);
-      int next = -1;
-      for (const Connection& c : map.lanes[via].out)
-        if (c.to_lane == to) next = c.via_lane;
-      via = next;
-    }
-  }
-
-  // Concatenate, dropping duplicate joints, then resample to dense waypoints.
-  Polyline all;
-  std::vector<int> seg_lane;  // lane of segment k (all[k] -> all[k+1])
-  std::vector<double> piece_end_s;
-  for (const Piece& p : pieces) {
-    for (std::size_t k = 0; k < p.line.size(); ++k) {
-      if (!all.empty() && (p.line[k] - all.back()).norm() < 1e-3) continue;
-      if (!all.empty()) seg_lane.push_back(p.lane);
-      all.push_back(p.line[k]);
-    }
-    piece_end_s.push_back(PolylineLength(all));
-  }
-  if (all.size() < 2) throw ConfigError(where, "route " + name, "route geometry is empty");
-  const std::vector<double> cum = CumulativeLength(all);
-  route.length = cum.back();
-  // Every `spacing` metres, plus the route's exact end when the last step falls short of it.
-  int count = std::max(2, static_cast<int>(std::floor(route.length / opt.waypoint_spacing)) + 1);
-  if (route.length - (count - 1) * opt.waypoint_spacing > 0.05 * opt.waypoint_spacing) ++count;
-  std::size_t seg = 0;
-  for (int k = 0; k < count; ++k) {
-    const double s = std::min(route.length, k * opt.waypoint_spacing);
-    while (seg + 2 < all.size() && cum[seg + 1] < s) ++seg;
-    RouteWaypoint w;
-    const Pose2 pose = PoseAtArcLength(all, s);
-    w.position = pose.position();
-    w.yaw = pose.yaw;
-    w.s = s;
-    w.lane = seg_lane[std::min(seg, seg_lane.size() - 1)];
-    w.speed_limit = map.lanes[w.lane].speed_limit;
-    route.waypoints.push_back(w);
-  }
-
-  // Stop lines the route crosses (signals and stop signs) at the end of the lane piece.
-  for (const auto& [piece_idx, link] : links)
-    if (link->stop_line >= 0) route.stops.push_back({link->stop_line, piece_end_s[piece_idx - 1]});
-
-  // GNSS targets: at every turn (entry and exit of the junction) and every target_spacing m.
-  std::vector<GnssTarget> targets;
-  auto add_target = [&](double s, RouteCommand cmd) {
-    const Pose2 p = PoseAtArcLength(all, std::clamp(s, 0.0, route.length));
-    GnssTarget t;
-    t.position = p.position();
-    t.s = std::clamp(s, 0.0, route.length);
-    t.command = cmd;
-    if (map.geo.valid()) t.geo = map.geo.ToGeo(t.position);
-    targets.push_back(t);
-  };
-  add_target(0, RouteCommand::LaneFollow);
-  for (std::size_t k = 0; k < links.size(); ++k) {
-    const Connection* link = links[k].second;
-    const std::size_t before = links[k].first;  // pieces [0, before) precede the junction
-    const double s_in = piece_end_s[before - 1];
-    // The junction ends where the next non-internal piece starts.
-    std::size_t after = before;
-    while (after < pieces.size() && map.lanes[pieces[after].lane].internal) ++after;
-    const double s_out = after > 0 ? piece_end_s[after - 1] : s_in;
-    const bool turn = link->dir == TurnDir::Left || link->dir == TurnDir::Right || link->dir == TurnDir::PartLeft ||
-                      link->dir == TurnDir::PartRight || link->dir == TurnDir::UTurn;
-    if (turn) {
-      const RouteCommand cmd =
-          (link->dir == TurnDir::Right || link->dir == TurnDir::PartRight) ? RouteCommand::Right : RouteCommand::Left;
-      add_target(s_in, cmd);
-      add_target(s_out, RouteCommand::LaneFollow);
-    } else if (map.lanes[link->to_lane].edge >= 0 && link->via_lane >= 0) {
-      add_target(s_in, RouteCommand::Straight);
-    }
-  }
-  add_target(route.length, RouteCommand::LaneFollow);
-  std::sort(targets.begin(), targets.end(), [](const GnssTarget& a, const GnssTarget& b) { return a.s < b.s; });
-  // Fill gaps longer than the spacing, drop near-duplicates.
-  for (const GnssTarget& t : targets) {
-    if (!route.targets.empty()) {
-      const double gap = t.s - route.targets.back().s;
-      if (gap < 1.0) continue;
-      const int extra = static_cast<int>(std::ceil(gap / opt.target_spacing)) - 1;
-      const double s0 = route.targets.back().s;
-      for (int j = 1; j <= extra; ++j) {
-        const double s = s0 + gap * j / (extra + 1);
-        const Pose2 p = PoseAtArcLength(all, s);
-        GnssTarget f;
-        f.position = p.position();
-        f.s = s;
-        if (map.geo.valid()) f.geo = map.geo.ToGeo(f.position);
-        route.targets.push_back(f);
-      }
-    }
-    route.targets.push_back(t);
-  }
-  return route;
+  return RouteAssembler(map, edge_ids, name, opt, where).Build();
 }
 
 }  // namespace sd
