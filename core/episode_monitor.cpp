@@ -96,43 +96,61 @@ void EpisodeMonitor::CheckCollisions(const WorldState& world) {
 const EventList& EpisodeMonitor::Update(const WorldState& world) {
   tick_events_.clear();
   if (done()) return tick_events_;
-  const EgoState& ego = world.ego;
-  const RouteProgress& p = tracker_.Update(ego.pose);
-  const double half = 0.5 * ego.length;
-
+  const RouteProgress& p = tracker_.Update(world.ego.pose);
   CheckCollisions(world);
+  CheckStopLines(world, p);
+  CheckOutsideLanes(world);
+  if (CheckCompletion(world, p)) return tick_events_;
+  CheckDeviation(world, p);
+  CheckBlocked(world);
+  CheckTimeout(world);
+  return tick_events_;
+}
 
-  // Stop lines along the route: red lights (rear crosses) and stop signs (front crosses).
+// Stop lines along the route: red lights (rear crosses) and stop signs (front crosses).
+void EpisodeMonitor::CheckStopLines(const WorldState& world, const RouteProgress& p) {
+  const double half = 0.5 * world.ego.length;
   const bool near_route = p.distance() < 4.0;
   const double front_s = p.s + half, rear_s = p.s - half;
   while (near_route && next_stop_ < route_->stops.size()) {
     const RouteStop& stop = route_->stops[next_stop_];
     const StopLine& line = map_.stop_lines[stop.stop_line];
-    if (line.control == LinkControl::Signal) {
-      if (rear_s < stop.s) break;
-      if (prev_rear_s_ < stop.s && world.stop_lines[stop.stop_line] == SignalState::Red) {
-        Emit(EventType::RedLight, world);
-        if (config_.end_on_red_light) end_ = EpisodeEnd::RedLight;
-      }
-    } else {
-      if (front_s < stop.s) {
-        if (front_s > stop.s - config_.stop_zone_length) stop_min_speed_ = std::min(stop_min_speed_, ego.speed());
-        break;
-      }
-      if (stop_min_speed_ >= config_.stop_speed) {
-        Emit(EventType::StopSign, world);
-        if (config_.end_on_stop_sign) end_ = EpisodeEnd::StopSign;
-      }
-      stop_min_speed_ = 1e9;
-    }
+    const bool crossed =
+        line.control == LinkControl::Signal ? CheckSignal(world, stop, rear_s) : CheckStopSign(world, stop, front_s);
+    if (!crossed) break;
     ++next_stop_;
   }
   if (near_route) {
     prev_rear_s_ = rear_s;
     prev_front_s_ = front_s;
   }
+}
 
-  // Outside lanes (distance-weighted, CARLA's OutsideRouteLanesTest).
+bool EpisodeMonitor::CheckSignal(const WorldState& world, const RouteStop& stop, double rear_s) {
+  if (rear_s < stop.s) return false;
+  if (prev_rear_s_ < stop.s && world.stop_lines[stop.stop_line] == SignalState::Red) {
+    Emit(EventType::RedLight, world);
+    if (config_.end_on_red_light) end_ = EpisodeEnd::RedLight;
+  }
+  return true;
+}
+
+bool EpisodeMonitor::CheckStopSign(const WorldState& world, const RouteStop& stop, double front_s) {
+  if (front_s < stop.s) {
+    if (front_s > stop.s - config_.stop_zone_length) stop_min_speed_ = std::min(stop_min_speed_, world.ego.speed());
+    return false;
+  }
+  if (stop_min_speed_ >= config_.stop_speed) {
+    Emit(EventType::StopSign, world);
+    if (config_.end_on_stop_sign) end_ = EpisodeEnd::StopSign;
+  }
+  stop_min_speed_ = 1e9;
+  return true;
+}
+
+// Outside lanes (distance-weighted, CARLA's OutsideRouteLanesTest).
+void EpisodeMonitor::CheckOutsideLanes(const WorldState& world) {
+  const EgoState& ego = world.ego;
   const double moved = (ego.pose.position() - prev_pos_).norm();
   prev_pos_ = ego.pose.position();
   const bool on_lane = lanes_.OnDrivableLane(ego.pose.position(), ego.pose.yaw);
@@ -141,16 +159,19 @@ const EventList& EpisodeMonitor::Update(const WorldState& world) {
     if (!outside_) Emit(EventType::OutsideLanes, world);
   }
   outside_ = !on_lane;
+}
 
-  // Route completion.
-  if (p.completion > config_.completion_fraction && p.distance_to_goal < config_.completion_distance) {
-    completed_ = true;
-    Emit(EventType::RouteCompleted, world);
-    if (!done()) end_ = EpisodeEnd::Completed;
-    return tick_events_;
-  }
+bool EpisodeMonitor::CheckCompletion(const WorldState& world, const RouteProgress& p) {
+  const bool reached = p.completion > config_.completion_fraction && p.distance_to_goal < config_.completion_distance;
+  if (!reached) return false;
+  completed_ = true;
+  Emit(EventType::RouteCompleted, world);
+  if (!done()) end_ = EpisodeEnd::Completed;
+  return true;
+}
 
-  // Deviation: leaderboard > limit; training > limit and growing.
+// Deviation: leaderboard > limit; training > limit and growing.
+void EpisodeMonitor::CheckDeviation(const WorldState& world, const RouteProgress& p) {
   const double lat = p.distance();
   const bool growing = lat > prev_lateral_;
   prev_lateral_ = lat;
@@ -158,21 +179,22 @@ const EventList& EpisodeMonitor::Update(const WorldState& world) {
     Emit(EventType::RouteDeviation, world, -1, lat);
     end_ = EpisodeEnd::Deviation;
   }
+}
 
-  // Blocked.
-  still_time_ = ego.speed() < config_.blocked_speed ? still_time_ + world.dt : 0.0;
+void EpisodeMonitor::CheckBlocked(const WorldState& world) {
+  still_time_ = world.ego.speed() < config_.blocked_speed ? still_time_ + world.dt : 0.0;
   // Summed dt drifts (1800 x 0.1 = 179.99999999999406): allow a microsecond so 180 s is 180 s.
   if (still_time_ >= config_.blocked_time - 1e-6 && !done()) {
     Emit(EventType::Blocked, world);
     end_ = EpisodeEnd::Blocked;
   }
+}
 
-  // Timeout.
+void EpisodeMonitor::CheckTimeout(const WorldState& world) {
   if (world.time() > config_.timeout_per_metre * route_->length + config_.timeout_base && !done()) {
     Emit(EventType::Timeout, world);
     end_ = EpisodeEnd::Timeout;
   }
-  return tick_events_;
 }
 
 double EpisodeMonitor::route_completion() const { return completed_ ? 1.0 : tracker_.progress().completion; }

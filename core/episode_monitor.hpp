@@ -69,7 +69,18 @@ class EpisodeMonitor {
 
  private:
   void Emit(EventType type, const WorldState& world, int actor = -1, double value = 0);
+  // The monitors Update runs, in order.
   void CheckCollisions(const WorldState& world);
+  void CheckStopLines(const WorldState& world, const RouteProgress& p);
+  // One stop line of the route: false while the ego has not crossed it yet.
+  bool CheckSignal(const WorldState& world, const RouteStop& stop, double rear_s);
+  bool CheckStopSign(const WorldState& world, const RouteStop& stop, double front_s);
+  void CheckOutsideLanes(const WorldState& world);
+  // True when this tick completes the route (the later checks are skipped).
+  bool CheckCompletion(const WorldState& world, const RouteProgress& p);
+  void CheckDeviation(const WorldState& world, const RouteProgress& p);
+  void CheckBlocked(const WorldState& world);
+  void CheckTimeout(const WorldState& world);
   const RoadMap& map_;
   MonitorConfig config_;
   LaneLocator lanes_;
