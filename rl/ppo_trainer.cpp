@@ -3,12 +3,14 @@
 #include <ATen/CPUGeneratorImpl.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -43,10 +45,16 @@ struct Counters {
 };
 
 json CountersToJson(const Counters& c) {
-  return {{"update", c.update},           {"env_steps", c.env_steps},     {"episodes", c.episodes},
-          {"dropped_episodes", c.dropped_episodes}, {"worker_restarts", c.worker_restarts},
-          {"kl_stops", c.kl_stops},       {"learning_rate", c.learning_rate}, {"best_ds", c.best_ds},
-          {"best_update", c.best_update}, {"train_seconds", c.train_seconds}};
+  return {{"update", c.update},
+          {"env_steps", c.env_steps},
+          {"episodes", c.episodes},
+          {"dropped_episodes", c.dropped_episodes},
+          {"worker_restarts", c.worker_restarts},
+          {"kl_stops", c.kl_stops},
+          {"learning_rate", c.learning_rate},
+          {"best_ds", c.best_ds},
+          {"best_update", c.best_update},
+          {"train_seconds", c.train_seconds}};
 }
 
 Counters CountersFromJson(const json& j) {
@@ -113,312 +121,523 @@ struct EpisodeStat {
   double route_completion = 0;
 };
 
-}  // namespace
-
-int TrainPpo(const TrainerSetup& s) {
-  const PpoConfig& c = s.ppo;
-  if (s.num_routes <= 0) throw ConfigError("", "routes", "no training routes", "give the config routes to train on");
-  at::set_num_threads(c.threads);
-  fs::create_directories(s.out_dir);
-  const std::string last_path = (fs::path(s.out_dir) / "last.pt").string();
-  const std::string best_path = (fs::path(s.out_dir) / "best.pt").string();
-  const std::string csv_path = (fs::path(s.out_dir) / "train_log.csv").string();
-  const std::string eval_path = (fs::path(s.out_dir) / "eval_log.csv").string();
-  const std::string episodes_path = (fs::path(s.out_dir) / "episodes.csv").string();
-
-  torch::manual_seed(c.seed);
+// The trainer's policy shape: the setup's, with the PPO config's initial Beta concentration.
+PolicyShape TrainingShape(const TrainerSetup& s) {
   PolicyShape shape = s.shape;
-  shape.init_concentration = c.init_concentration;
-  RoachPolicy policy(shape);
-  policy->to(s.device);
-  torch::optim::Adam optimizer(policy->parameters(), torch::optim::AdamOptions(c.learning_rate).eps(c.adam_eps));
-  std::mt19937_64 rng(c.seed);
-  at::Generator gen = at::make_generator<at::CPUGeneratorImpl>(c.seed ^ 0x9e3779b97f4a7c15ULL);
-  Counters n;
-  n.learning_rate = c.learning_rate;
+  shape.init_concentration = s.ppo.init_concentration;
+  return shape;
+}
 
-  if (fs::exists(last_path)) {
-    if (!s.resume)
-      throw ConfigError(s.out_dir, "--out", "already holds a training run (last.pt)",
-                        "add --resume to continue it, or choose another --out");
-    PolicyCheckpoint ck = LoadPolicyCheckpoint(last_path, policy, &optimizer);
-    n = CountersFromJson(ck.meta.at("counters"));
-    std::istringstream(ck.meta.at("rng").at("learner").get<std::string>()) >> rng;
-    if (ck.torch_rng.defined()) gen.set_state(ck.torch_rng);
-    if (c.kl_stops_per_halving <= 0) n.learning_rate = c.learning_rate;  // constant schedule: the config's
-    SetLearningRate(optimizer, n.learning_rate);
-    TruncateCsv(csv_path, n.update);
-    TruncateCsv(eval_path, n.update);
-    TruncateCsv(episodes_path, n.update);
-    if (!s.quiet)
-      std::fprintf(stderr, "sumodrive train: resuming %s at update %ld (%lld env steps)\n", s.out_dir.c_str(), n.update,
-                   static_cast<long long>(n.env_steps));
-  } else {
-    fs::remove(csv_path);
-    fs::remove(eval_path);
-    fs::remove(episodes_path);
-  }
+// Updates to run in total: --updates, or enough rollouts of T x N steps for total_steps.
+long TargetUpdates(const TrainerSetup& s) {
+  const int N = s.ppo.n_envs, T = s.ppo.n_steps;
+  return s.max_updates >= 0 ? s.max_updates
+                            : static_cast<long>((s.ppo.total_steps + T * N - 1) / (static_cast<long>(T) * N));
+}
 
-  // last.pt carries the optimiser for resuming; best.pt is the policy alone (for evaluation).
-  auto save = [&](const std::string& path) {
-    PolicyCheckpoint ck;
-    ck.meta = s.meta;
-    ck.meta["ppo_seed"] = c.seed;
-    ck.meta["counters"] = CountersToJson(n);
-    std::ostringstream r;
-    r << rng;
-    ck.meta["rng"] = {{"learner", r.str()}};
-    ck.torch_rng = gen.get_state();
-    SavePolicyCheckpoint(path, policy, path == best_path ? nullptr : &optimizer, ck);
+// One training run: the state TrainPpo used to keep in locals and lambdas, with its steps as
+// named methods. Construction seeds torch and builds the policy and its optimiser; Run()
+// resumes or starts, starts the workers and loops collect / update / log / evaluate /
+// checkpoint until the update target, the time budget or a stop signal.
+class PpoRun {
+ public:
+  explicit PpoRun(const TrainerSetup& setup);
+  // The whole run; returns TrainPpo's status (0 target reached, 3 stopped early).
+  int Run();
+
+ private:
+  // What one PPO update produced, for its log row and progress line.
+  struct UpdateOutcome {
+    PpoUpdateStats stats;
+    double imitation_coef = 0;
+    double learn_s = 0;  // s spent in PpoUpdate
+  };
+  // Means over the window of the last (up to 100) finished episodes.
+  struct WindowMeans {
+    EpisodeStat mean;   // ret and route_completion are means; length is the sum
+    double length = 0;  // mean length, steps
   };
 
+  std::string OutPath(const char* name) const { return (fs::path(s_.out_dir) / name).string(); }
+  RoachPolicy SeededPolicy() const;
+
+  // Start or resume.
+  void ResumeOrStart();
+  void Resume();
+  void StartWorkers();
+  void Save(const std::string& path);
+
+  // The loop's steps.
+  bool StopRequested();
+  void RestartEpisodesIfDue();
+  double Collect();
+  UpdateOutcome Update();
+  WindowMeans MeanOfWindow() const;
+  void AppendTrainRow(const UpdateOutcome& u, double collect_s, const WindowMeans& w);
+  std::string EvaluateIfDue();
+  void SaveIfDue();
+  void PrintProgress(const UpdateOutcome& u, double collect_s, const WindowMeans& w,
+                     const std::string& eval_note) const;
+  int Finish();
+
+  // Collection.
+  EpisodeSpec NewSpec();
+  void ResetEnvs(const std::vector<int>& ids);
+  void LogEpisode(int env, const EpisodeStat& e, const char* end);
+  void ClearRolloutMarks();
+  void CollectStep(int t);
+  std::vector<std::array<float, 2>> SampleActions(int t);
+  void DropEpisode(int t, int i);
+  bool BookStep(int t, int i, torch::Tensor rewards, std::vector<int>* truncated);
+  void BootstrapTruncated(const std::vector<int>& truncated, torch::Tensor rewards);
+  torch::Tensor LastValues();
+  void StoreObservations(int t, const std::vector<int>& ids);
+  void CurrentObservations(const std::vector<int>& ids, torch::Tensor* bev, torch::Tensor* meas) const;
+
+  const TrainerSetup& s_;
+  const PpoConfig& c_;
+  const std::string last_path_, best_path_, csv_path_, eval_path_, episodes_path_;
+  const PolicyShape shape_;
+  const int n_envs_, n_steps_;  // N, T
+  const bool imitate_;
+  const long target_updates_;
+  RoachPolicy policy_;
+  torch::optim::Adam optimizer_;
+  std::mt19937_64 rng_;
+  at::Generator gen_;
+  Counters n_;
+  std::optional<VecEnv> venv_;
+  std::optional<RolloutBuffer> buf_;
+  std::vector<EpisodeStat> running_;   // per env: return, length, RC of the episode in progress
+  std::vector<int> ep_start_;          // per env: rollout step its episode started at
+  std::deque<EpisodeStat> window_;     // the last (up to 100) finished episodes
+  std::vector<EpisodeSpec> spec_now_;  // per env: route, seed, traffic of the episode in progress
+  std::vector<int> all_;               // 0 .. N-1
+  Clock::time_point started_;
+  double seconds_before_ = 0;  // train_seconds of the runs before a resume
+  bool first_ = true;
+  int status_ = 0;
+};
+
+PpoRun::PpoRun(const TrainerSetup& setup)
+    : s_(setup),
+      c_(setup.ppo),
+      last_path_(OutPath("last.pt")),
+      best_path_(OutPath("best.pt")),
+      csv_path_(OutPath("train_log.csv")),
+      eval_path_(OutPath("eval_log.csv")),
+      episodes_path_(OutPath("episodes.csv")),
+      shape_(TrainingShape(setup)),
+      n_envs_(c_.n_envs),
+      n_steps_(c_.n_steps),
+      imitate_(c_.imitation_coef > 0),
+      target_updates_(TargetUpdates(setup)),
+      policy_(SeededPolicy()),
+      optimizer_(policy_->parameters(), torch::optim::AdamOptions(c_.learning_rate).eps(c_.adam_eps)),
+      rng_(c_.seed),
+      gen_(at::make_generator<at::CPUGeneratorImpl>(c_.seed ^ 0x9e3779b97f4a7c15ULL)),
+      running_(static_cast<std::size_t>(n_envs_)),
+      ep_start_(static_cast<std::size_t>(n_envs_), 0),
+      spec_now_(static_cast<std::size_t>(n_envs_)) {
+  n_.learning_rate = c_.learning_rate;
+  for (int i = 0; i < n_envs_; ++i) all_.push_back(i);
+}
+
+// The policy's initial parameters come from torch's global generator, seeded here.
+RoachPolicy PpoRun::SeededPolicy() const {
+  torch::manual_seed(c_.seed);
+  RoachPolicy policy(shape_);
+  policy->to(s_.device);
+  return policy;
+}
+
+int PpoRun::Run() {
+  ResumeOrStart();
+  StartWorkers();
+  started_ = Clock::now();
+  seconds_before_ = n_.train_seconds;
+  while (n_.update < target_updates_ && !StopRequested()) {
+    RestartEpisodesIfDue();
+    const double collect_s = Collect();
+    const UpdateOutcome u = Update();
+    const WindowMeans w = MeanOfWindow();
+    AppendTrainRow(u, collect_s, w);
+    const std::string eval_note = EvaluateIfDue();
+    SaveIfDue();
+    if (s_.after_update) s_.after_update(s_.out_dir);
+    if (!s_.quiet) PrintProgress(u, collect_s, w, eval_note);
+  }
+  return Finish();
+}
+
+// ---- start or resume ----
+
+void PpoRun::ResumeOrStart() {
+  if (fs::exists(last_path_)) {
+    if (!s_.resume)
+      throw ConfigError(s_.out_dir, "--out", "already holds a training run (last.pt)",
+                        "add --resume to continue it, or choose another --out");
+    Resume();
+  } else {
+    fs::remove(csv_path_);
+    fs::remove(eval_path_);
+    fs::remove(episodes_path_);
+  }
+}
+
+// Loads last.pt (parameters, optimiser, counters, both generators) and cuts the logs back to
+// its update.
+void PpoRun::Resume() {
+  PolicyCheckpoint ck = LoadPolicyCheckpoint(last_path_, policy_, &optimizer_);
+  n_ = CountersFromJson(ck.meta.at("counters"));
+  std::istringstream(ck.meta.at("rng").at("learner").get<std::string>()) >> rng_;
+  if (ck.torch_rng.defined()) gen_.set_state(ck.torch_rng);
+  if (c_.kl_stops_per_halving <= 0) n_.learning_rate = c_.learning_rate;  // constant schedule: the config's
+  SetLearningRate(optimizer_, n_.learning_rate);
+  TruncateCsv(csv_path_, n_.update);
+  TruncateCsv(eval_path_, n_.update);
+  TruncateCsv(episodes_path_, n_.update);
+  if (!s_.quiet)
+    std::fprintf(stderr, "sumodrive train: resuming %s at update %ld (%lld env steps)\n", s_.out_dir.c_str(), n_.update,
+                 static_cast<long long>(n_.env_steps));
+}
+
+// Installs the stop handlers, spawns the workers and allocates the rollout buffer.
+void PpoRun::StartWorkers() {
   g_stop_requested = 0;
   std::signal(SIGINT, RequestStop);
   std::signal(SIGTERM, RequestStop);
-  const int N = c.n_envs, T = c.n_steps;
-  const ObservationShape oshape{shape.channels, shape.height, shape.width, shape.measurements};
-  VecEnv venv(s.worker_argv, N, oshape, c.worker_timeout);
-  const bool imitate = c.imitation_coef > 0;
-  venv.RequestExpertActions(imitate);
-  RolloutBuffer buf(T, N, shape.channels, shape.height, shape.width, shape.measurements, s.device);
+  const ObservationShape oshape{shape_.channels, shape_.height, shape_.width, shape_.measurements};
+  venv_.emplace(s_.worker_argv, n_envs_, oshape, c_.worker_timeout);
+  venv_->RequestExpertActions(imitate_);
+  buf_.emplace(n_steps_, n_envs_, shape_.channels, shape_.height, shape_.width, shape_.measurements, s_.device);
+}
 
-  auto new_spec = [&] {
-    EpisodeSpec e;
-    e.route = std::uniform_int_distribution<int>(0, s.num_routes - 1)(rng);
-    e.seed = rng() >> 16;
-    e.vehicles = std::uniform_int_distribution<int>(c.vehicles[0], std::max(c.vehicles[0], c.vehicles[1]))(rng);
-    e.pedestrians =
-        std::uniform_int_distribution<int>(c.pedestrians[0], std::max(c.pedestrians[0], c.pedestrians[1]))(rng);
-    if (c.start_offset[1] > 0)
-      e.start_offset = std::uniform_real_distribution<double>(c.start_offset[0], c.start_offset[1])(rng);
-    return e;
-  };
-  std::vector<EpisodeStat> running(static_cast<std::size_t>(N));
-  std::vector<int> ep_start(static_cast<std::size_t>(N), 0);
-  std::deque<EpisodeStat> window;
-  std::vector<EpisodeSpec> spec_now(static_cast<std::size_t>(N));
-  auto reset_envs = [&](const std::vector<int>& ids) {
-    if (ids.empty()) return;
-    std::vector<EpisodeSpec> specs;
-    for (std::size_t k = 0; k < ids.size(); ++k) specs.push_back(new_spec());
-    venv.Reset(ids, specs);
-    for (std::size_t k = 0; k < ids.size(); ++k) {
-      running[ids[k]] = {};
-      spec_now[ids[k]] = specs[k];
-    }
-  };
-  // One row per finished episode (what ended it, where), for plots of the ending mix.
-  auto log_episode = [&](int env, const EpisodeStat& e, const char* end) {
-    const EpisodeSpec& sp = spec_now[env];
-    char row[256];
-    std::snprintf(row, sizeof(row), "%ld,%d,%d,%llu,%d,%d,%.1f,%ld,%.3f,%.4f,%s", n.update + 1, env, sp.route,
-                  static_cast<unsigned long long>(sp.seed), sp.vehicles, sp.pedestrians, sp.start_offset, e.length,
-                  e.ret, e.route_completion, end);
-    AppendCsv(episodes_path, "update,env,route,seed,vehicles,pedestrians,start_offset,length,return,route_completion,end",
-              row);
-  };
-  auto obs_to = [&](int t, const std::vector<int>& ids) {
-    for (int i : ids) {
-      buf.bev[t][i].copy_(torch::from_blob(const_cast<std::uint8_t*>(venv.bev(i)),
-                                           {shape.channels, shape.height, shape.width}, torch::kUInt8));
-      buf.measurements[t][i].copy_(torch::from_blob(const_cast<float*>(venv.slot(i).obs_measurements),
-                                                    {shape.measurements}, torch::kFloat32));
-      if (imitate) {
-        // The autopilot's action as a point of the Beta's support, kept off its edges (full
-        // brake would otherwise pull the policy towards a U-shaped Beta).
-        const float* e = venv.slot(i).expert_action;
-        for (int d = 0; d < 2; ++d) buf.expert_actions[t][i][d] = std::clamp((e[d] + 1.0f) / 2.0f, 0.02f, 0.98f);
-        buf.expert_mask[t][i] = 1.0f;
-      }
-    }
-  };
-  std::vector<int> all;
-  for (int i = 0; i < N; ++i) all.push_back(i);
-  // Scratch observation batch for bootstrap values of truncated episodes and the last step.
-  auto current_obs = [&](const std::vector<int>& ids, torch::Tensor* bev, torch::Tensor* meas) {
-    *bev = torch::empty({static_cast<long>(ids.size()), shape.channels, shape.height, shape.width}, torch::kUInt8);
-    *meas = torch::empty({static_cast<long>(ids.size()), shape.measurements}, torch::kFloat32);
-    for (std::size_t k = 0; k < ids.size(); ++k) {
-      (*bev)[k].copy_(torch::from_blob(const_cast<std::uint8_t*>(venv.bev(ids[k])),
-                                       {shape.channels, shape.height, shape.width}, torch::kUInt8));
-      (*meas)[k].copy_(torch::from_blob(const_cast<float*>(venv.slot(ids[k]).obs_measurements), {shape.measurements},
-                                        torch::kFloat32));
-    }
-  };
+// last.pt carries the optimiser for resuming; best.pt is the policy alone (for evaluation).
+void PpoRun::Save(const std::string& path) {
+  PolicyCheckpoint ck;
+  ck.meta = s_.meta;
+  ck.meta["ppo_seed"] = c_.seed;
+  ck.meta["counters"] = CountersToJson(n_);
+  std::ostringstream r;
+  r << rng_;
+  ck.meta["rng"] = {{"learner", r.str()}};
+  ck.torch_rng = gen_.get_state();
+  SavePolicyCheckpoint(path, policy_, path == best_path_ ? nullptr : &optimizer_, ck);
+}
 
-  const long target_updates =
-      s.max_updates >= 0 ? s.max_updates : static_cast<long>((c.total_steps + T * N - 1) / (static_cast<long>(T) * N));
-  const auto started = Clock::now();
-  const double seconds_before = n.train_seconds;
-  bool first = true;
-  int status = 0;
+// ---- the loop's steps ----
+
+// The time budget or a signal ends the run before the next update (status 3).
+bool PpoRun::StopRequested() {
+  if (c_.time_budget > 0 && Seconds(started_, Clock::now()) > c_.time_budget) {
+    status_ = 3;
+    return true;
+  }
+  if (g_stop_requested) {
+    status_ = 3;
+    if (!s_.quiet) std::fprintf(stderr, "sumodrive train: stop requested; saving update %ld\n", n_.update);
+    return true;
+  }
+  return false;
+}
+
+// Every env starts a new episode at a (re)start and on checkpoint boundaries, so that a
+// resumed run continues exactly like an uninterrupted one.
+void PpoRun::RestartEpisodesIfDue() {
+  if (first_ || n_.update % c_.checkpoint_every == 0) {
+    ResetEnvs(all_);
+    std::fill(ep_start_.begin(), ep_start_.end(), 0);
+    first_ = false;
+  }
+}
+
+// Fills the rollout buffer from the workers and computes its advantages; returns the
+// collection's wall time, s.
+double PpoRun::Collect() {
+  ClearRolloutMarks();
+  const auto t_collect = Clock::now();
+  for (int t = 0; t < n_steps_; ++t) CollectStep(t);
+  const torch::Tensor last_values = LastValues();
+  std::fill(ep_start_.begin(), ep_start_.end(), 0);
+  const double collect_s = Seconds(t_collect, Clock::now());
+  buf_->ComputeGae(last_values, c_.gamma, c_.gae_lambda);
+  return collect_s;
+}
+
+// One PPO update, the KL-stop learning-rate schedule, and the counters.
+PpoRun::UpdateOutcome PpoRun::Update() {
+  UpdateOutcome u;
+  const auto t_learn = Clock::now();
+  u.imitation_coef = ImitationCoef(c_, n_.env_steps);
+  u.stats = PpoUpdate(policy_, optimizer_, *buf_, c_, gen_, u.imitation_coef);
+  u.learn_s = Seconds(t_learn, Clock::now());
+  if (u.stats.kl_stop) {
+    ++n_.kl_stops;
+    if (c_.kl_stops_per_halving > 0 && n_.kl_stops % c_.kl_stops_per_halving == 0) {
+      n_.learning_rate *= 0.5;
+      SetLearningRate(optimizer_, n_.learning_rate);
+    }
+  }
+  ++n_.update;
+  n_.env_steps += static_cast<std::int64_t>(n_steps_) * n_envs_;
+  n_.worker_restarts = venv_->restarts();
+  n_.train_seconds = seconds_before_ + Seconds(started_, Clock::now());
+  return u;
+}
+
+PpoRun::WindowMeans PpoRun::MeanOfWindow() const {
+  WindowMeans w;
+  for (const auto& e : window_) {
+    w.mean.ret += e.ret / window_.size();
+    w.mean.length += e.length;
+    w.mean.route_completion += e.route_completion / window_.size();
+  }
+  w.length = window_.empty() ? 0 : static_cast<double>(w.mean.length) / window_.size();
+  return w;
+}
+
+// One row of train_log.csv.
+void PpoRun::AppendTrainRow(const UpdateOutcome& u, double collect_s, const WindowMeans& w) {
+  const int T = n_steps_, N = n_envs_;
+  const PpoUpdateStats& st = u.stats;
   const std::string header =
       "update,env_steps,episodes,episode_return,episode_length,route_completion,policy_loss,value_loss,entropy,"
       "exploration_loss,kl,clip_fraction,explained_variance,epochs,learning_rate,collect_steps_per_s,"
       "learn_samples_per_s,steps_per_s,wall_seconds,worker_restarts,dropped_episodes,imitation_loss,imitation_coef,"
       "params_hash";
-  while (n.update < target_updates) {
-    if (c.time_budget > 0 && Seconds(started, Clock::now()) > c.time_budget) {
-      status = 3;
-      break;
-    }
-    if (g_stop_requested) {
-      status = 3;
-      if (!s.quiet) std::fprintf(stderr, "sumodrive train: stop requested; saving update %ld\n", n.update);
-      break;
-    }
-    if (first || n.update % c.checkpoint_every == 0) {
-      reset_envs(all);
-      std::fill(ep_start.begin(), ep_start.end(), 0);
-      first = false;
-    }
-    buf.valid.fill_(1);
-    buf.dones.fill_(0);
-    buf.explore_mask.fill_(0);
-    buf.explore_alpha.fill_(1);
-    buf.explore_beta.fill_(1);
-    buf.expert_mask.fill_(0);
-    long finished_now = 0;
-    const auto t_collect = Clock::now();
-    for (int t = 0; t < T; ++t) {
-      obs_to(t, all);
-      std::vector<std::array<float, 2>> actions(static_cast<std::size_t>(N));
-      {
-        torch::NoGradGuard no_grad;
-        const PolicyOutput out = policy->Forward(buf.bev[t], buf.measurements[t]);
-        const torch::Tensor x = out.dist.Sample(gen).to(s.device);
-        buf.actions[t].copy_(x);
-        buf.log_probs[t].copy_(out.dist.LogProb(x).sum(1));
-        buf.values[t].copy_(out.value);
-        buf.old_alpha[t].copy_(out.dist.alpha);
-        buf.old_beta[t].copy_(out.dist.beta);
-        const torch::Tensor a = (x * 2 - 1).to(torch::kCPU).contiguous();
-        auto A = a.accessor<float, 2>();
-        for (int i = 0; i < N; ++i) actions[i] = {A[i][0], A[i][1]};
-      }
-      const std::vector<bool> died = venv.Step(actions);
-      std::vector<int> to_reset, truncated;
-      auto R = buf.rewards[t];
-      for (int i = 0; i < N; ++i) {
-        if (died[i]) {
-          buf.valid.slice(0, ep_start[i], t + 1).select(1, i).fill_(0);
-          buf.dones[t][i] = 1;
-          ++n.dropped_episodes;
-          log_episode(i, running[i], "dropped_worker_died");
-          to_reset.push_back(i);
-          continue;
-        }
-        const WorkerSlot& sl = venv.slot(i);
-        R[i] = sl.reward;
-        running[i].ret += sl.reward;
-        running[i].length += 1;
-        running[i].route_completion = sl.route_completion;
-        if (sl.terminated || sl.truncated) {
-          buf.dones[t][i] = 1;
-          const auto end = static_cast<EpisodeEnd>(sl.end);
-          if (sl.terminated) buf.MarkExploration(i, t, ep_start[i], end, c.exploration_horizon);
-          if (sl.truncated) truncated.push_back(i);
-          log_episode(i, running[i], EpisodeEndName(end));
-          window.push_back(running[i]);
-          if (window.size() > 100) window.pop_front();
-          ++n.episodes;
-          ++finished_now;
-          to_reset.push_back(i);
-        }
-      }
-      if (!truncated.empty()) {  // a time limit is not a terminal state: bootstrap V(s_T)
-        torch::NoGradGuard no_grad;
-        torch::Tensor bev, meas;
-        current_obs(truncated, &bev, &meas);
-        const torch::Tensor v = policy->Value(bev.to(s.device), meas.to(s.device)).to(torch::kCPU);
-        for (std::size_t k = 0; k < truncated.size(); ++k)
-          R[truncated[k]] += static_cast<float>(c.gamma * v[static_cast<long>(k)].item<double>());
-      }
-      reset_envs(to_reset);
-      for (int i : to_reset) ep_start[i] = t + 1;
-    }
-    torch::Tensor last_values;
-    {
-      torch::NoGradGuard no_grad;
-      torch::Tensor bev, meas;
-      current_obs(all, &bev, &meas);
-      last_values = policy->Value(bev.to(s.device), meas.to(s.device));
-    }
-    std::fill(ep_start.begin(), ep_start.end(), 0);
-    const double collect_s = Seconds(t_collect, Clock::now());
-    buf.ComputeGae(last_values, c.gamma, c.gae_lambda);
-    const auto t_learn = Clock::now();
-    const double imitation_coef = ImitationCoef(c, n.env_steps);
-    const PpoUpdateStats st = PpoUpdate(policy, optimizer, buf, c, gen, imitation_coef);
-    const double learn_s = Seconds(t_learn, Clock::now());
-    if (st.kl_stop) {
-      ++n.kl_stops;
-      if (c.kl_stops_per_halving > 0 && n.kl_stops % c.kl_stops_per_halving == 0) {
-        n.learning_rate *= 0.5;
-        SetLearningRate(optimizer, n.learning_rate);
-      }
-    }
-    ++n.update;
-    n.env_steps += static_cast<std::int64_t>(T) * N;
-    n.worker_restarts = venv.restarts();
-    n.train_seconds = seconds_before + Seconds(started, Clock::now());
+  char row[1024];
+  const std::string hash = ParameterHash(*policy_);
+  std::snprintf(
+      row, sizeof(row),
+      "%ld,%lld,%ld,%.4f,%.1f,%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f,%d,%.3g,%.1f,%.1f,%.1f,%.1f,%ld,%ld,%.6f,%.4g,%s",
+      n_.update, static_cast<long long>(n_.env_steps), n_.episodes, w.mean.ret, w.length, w.mean.route_completion,
+      st.policy_loss, st.value_loss, st.entropy, st.exploration_loss, st.kl, st.clip_fraction, st.explained_variance,
+      st.epochs, n_.learning_rate, T * N / collect_s, st.samples / std::max(u.learn_s, 1e-9),
+      T * N / (collect_s + u.learn_s), n_.train_seconds, n_.worker_restarts, n_.dropped_episodes, st.imitation_loss,
+      u.imitation_coef, hash.c_str());
+  AppendCsv(csv_path_, header, row);
+}
 
-    EpisodeStat mean;
-    for (const auto& e : window) {
-      mean.ret += e.ret / window.size();
-      mean.length += e.length;
-      mean.route_completion += e.route_completion / window.size();
-    }
-    const double mean_len = window.empty() ? 0 : static_cast<double>(mean.length) / window.size();
-    char row[1024];
-    const std::string hash = ParameterHash(*policy);
-    std::snprintf(row, sizeof(row),
-                  "%ld,%lld,%ld,%.4f,%.1f,%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f,%d,%.3g,%.1f,%.1f,%.1f,%.1f,%ld,%ld,%.6f,%.4g,%s",
-                  n.update, static_cast<long long>(n.env_steps), n.episodes, mean.ret, mean_len,
-                  mean.route_completion, st.policy_loss, st.value_loss, st.entropy, st.exploration_loss, st.kl,
-                  st.clip_fraction, st.explained_variance, st.epochs, n.learning_rate, T * N / collect_s,
-                  st.samples / std::max(learn_s, 1e-9), T * N / (collect_s + learn_s), n.train_seconds,
-                  n.worker_restarts, n.dropped_episodes, st.imitation_loss, imitation_coef, hash.c_str());
-    AppendCsv(csv_path, header, row);
-
-    std::string eval_note;
-    if (s.evaluate && c.eval_every > 0 && n.update % c.eval_every == 0) {
-      const EvalSummary ev = s.evaluate(policy);
-      char erow[256];
-      std::snprintf(erow, sizeof(erow), "%ld,%lld,%.4f,%.4f,%.4f,%d", n.update, static_cast<long long>(n.env_steps),
-                    ev.driving_score, ev.route_completion, ev.infraction_score, ev.episodes);
-      AppendCsv(eval_path, "update,env_steps,driving_score,route_completion,infraction_score,episodes", erow);
-      char note[96];
-      std::snprintf(note, sizeof(note), " eval DS %.3f RC %.3f", ev.driving_score, ev.route_completion);
-      eval_note = note;
-      if (ev.driving_score > n.best_ds) {
-        n.best_ds = ev.driving_score;
-        n.best_update = n.update;
-        save(best_path);
-      }
-    }
-    if (n.update % c.checkpoint_every == 0 || n.update >= target_updates) save(last_path);
-    if (s.after_update) s.after_update(s.out_dir);
-    if (!s.quiet) {
-      const double rate = n.env_steps > 0 ? (T * N) / (collect_s + learn_s) : 0;
-      const double eta = rate > 0 ? (target_updates - n.update) * (T * N) / rate : 0;
-      std::fprintf(stderr,
-                   "update %ld/%ld  steps %lld  %.0f steps/s (collect %.0f, learn %.0f samples/s)  ETA %s  "
-                   "return %.1f len %.0f RC %.2f  kl %.4f ent %.3f lr %.2g%s\n",
-                   n.update, target_updates, static_cast<long long>(n.env_steps), rate, T * N / collect_s,
-                   st.samples / std::max(learn_s, 1e-9), Hms(eta).c_str(), mean.ret, mean_len, mean.route_completion,
-                   st.kl, st.entropy, n.learning_rate, eval_note.c_str());
-    }
+// Every `eval_every` updates: a row of eval_log.csv, best.pt at a new best DS. Returns the
+// progress line's note ("" without an evaluation).
+std::string PpoRun::EvaluateIfDue() {
+  if (!s_.evaluate || c_.eval_every <= 0 || n_.update % c_.eval_every != 0) return "";
+  const EvalSummary ev = s_.evaluate(policy_);
+  char erow[256];
+  std::snprintf(erow, sizeof(erow), "%ld,%lld,%.4f,%.4f,%.4f,%d", n_.update, static_cast<long long>(n_.env_steps),
+                ev.driving_score, ev.route_completion, ev.infraction_score, ev.episodes);
+  AppendCsv(eval_path_, "update,env_steps,driving_score,route_completion,infraction_score,episodes", erow);
+  char note[96];
+  std::snprintf(note, sizeof(note), " eval DS %.3f RC %.3f", ev.driving_score, ev.route_completion);
+  if (ev.driving_score > n_.best_ds) {
+    n_.best_ds = ev.driving_score;
+    n_.best_update = n_.update;
+    Save(best_path_);
   }
-  n.train_seconds = seconds_before + Seconds(started, Clock::now());
-  save(last_path);
+  return note;
+}
+
+void PpoRun::SaveIfDue() {
+  if (n_.update % c_.checkpoint_every == 0 || n_.update >= target_updates_) Save(last_path_);
+}
+
+void PpoRun::PrintProgress(const UpdateOutcome& u, double collect_s, const WindowMeans& w,
+                           const std::string& eval_note) const {
+  const int T = n_steps_, N = n_envs_;
+  const PpoUpdateStats& st = u.stats;
+  const double rate = n_.env_steps > 0 ? (T * N) / (collect_s + u.learn_s) : 0;
+  const double eta = rate > 0 ? (target_updates_ - n_.update) * (T * N) / rate : 0;
+  std::fprintf(stderr,
+               "update %ld/%ld  steps %lld  %.0f steps/s (collect %.0f, learn %.0f samples/s)  ETA %s  "
+               "return %.1f len %.0f RC %.2f  kl %.4f ent %.3f lr %.2g%s\n",
+               n_.update, target_updates_, static_cast<long long>(n_.env_steps), rate, T * N / collect_s,
+               st.samples / std::max(u.learn_s, 1e-9), Hms(eta).c_str(), w.mean.ret, w.length, w.mean.route_completion,
+               st.kl, st.entropy, n_.learning_rate, eval_note.c_str());
+}
+
+// Saves last.pt (and best.pt when no evaluation wrote one), restores the signal handlers.
+int PpoRun::Finish() {
+  n_.train_seconds = seconds_before_ + Seconds(started_, Clock::now());
+  Save(last_path_);
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
-  if (!s.quiet && status == 3)
+  if (!s_.quiet && status_ == 3)
     std::fprintf(stderr, "sumodrive train: stopped at update %ld (time budget or signal); run again with --resume\n",
-                 n.update);
-  if (!fs::exists(best_path)) save(best_path);  // no evaluation ran yet: the latest policy
-  return status;
+                 n_.update);
+  if (!fs::exists(best_path_)) Save(best_path_);  // no evaluation ran yet: the latest policy
+  return status_;
+}
+
+// ---- collection ----
+
+// The next episode's route, seed and traffic, drawn from the learner's generator.
+EpisodeSpec PpoRun::NewSpec() {
+  EpisodeSpec e;
+  e.route = std::uniform_int_distribution<int>(0, s_.num_routes - 1)(rng_);
+  e.seed = rng_() >> 16;
+  e.vehicles = std::uniform_int_distribution<int>(c_.vehicles[0], std::max(c_.vehicles[0], c_.vehicles[1]))(rng_);
+  e.pedestrians =
+      std::uniform_int_distribution<int>(c_.pedestrians[0], std::max(c_.pedestrians[0], c_.pedestrians[1]))(rng_);
+  if (c_.start_offset[1] > 0)
+    e.start_offset = std::uniform_real_distribution<double>(c_.start_offset[0], c_.start_offset[1])(rng_);
+  return e;
+}
+
+void PpoRun::ResetEnvs(const std::vector<int>& ids) {
+  if (ids.empty()) return;
+  std::vector<EpisodeSpec> specs;
+  for (std::size_t k = 0; k < ids.size(); ++k) specs.push_back(NewSpec());
+  venv_->Reset(ids, specs);
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    running_[ids[k]] = {};
+    spec_now_[ids[k]] = specs[k];
+  }
+}
+
+// One row per finished episode (what ended it, where), for plots of the ending mix.
+void PpoRun::LogEpisode(int env, const EpisodeStat& e, const char* end) {
+  const EpisodeSpec& sp = spec_now_[env];
+  char row[256];
+  std::snprintf(row, sizeof(row), "%ld,%d,%d,%llu,%d,%d,%.1f,%ld,%.3f,%.4f,%s", n_.update + 1, env, sp.route,
+                static_cast<unsigned long long>(sp.seed), sp.vehicles, sp.pedestrians, sp.start_offset, e.length, e.ret,
+                e.route_completion, end);
+  AppendCsv(episodes_path_,
+            "update,env,route,seed,vehicles,pedestrians,start_offset,length,return,route_completion,end", row);
+}
+
+void PpoRun::ClearRolloutMarks() {
+  buf_->valid.fill_(1);
+  buf_->dones.fill_(0);
+  buf_->explore_mask.fill_(0);
+  buf_->explore_alpha.fill_(1);
+  buf_->explore_beta.fill_(1);
+  buf_->expert_mask.fill_(0);
+}
+
+// Rollout step t: act in every env, book the results, bootstrap time limits, reset the envs
+// whose episode ended.
+void PpoRun::CollectStep(int t) {
+  StoreObservations(t, all_);
+  const std::vector<bool> died = venv_->Step(SampleActions(t));
+  std::vector<int> to_reset, truncated;
+  const torch::Tensor rewards = buf_->rewards[t];
+  for (int i = 0; i < n_envs_; ++i) {
+    if (died[i]) {
+      DropEpisode(t, i);
+      to_reset.push_back(i);
+    } else if (BookStep(t, i, rewards, &truncated)) {
+      to_reset.push_back(i);
+    }
+  }
+  BootstrapTruncated(truncated, rewards);
+  ResetEnvs(to_reset);
+  for (int i : to_reset) ep_start_[i] = t + 1;
+}
+
+// Samples step t's actions for all envs, stores them with their log-probabilities, values and
+// Betas, and returns them as (acc, steer) in [-1, 1].
+std::vector<std::array<float, 2>> PpoRun::SampleActions(int t) {
+  std::vector<std::array<float, 2>> actions(static_cast<std::size_t>(n_envs_));
+  torch::NoGradGuard no_grad;
+  const PolicyOutput out = policy_->Forward(buf_->bev[t], buf_->measurements[t]);
+  const torch::Tensor x = out.dist.Sample(gen_).to(s_.device);
+  buf_->actions[t].copy_(x);
+  buf_->log_probs[t].copy_(out.dist.LogProb(x).sum(1));
+  buf_->values[t].copy_(out.value);
+  buf_->old_alpha[t].copy_(out.dist.alpha);
+  buf_->old_beta[t].copy_(out.dist.beta);
+  const torch::Tensor a = (x * 2 - 1).to(torch::kCPU).contiguous();
+  auto A = a.accessor<float, 2>();
+  for (int i = 0; i < n_envs_; ++i) actions[i] = {A[i][0], A[i][1]};
+  return actions;
+}
+
+// Env i's worker died in step t: its episode's transitions leave the update.
+void PpoRun::DropEpisode(int t, int i) {
+  buf_->valid.slice(0, ep_start_[i], t + 1).select(1, i).fill_(0);
+  buf_->dones[t][i] = 1;
+  ++n_.dropped_episodes;
+  LogEpisode(i, running_[i], "dropped_worker_died");
+}
+
+// Books env i's step t (reward, episode statistics, an ending's exploration marks); returns
+// true when its episode ended. Time-limit truncations are added to `truncated`.
+bool PpoRun::BookStep(int t, int i, torch::Tensor rewards, std::vector<int>* truncated) {
+  const WorkerSlot& sl = venv_->slot(i);
+  rewards[i] = sl.reward;
+  running_[i].ret += sl.reward;
+  running_[i].length += 1;
+  running_[i].route_completion = sl.route_completion;
+  if (!sl.terminated && !sl.truncated) return false;
+  buf_->dones[t][i] = 1;
+  const auto end = static_cast<EpisodeEnd>(sl.end);
+  if (sl.terminated) buf_->MarkExploration(i, t, ep_start_[i], end, c_.exploration_horizon);
+  if (sl.truncated) truncated->push_back(i);
+  LogEpisode(i, running_[i], EpisodeEndName(end));
+  window_.push_back(running_[i]);
+  if (window_.size() > 100) window_.pop_front();
+  ++n_.episodes;
+  return true;
+}
+
+// A time limit is not a terminal state: the truncated envs' rewards get gamma V(s_T).
+void PpoRun::BootstrapTruncated(const std::vector<int>& truncated, torch::Tensor rewards) {
+  if (truncated.empty()) return;
+  torch::NoGradGuard no_grad;
+  torch::Tensor bev, meas;
+  CurrentObservations(truncated, &bev, &meas);
+  const torch::Tensor v = policy_->Value(bev.to(s_.device), meas.to(s_.device)).to(torch::kCPU);
+  for (std::size_t k = 0; k < truncated.size(); ++k)
+    rewards[truncated[k]] += static_cast<float>(c_.gamma * v[static_cast<long>(k)].item<double>());
+}
+
+// V of every env's observation after the rollout's last step (GAE's bootstrap).
+torch::Tensor PpoRun::LastValues() {
+  torch::NoGradGuard no_grad;
+  torch::Tensor bev, meas;
+  CurrentObservations(all_, &bev, &meas);
+  return policy_->Value(bev.to(s_.device), meas.to(s_.device));
+}
+
+// Copies the listed envs' observations (and, with imitation, the autopilot's labels) into
+// rollout step t.
+void PpoRun::StoreObservations(int t, const std::vector<int>& ids) {
+  for (int i : ids) {
+    buf_->bev[t][i].copy_(torch::from_blob(const_cast<std::uint8_t*>(venv_->bev(i)),
+                                           {shape_.channels, shape_.height, shape_.width}, torch::kUInt8));
+    buf_->measurements[t][i].copy_(
+        torch::from_blob(const_cast<float*>(venv_->slot(i).obs_measurements), {shape_.measurements}, torch::kFloat32));
+    if (imitate_) {
+      // The autopilot's action as a point of the Beta's support, kept off its edges (full
+      // brake would otherwise pull the policy towards a U-shaped Beta).
+      const float* e = venv_->slot(i).expert_action;
+      for (int d = 0; d < 2; ++d) buf_->expert_actions[t][i][d] = std::clamp((e[d] + 1.0f) / 2.0f, 0.02f, 0.98f);
+      buf_->expert_mask[t][i] = 1.0f;
+    }
+  }
+}
+
+// Scratch observation batch (CPU) of the listed envs, for bootstrap values of truncated
+// episodes and of the last step.
+void PpoRun::CurrentObservations(const std::vector<int>& ids, torch::Tensor* bev, torch::Tensor* meas) const {
+  *bev = torch::empty({static_cast<long>(ids.size()), shape_.channels, shape_.height, shape_.width}, torch::kUInt8);
+  *meas = torch::empty({static_cast<long>(ids.size()), shape_.measurements}, torch::kFloat32);
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    (*bev)[k].copy_(torch::from_blob(const_cast<std::uint8_t*>(venv_->bev(ids[k])),
+                                     {shape_.channels, shape_.height, shape_.width}, torch::kUInt8));
+    (*meas)[k].copy_(torch::from_blob(const_cast<float*>(venv_->slot(ids[k]).obs_measurements), {shape_.measurements},
+                                      torch::kFloat32));
+  }
+}
+
+}  // namespace
+
+int TrainPpo(const TrainerSetup& s) {
+  if (s.num_routes <= 0) throw ConfigError("", "routes", "no training routes", "give the config routes to train on");
+  at::set_num_threads(s.ppo.threads);
+  fs::create_directories(s.out_dir);
+  return PpoRun(s).Run();
 }
 
 }  // namespace sd
