@@ -4,11 +4,14 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <array>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <memory>
+#include <string>
 
 #include "rl/autopilot.hpp"
 
@@ -46,6 +49,174 @@ void CopyObservation(const Observation& obs, WorkerSlot* slot, std::uint8_t* bev
   for (int i = 0; i < m; ++i) slot->obs_measurements[i] = obs.measurements[i];
 }
 
+// The learner's shared-memory slot, mapped into this process: the WorkerSlot and, at
+// WorkerBevOffset(), the BEV bytes.
+struct MappedSlot {
+  void* mem = nullptr;
+  std::size_t bytes = 0;  // the whole mapping
+  WorkerSlot* slot = nullptr;
+  std::uint8_t* bev = nullptr;
+};
+
+bool MapSlot(int shm_fd, MappedSlot* m) {
+  struct stat st {};
+  if (fstat(shm_fd, &st) != 0) return false;
+  void* mem = mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ | PROT_WRITE, MAP_SHARED, shm_fd, 0);
+  if (mem == MAP_FAILED) return false;
+  m->mem = mem;
+  m->bytes = static_cast<std::size_t>(st.st_size);
+  m->slot = static_cast<WorkerSlot*>(mem);
+  m->bev = static_cast<std::uint8_t*>(mem) + WorkerBevOffset();
+  return true;
+}
+
+// The imitation teacher drives to the reward's speed cap (ROACH's 6 m/s desired speed), not
+// to the lane limit: a faster teacher would contradict the reward it is trained with.
+AutopilotConfig TeacherConfig(const EnvConfig& env_config) {
+  AutopilotConfig teacher;
+  teacher.max_speed = env_config.reward.max_speed;
+  return teacher;
+}
+
+// One worker's env, its autopilot teacher and its training routes, serving the learner's
+// commands through the mapped slot and the control socket (protocol: env_worker.hpp).
+class EnvWorker {
+ public:
+  EnvWorker(const EnvConfig& env_config, int control_fd, const MappedSlot& shm)
+      : env_config_(env_config),
+        control_fd_(control_fd),
+        shm_(shm),
+        slot_(shm.slot),
+        expert_(TeacherConfig(env_config)) {}
+
+  // Builds the env and its routes and checks its observation against the learner's. Returns
+  // 0, or 4 after answering 'E'.
+  int Start(const std::function<std::vector<Route>(TrafficSim&)>& plan_routes);
+  // Answers commands until 'Q' or until the control socket closes.
+  void Serve();
+
+ private:
+  // Answers 'E' with `what` in the slot; false when the socket is gone.
+  bool Fail(const std::string& what);
+  // "" when the env's observation fits the slot and matches the learner's shape, else why not.
+  std::string ShapeMismatch() const;
+  // Runs command `cmd`; true when the slot holds the new state (answer 'K'), false after 'E'.
+  bool Execute(char cmd);
+  bool Reset();
+  void Step();
+  // The autopilot's action for the new state when the learner wants labels (0 at an episode's end).
+  void Label(bool done);
+
+  const EnvConfig& env_config_;
+  const int control_fd_;
+  const MappedSlot shm_;
+  WorkerSlot* const slot_;
+  std::unique_ptr<DrivingEnv> env_;
+  Autopilot expert_;
+  std::vector<Route> routes_;
+};
+
+int EnvWorker::Start(const std::function<std::vector<Route>(TrafficSim&)>& plan_routes) {
+  try {
+    env_ = std::make_unique<DrivingEnv>(env_config_);
+    routes_ = plan_routes(env_->traffic());
+    const std::string mismatch = ShapeMismatch();
+    if (!mismatch.empty()) {
+      Fail(mismatch);
+      return 4;
+    }
+    if (routes_.empty()) {
+      Fail("worker has no training routes");
+      return 4;
+    }
+  } catch (const std::exception& e) {
+    Fail(std::string("worker start: ") + e.what());
+    return 4;
+  }
+  return 0;
+}
+
+std::string EnvWorker::ShapeMismatch() const {
+  const Observation& obs = env_->observation();
+  const std::size_t need = WorkerSlotBytes(obs.channels, obs.height, obs.width);
+  if (need > shm_.bytes || slot_->channels != obs.channels || slot_->height != obs.height ||
+      slot_->width != obs.width || slot_->measurements != static_cast<int>(obs.measurements.size()))
+    return "worker observation " + std::to_string(obs.channels) + "x" + std::to_string(obs.height) + "x" +
+           std::to_string(obs.width) + " + " + std::to_string(obs.measurements.size()) +
+           " measurements differs from the learner's";
+  return "";
+}
+
+void EnvWorker::Serve() {
+  char cmd = 0;
+  while (ReadByte(control_fd_, &cmd)) {
+    if (cmd == 'Q') break;
+    try {
+      if (!Execute(cmd)) continue;
+      if (!WriteByte(control_fd_, 'K')) break;
+    } catch (const std::exception& e) {
+      if (!Fail(e.what())) break;
+    }
+  }
+}
+
+bool EnvWorker::Fail(const std::string& what) {
+  std::snprintf(slot_->message, sizeof(slot_->message), "%s", what.c_str());
+  return WriteByte(control_fd_, 'E');
+}
+
+bool EnvWorker::Execute(char cmd) {
+  if (cmd == 'R') return Reset();
+  if (cmd == 'S') {
+    Step();
+    return true;
+  }
+  Fail(std::string("unknown command byte ") + std::to_string(static_cast<int>(cmd)));
+  return false;
+}
+
+// 'R': a new episode with the slot's seed, route, traffic and start offset.
+bool EnvWorker::Reset() {
+  if (slot_->route < 0 || slot_->route >= static_cast<int>(routes_.size())) {
+    Fail("route index " + std::to_string(slot_->route) + " out of range");
+    return false;
+  }
+  env_->traffic().SetPopulation(slot_->vehicles, slot_->pedestrians);
+  const Route& route = routes_[static_cast<std::size_t>(slot_->route)];
+  const Observation& obs =
+      slot_->start_offset >= 0 ? env_->Reset(slot_->seed, route, slot_->start_offset) : env_->Reset(slot_->seed, route);
+  CopyObservation(obs, slot_, shm_.bev);
+  slot_->reward = 0;
+  slot_->terminated = slot_->truncated = 0;
+  slot_->end = 0;
+  slot_->route_completion = 0;
+  slot_->tick = env_->world().tick;
+  expert_.Reset(slot_->seed);
+  Label(false);
+  return true;
+}
+
+// 'S': one step with the slot's action.
+void EnvWorker::Step() {
+  const StepResult r = env_->Step({slot_->action[0], slot_->action[1]});
+  CopyObservation(env_->observation(), slot_, shm_.bev);
+  slot_->reward = static_cast<float>(r.reward);
+  slot_->terminated = r.terminated ? 1 : 0;
+  slot_->truncated = r.truncated ? 1 : 0;
+  slot_->end = static_cast<std::int32_t>(r.info.end);
+  slot_->route_completion = static_cast<float>(r.info.route_completion);
+  slot_->tick = env_->world().tick;
+  Label(r.terminated || r.truncated);
+}
+
+void EnvWorker::Label(bool done) {
+  slot_->expert_action[0] = slot_->expert_action[1] = 0;
+  if (!slot_->want_expert || done) return;
+  const std::array<double, 2> a = expert_.Act(*env_);
+  slot_->expert_action[0] = static_cast<float>(a[0]);
+  slot_->expert_action[1] = static_cast<float>(a[1]);
+}
+
 }  // namespace
 
 int RunEnvWorker(const EnvConfig& env_config, const std::function<std::vector<Route>(TrafficSim&)>& plan_routes,
@@ -53,93 +224,13 @@ int RunEnvWorker(const EnvConfig& env_config, const std::function<std::vector<Ro
   // Ctrl-C reaches the whole process group: the learner decides when workers stop (they
   // also end when its socket closes).
   std::signal(SIGINT, SIG_IGN);
-  struct stat st {};
-  if (fstat(shm_fd, &st) != 0) return 3;
-  void* mem = mmap(nullptr, static_cast<std::size_t>(st.st_size), PROT_READ | PROT_WRITE, MAP_SHARED, shm_fd, 0);
-  if (mem == MAP_FAILED) return 3;
-  auto* slot = static_cast<WorkerSlot*>(mem);
-  auto* bev = static_cast<std::uint8_t*>(mem) + WorkerBevOffset();
-  auto fail = [&](const std::string& what) {
-    std::snprintf(slot->message, sizeof(slot->message), "%s", what.c_str());
-    return WriteByte(control_fd, 'E');
-  };
-  std::unique_ptr<DrivingEnv> env;
-  // The imitation teacher drives to the reward's speed cap (ROACH's 6 m/s desired speed), not
-  // to the lane limit: a faster teacher would contradict the reward it is trained with.
-  AutopilotConfig teacher;
-  teacher.max_speed = env_config.reward.max_speed;
-  Autopilot expert(teacher);
-  auto label = [&](bool done) {
-    slot->expert_action[0] = slot->expert_action[1] = 0;
-    if (!slot->want_expert || done) return;
-    const std::array<double, 2> a = expert.Act(*env);
-    slot->expert_action[0] = static_cast<float>(a[0]);
-    slot->expert_action[1] = static_cast<float>(a[1]);
-  };
-  std::vector<Route> routes;
-  try {
-    env = std::make_unique<DrivingEnv>(env_config);
-    routes = plan_routes(env->traffic());
-    const Observation& obs = env->observation();
-    const std::size_t need = WorkerSlotBytes(obs.channels, obs.height, obs.width);
-    if (need > static_cast<std::size_t>(st.st_size) || slot->channels != obs.channels ||
-        slot->height != obs.height || slot->width != obs.width ||
-        slot->measurements != static_cast<int>(obs.measurements.size())) {
-      fail("worker observation " + std::to_string(obs.channels) + "x" + std::to_string(obs.height) + "x" +
-           std::to_string(obs.width) + " + " + std::to_string(obs.measurements.size()) +
-           " measurements differs from the learner's");
-      return 4;
-    }
-    if (routes.empty()) {
-      fail("worker has no training routes");
-      return 4;
-    }
-  } catch (const std::exception& e) {
-    fail(std::string("worker start: ") + e.what());
-    return 4;
-  }
+  MappedSlot shm;
+  if (!MapSlot(shm_fd, &shm)) return 3;
+  EnvWorker worker(env_config, control_fd, shm);
+  if (const int status = worker.Start(plan_routes); status != 0) return status;
   if (!WriteByte(control_fd, 'H')) return 5;
-  char cmd = 0;
-  while (ReadByte(control_fd, &cmd)) {
-    try {
-      if (cmd == 'Q') break;
-      if (cmd == 'R') {
-        if (slot->route < 0 || slot->route >= static_cast<int>(routes.size())) {
-          fail("route index " + std::to_string(slot->route) + " out of range");
-          continue;
-        }
-        env->traffic().SetPopulation(slot->vehicles, slot->pedestrians);
-        const Route& route = routes[static_cast<std::size_t>(slot->route)];
-        const Observation& obs = slot->start_offset >= 0 ? env->Reset(slot->seed, route, slot->start_offset)
-                                                         : env->Reset(slot->seed, route);
-        CopyObservation(obs, slot, bev);
-        slot->reward = 0;
-        slot->terminated = slot->truncated = 0;
-        slot->end = 0;
-        slot->route_completion = 0;
-        slot->tick = env->world().tick;
-        expert.Reset(slot->seed);
-        label(false);
-      } else if (cmd == 'S') {
-        const StepResult r = env->Step({slot->action[0], slot->action[1]});
-        CopyObservation(env->observation(), slot, bev);
-        slot->reward = static_cast<float>(r.reward);
-        slot->terminated = r.terminated ? 1 : 0;
-        slot->truncated = r.truncated ? 1 : 0;
-        slot->end = static_cast<std::int32_t>(r.info.end);
-        slot->route_completion = static_cast<float>(r.info.route_completion);
-        slot->tick = env->world().tick;
-        label(r.terminated || r.truncated);
-      } else {
-        fail(std::string("unknown command byte ") + std::to_string(static_cast<int>(cmd)));
-        continue;
-      }
-      if (!WriteByte(control_fd, 'K')) break;
-    } catch (const std::exception& e) {
-      if (!fail(e.what())) break;
-    }
-  }
-  munmap(mem, static_cast<std::size_t>(st.st_size));
+  worker.Serve();
+  munmap(shm.mem, shm.bytes);
   return 0;
 }
 
