@@ -2,7 +2,7 @@
 file(GLOB SD_EXP_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM SD_EXP_SRC ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(sd_experiments STATIC ${SD_EXP_SRC})
-target_link_libraries(sd_experiments PUBLIC sd_rl yaml-cpp nlohmann_json::nlohmann_json PRIVATE opencv_imgcodecs opencv_videoio)
+target_link_libraries(sd_experiments PUBLIC sd_rl yaml-cpp nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11 opencv_imgcodecs opencv_videoio)
 target_compile_definitions(sd_experiments PRIVATE SD_NETWORKS_DIR="${SD_ROOT}/networks" SD_SOURCE_DIR="${SD_ROOT}")
 add_executable(sumodrive ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 target_link_libraries(sumodrive PRIVATE sd_experiments CLI11::CLI11)

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "core/config_error.hpp"
+#include "core/runtime_failure.hpp"
 
 namespace sd {
 
@@ -21,7 +22,7 @@ void WriteFileAtomic(const std::string& path, const std::string& content) {
   std::fclose(f);
   if (!ok) {
     std::remove(tmp.c_str());
-    throw ConfigError(path, "", "writing the file failed (disk full?)");
+    throw RuntimeFailure(path + ": writing the file failed (disk full?)");
   }
   fs::rename(tmp, target);
 }

@@ -1,9 +1,11 @@
 #include "experiments/collect_command.hpp"
 
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "core/config_error.hpp"
@@ -22,7 +24,6 @@ namespace fs = std::filesystem;
 std::string DefaultCollectConfig() { return std::string(SD_SOURCE_DIR) + "/experiments/configs/collect.yaml"; }
 
 namespace {
-
 
 std::string ReadText(const std::string& file) {
   std::ifstream in(file);
@@ -128,6 +129,25 @@ int RunCollect(const CollectCommandOptions& opt) {
       s.seconds, s.frames_per_second, static_cast<unsigned long long>(s.bytes),
       s.frames > 0 ? static_cast<double>(s.bytes) / s.frames : 0.0, s.complete ? "true" : "false");
   return 0;
+}
+
+void AddCollectCommand(CLI::App& app, int* exit_status) {
+  auto collect = std::make_shared<CollectCommandOptions>();
+  auto* co = app.add_subcommand("collect",
+                                "driving dataset: the perturbed autopilot over the config's towns (HDF5, resumable)");
+  co->add_option("--config", collect->config_file, "collect YAML (default experiments/configs/collect.yaml)")
+      ->check(CLI::ExistingFile);
+  co->add_option("--out", collect->out_dir, "dataset folder (episode_*.h5, index.json)")->required();
+  auto* co_frames =
+      co->add_option("--frames", collect->frames, "dataset size in frames (10 Hz)")->check(CLI::PositiveNumber);
+  co->add_option("--hours", collect->hours, "dataset size in hours of driving")
+      ->check(CLI::PositiveNumber)
+      ->excludes(co_frames);
+  co->add_option("--seed", collect->seed, "collection seed (default: collect.seed of the config)")
+      ->check(CLI::NonNegativeNumber);
+  co->add_flag("--resume", collect->resume, "continue the dataset in --out after an interruption");
+  co->add_flag("--quiet", collect->quiet, "no progress lines");
+  co->callback([collect, exit_status] { *exit_status = RunCollect(*collect); });
 }
 
 }  // namespace sd

@@ -10,6 +10,10 @@
 
 #include "rl/dataset_collector.hpp"
 
+namespace CLI {
+class App;
+}  // namespace CLI
+
 namespace sd {
 
 struct CollectCommandOptions {
@@ -25,6 +29,9 @@ struct CollectCommandOptions {
 // Reads the collect config (ConfigError naming file and key on bad input).
 CollectConfig LoadCollectConfig(const std::string& file, std::int64_t* default_frames);
 int RunCollect(const CollectCommandOptions& options);
+// Adds `collect` to `app`. When the command line names it, it runs after parsing and stores its
+// exit status in *exit_status.
+void AddCollectCommand(CLI::App& app, int* exit_status);
 // The default config file (experiments/configs/collect.yaml of the source tree).
 std::string DefaultCollectConfig();
 

@@ -9,6 +9,10 @@
 #include <cstdint>
 #include <string>
 
+namespace CLI {
+class App;
+}  // namespace CLI
+
 namespace sd {
 
 struct DatasetInfoOptions {
@@ -22,5 +26,8 @@ struct DatasetInfoOptions {
 };
 
 int RunDatasetInfo(const DatasetInfoOptions& options);
+// Adds `dataset-info` to `app`. When the command line names it, it runs after parsing and stores
+// its exit status in *exit_status.
+void AddDatasetInfoCommand(CLI::App& app, int* exit_status);
 
 }  // namespace sd

@@ -2,10 +2,12 @@
 
 #include <torch/torch.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "core/config_error.hpp"
@@ -102,7 +104,8 @@ int RunTrainPerception(const TrainPerceptionOptions& o) {
   const std::string declared = root["model_type"] ? root["model_type"].as<std::string>() : o.model;
   y.Consume("model_type");
   if (declared != o.model)
-    throw ConfigError(file, "model_type", "the config is for the '" + declared + "' model, --model is '" + o.model + "'",
+    throw ConfigError(file, "model_type",
+                      "the config is for the '" + declared + "' model, --model is '" + o.model + "'",
                       "pass --model " + declared + " or the config of " + o.model);
   json model = root["model"] ? YamlToJson(root["model"]) : json::object();
   y.Consume("model");
@@ -160,7 +163,10 @@ int RunEvalPerception(const EvalPerceptionOptions& o) {
     metrics = r.ToJson();
     table = r.Table();
   } else {
-    if (o.ckpt.empty()) throw ConfigError("", "--ckpt", "required for --model " + o.model, "e.g. --ckpt experiments/models/" + std::string(o.model == "bev" ? "bev_static" : o.model) + ".pt");
+    if (o.ckpt.empty())
+      throw ConfigError(
+          "", "--ckpt", "required for --model " + o.model,
+          "e.g. --ckpt experiments/models/" + std::string(o.model == "bev" ? "bev_static" : o.model) + ".pt");
     auto task = LoadPerceptionModel(o.ckpt, o.model, torch::kCPU);
     const DatasetReader reader(o.data_dir, split, o.json);
     if (reader.size() == 0)
@@ -178,6 +184,60 @@ int RunEvalPerception(const EvalPerceptionOptions& o) {
     std::printf("%s on %s (%s split)\n%s", o.model.c_str(), o.data_dir.c_str(), o.split.c_str(), table.c_str());
   }
   return 0;
+}
+
+void AddTrainPerceptionCommand(CLI::App& app, int* exit_status) {
+  auto tp = std::make_shared<TrainPerceptionOptions>();
+  auto* tpc =
+      app.add_subcommand("train-perception", "train a predictor (bev, route, stop) on a driving dataset (resumable)");
+  tpc->add_option("--model", tp->model, "bev | route | stop")->required();
+  tpc->add_option("--config", tp->config_file,
+                  "YAML with model: and train: (default experiments/configs/perception_<model>.yaml)")
+      ->check(CLI::ExistingFile);
+  tpc->add_option("--data", tp->data_dir, "dataset folder (sumodrive collect)")->required();
+  tpc->add_option("--out", tp->out_dir, "run folder (last.pt, best.pt, train_log.csv, eval_log.csv)")->required();
+  tpc->add_flag("--resume", tp->resume, "continue the run in --out from its last.pt");
+  tpc->add_option("--time-budget", tp->time_budget_s, "total seconds of training (overrides train.time_budget_s)");
+  tpc->add_flag("--quiet", tp->quiet, "no progress lines");
+  tpc->callback([tp, exit_status] { *exit_status = RunTrainPerception(*tp); });
+}
+
+void AddEvalPerceptionCommand(CLI::App& app, int* exit_status) {
+  auto ep = std::make_shared<EvalPerceptionOptions>();
+  auto* epc = app.add_subcommand("eval-perception",
+                                 "offline metrics of a predictor on a dataset split (IoU, F1/AUC, pose RMSE)");
+  epc->add_option("--model", ep->model, "bev | route | stop | localization")->required();
+  epc->add_option("--ckpt", ep->ckpt, "checkpoint (.pt); not used by localization");
+  epc->add_option("--config", ep->config_file, "localization: YAML with a localization: section")
+      ->check(CLI::ExistingFile);
+  epc->add_option("--data", ep->data_dir, "dataset folder")->required();
+  epc->add_option("--split", ep->split, "val | train | all")->default_val("val");
+  epc->add_option("--max-frames", ep->max_frames, "evaluate this many frames, evenly spread (0 = all)")->default_val(0);
+  epc->add_option("--batch-size", ep->batch_size, "frames per batch")->default_val(16)->check(CLI::PositiveNumber);
+  epc->add_option("--threads", ep->threads, "LibTorch threads")->default_val(2)->check(CLI::PositiveNumber);
+  epc->add_flag("--json", ep->json, "print one JSON object");
+  epc->callback([ep, exit_status] { *exit_status = RunEvalPerception(*ep); });
+}
+
+namespace {
+// The flags of `export-perception`: the checkpoint read, the file written, float16 or not.
+struct ExportPerceptionFlags {
+  std::string in, out;
+  bool half = false;
+};
+}  // namespace
+
+void AddExportPerceptionCommand(CLI::App& app, int* exit_status) {
+  auto flags = std::make_shared<ExportPerceptionFlags>();
+  auto* pex = app.add_subcommand("export-perception",
+                                 "copy a perception checkpoint without optimiser state (optionally float16)");
+  pex->add_option("--ckpt", flags->in, "checkpoint (best.pt or last.pt)")->required()->check(CLI::ExistingFile);
+  pex->add_option("--out", flags->out, "output .pt")->required();
+  pex->add_flag("--half", flags->half, "store weights in float16");
+  pex->callback([flags, exit_status] {
+    ExportPerceptionModel(flags->in, flags->out, flags->half);
+    *exit_status = 0;
+  });
 }
 
 }  // namespace sd

@@ -7,6 +7,10 @@
 
 #include <string>
 
+namespace CLI {
+class App;
+}  // namespace CLI
+
 namespace sd {
 
 struct TrainPerceptionOptions {
@@ -19,8 +23,8 @@ struct TrainPerceptionOptions {
 };
 
 struct EvalPerceptionOptions {
-  std::string model;  // bev | route | stop | localization
-  std::string ckpt;   // not needed for localization
+  std::string model;        // bev | route | stop | localization
+  std::string ckpt;         // not needed for localization
   std::string config_file;  // localization: its `localization:` section (noise, window)
   std::string data_dir;
   std::string split = "val";  // val | train | all
@@ -33,5 +37,12 @@ struct EvalPerceptionOptions {
 int RunTrainPerception(const TrainPerceptionOptions& options);
 int RunEvalPerception(const EvalPerceptionOptions& options);
 std::string DefaultPerceptionConfig(const std::string& model);
+
+// Add `train-perception`, `eval-perception` and `export-perception` (a checkpoint without its
+// optimiser state, perception/perception_checkpoint.hpp) to `app`. When the command line names
+// one, it runs after parsing and stores its exit status in *exit_status.
+void AddTrainPerceptionCommand(CLI::App& app, int* exit_status);
+void AddEvalPerceptionCommand(CLI::App& app, int* exit_status);
+void AddExportPerceptionCommand(CLI::App& app, int* exit_status);
 
 }  // namespace sd

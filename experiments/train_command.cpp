@@ -2,7 +2,9 @@
 
 #include <torch/torch.h>
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
+#include <memory>
 #include <set>
 
 #include "core/config_error.hpp"
@@ -30,8 +32,9 @@ EnvConfig TrainingEnvConfig(const ExperimentConfig& config) {
 std::vector<Route> TrainingRoutes(const ExperimentConfig& config, TrafficSim& sim) {
   std::vector<Route> routes = PlanRoutes(config, sim);
   std::set<std::vector<std::string>> test;
-  const std::string file =
-      config.routes.file.empty() ? (fs::path(config.network).parent_path() / "routes.yaml").string() : config.routes.file;
+  const std::string file = config.routes.file.empty()
+                               ? (fs::path(config.network).parent_path() / "routes.yaml").string()
+                               : config.routes.file;
   if (fs::exists(file))
     for (const RouteSpec& r : ReadRouteFile(file))
       if (r.split == "test") test.insert(r.edges);
@@ -146,6 +149,46 @@ int RunPpoWorker(const WorkerOptions& opt) {
   const EnvConfig env = TrainingEnvConfig(config);
   return RunEnvWorker(
       env, [&](TrafficSim& sim) { return TrainingRoutes(config, sim); }, opt.control_fd, opt.shm_fd);
+}
+
+void AddTrainCommand(CLI::App& app, int* exit_status) {
+  auto train = std::make_shared<TrainOptions>();
+  auto* tr = app.add_subcommand("train", "train ROACH's PPO expert (checkpoints, CSV logs, resumable)");
+  tr->add_option("--config", train->config_file, "experiment YAML with a ppo: section")
+      ->required()
+      ->check(CLI::ExistingFile);
+  tr->add_option("--out", train->out_dir, "run folder (last.pt, best.pt, train_log.csv, eval_log.csv)")->required();
+  tr->add_flag("--resume", train->resume, "continue the run in --out from its last.pt");
+  tr->add_option("--updates", train->updates, "stop after this many updates in total (default: ppo.total_steps)");
+  tr->add_option("--time-budget", train->time_budget,
+                 "seconds of training in this invocation (default: ppo.time_budget)");
+  tr->add_flag("--quiet", train->quiet, "no progress lines");
+  tr->callback([train, exit_status] { *exit_status = RunTrain(*train); });
+}
+
+namespace {
+// The flags of `export-policy`: the checkpoint read and the file written.
+struct ExportPolicyFlags {
+  std::string in, out;
+};
+}  // namespace
+
+void AddExportPolicyCommand(CLI::App& app, int* exit_status) {
+  auto flags = std::make_shared<ExportPolicyFlags>();
+  auto* ex = app.add_subcommand("export-policy", "copy a PPO checkpoint without its optimiser state (a few MB)");
+  ex->add_option("--ckpt", flags->in, "checkpoint (last.pt or best.pt)")->required()->check(CLI::ExistingFile);
+  ex->add_option("--out", flags->out, "output .pt")->required();
+  ex->callback([flags, exit_status] { *exit_status = RunExportPolicy(flags->in, flags->out); });
+}
+
+void AddPpoWorkerCommand(CLI::App& app, int* exit_status) {
+  auto worker = std::make_shared<WorkerOptions>();
+  auto* wk = app.add_subcommand("ppo-worker", "");  // internal: an env worker of `train` (empty help hides it)
+  wk->add_option("--config", worker->config_file)->required();
+  wk->add_option("--control-fd", worker->control_fd)->required();
+  wk->add_option("--shm-fd", worker->shm_fd)->required();
+  wk->add_option("--slot", worker->slot);
+  wk->callback([worker, exit_status] { *exit_status = RunPpoWorker(*worker); });
 }
 
 }  // namespace sd

@@ -11,12 +11,16 @@
 #include "core/traffic_sim.hpp"
 #include "experiments/experiment_config.hpp"
 
+namespace CLI {
+class App;
+}  // namespace CLI
+
 namespace sd {
 
 struct TrainOptions {
   std::string config_file, out_dir;
   bool resume = false;
-  long updates = -1;  // stop after this many updates in total (tests); -1: ppo.total_steps
+  long updates = -1;        // stop after this many updates in total (tests); -1: ppo.total_steps
   double time_budget = -1;  // s of training in this invocation (-1: ppo.time_budget)
   bool quiet = false;
 };
@@ -30,6 +34,13 @@ struct WorkerOptions {
   int control_fd = -1, shm_fd = -1, slot = 0;
 };
 int RunPpoWorker(const WorkerOptions& options);
+
+// Add `train`, `export-policy` and the internal `ppo-worker` (hidden from --help) to `app`.
+// When the command line names one, it runs after parsing and stores its exit status in
+// *exit_status.
+void AddTrainCommand(CLI::App& app, int* exit_status);
+void AddExportPolicyCommand(CLI::App& app, int* exit_status);
+void AddPpoWorkerCommand(CLI::App& app, int* exit_status);
 
 // The env a training worker runs: the config's env with ROACH's training terminations.
 EnvConfig TrainingEnvConfig(const ExperimentConfig& config);

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "core/config_error.hpp"
+#include "core/runtime_failure.hpp"
 
 namespace sd {
 
@@ -96,7 +97,7 @@ std::string WriteSignalProgrammes(const RoadMap& map, const TrafficConfig& confi
     out << "  </tlLogic>\n";
   }
   out << "</additional>\n";
-  if (!out) throw ConfigError(file.string(), "traffic.signal_mode", "cannot write the signal programmes");
+  if (!out) throw RuntimeFailure(file.string() + ": cannot write the signal programmes (traffic.signal_mode)");
   return file.string();
 }
 

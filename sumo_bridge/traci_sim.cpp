@@ -13,6 +13,7 @@
 #include <fstream>
 #include <thread>
 
+#include "core/runtime_failure.hpp"
 #include "sumo_bridge/sumo_backend.ipp"
 
 namespace sd {
@@ -28,7 +29,7 @@ int FreePort() {
   if (fd < 0 || bind(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) != 0 ||
       getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &len) != 0) {
     if (fd >= 0) close(fd);
-    throw ConfigError("", "traffic.backend", "cannot find a free TCP port on 127.0.0.1");
+    throw RuntimeFailure("libtraci backend: cannot find a free TCP port on 127.0.0.1");
   }
   const int port = ntohs(addr.sin_port);
   close(fd);
@@ -88,20 +89,21 @@ struct TraciApi {
       execvp("sumo", argv.data());
       _exit(127);
     }
-    if (c.server < 0) throw ConfigError("", "traffic.backend", "cannot fork the sumo server");
+    if (c.server < 0) throw RuntimeFailure("libtraci backend: cannot fork the sumo server");
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
     while (!Listening(port)) {
       int status = 0;
       if (waitpid(c.server, &status, WNOHANG) == c.server) {
         c.server = -1;
-        throw ConfigError("", "traffic.backend", "the sumo server exited before listening",
-                          "is 'sumo' on PATH? run the printed options by hand to see SUMO's error");
+        throw RuntimeFailure(
+            "libtraci backend: the sumo server exited before listening (is 'sumo' on PATH? run the printed "
+            "options by hand to see SUMO's error)");
       }
       if (std::chrono::steady_clock::now() > deadline) {
         kill(c.server, SIGKILL);
         waitpid(c.server, nullptr, 0);
         c.server = -1;
-        throw ConfigError("", "traffic.backend", "the sumo server did not listen within 30 s");
+        throw RuntimeFailure("libtraci backend: the sumo server did not listen within 30 s");
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }

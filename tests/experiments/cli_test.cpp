@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -112,6 +113,29 @@ TEST(Cli, WrongFlagsExitTwoAndHelpExitsZero) {
   }
 }
 
+// The top-level --help documents the exit statuses (DESIGN.md's contract).
+TEST(Cli, HelpListsTheExitStatuses) {
+  const RunResult h = Sumodrive("--help");
+  EXPECT_EQ(h.status, 0) << h.output;
+  for (const char* s : {"Exit status", "0 ok", "1 a missed `expect:` bound", "2 bad input", "3 a runtime failure"})
+    EXPECT_NE(h.output.find(s), std::string::npos) << s << "\n" << h.output;
+}
+
+// A runtime failure is not bad input: a SUMO server that cannot start (no `sumo` on PATH for the
+// libtraci backend) exits 3, naming the server.
+TEST(Cli, SumoServerThatNeverListensExitsThree) {
+  const fs::path d = TempDir("no_sumo");
+  const fs::path cfg = Write(d / "c.yaml",
+                             "network: town01\nroutes: [town01_test_05]\nseeds: [0]\n"
+                             "traffic: {vehicles: 2, pedestrians: 0, backend: libtraci}\n");
+  const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "";
+  setenv("PATH", (d / "empty").c_str(), 1);
+  const RunResult r = Sumodrive("batch --quiet --config " + cfg.string() + " --out " + (d / "out").string());
+  setenv("PATH", path.c_str(), 1);
+  EXPECT_EQ(r.status, 3) << r.output;
+  EXPECT_NE(r.output.find("sumo server"), std::string::npos) << r.output;
+}
+
 TEST(Cli, BenchPrintsStepsPerSecond) {
   const RunResult r = Sumodrive("bench --config " + kSource + "/experiments/configs/smoke.yaml --steps 200 --json");
   ASSERT_EQ(r.status, 0) << r.output;
@@ -185,8 +209,8 @@ namespace {
 // The same config and seed give the same episodes, bit for bit, on either backend.
 TEST(Cli, BatchIsDeterministicAndBackendIndependent) {
   const fs::path d = TempDir("determinism");
-  const std::string base = "network: " + kSource + "/networks/town01/town01.net.xml\n" +
-                           "routes: [town01_test_05]\nseeds: [4]\n";
+  const std::string base =
+      "network: " + kSource + "/networks/town01/town01.net.xml\n" + "routes: [town01_test_05]\nseeds: [4]\n";
   const fs::path a = Write(d / "a.yaml", base + "traffic: {vehicles: 40, pedestrians: 40}\n");
   const fs::path b = Write(d / "b.yaml", base + "traffic: {vehicles: 40, pedestrians: 40, backend: libtraci}\n");
   auto episodes = [&](const fs::path& cfg, const std::string& out) {

@@ -1,0 +1,59 @@
+#include "experiments/batch_command.hpp"
+
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/config_error.hpp"
+#include "experiments/batch_runner.hpp"
+
+namespace sd {
+namespace {
+
+// The flags of `batch`: the options, with --seeds as given ("" = the config's seeds).
+struct BatchFlags {
+  BatchOptions options;
+  std::string seeds;
+};
+
+// "0,1,2" as integers; ConfigError naming --seeds on anything else.
+std::vector<int> ParseSeeds(const std::string& s) {
+  std::vector<int> seeds;
+  std::stringstream ss(s);
+  std::string tok;
+  while (std::getline(ss, tok, ',')) {
+    try {
+      std::size_t used = 0;
+      seeds.push_back(std::stoi(tok, &used));
+      if (used != tok.size()) throw std::invalid_argument(tok);
+    } catch (const std::exception&) {
+      throw ConfigError("", "--seeds", "expected comma-separated integers, got '" + s + "'", "e.g. --seeds 0,1,2");
+    }
+  }
+  return seeds;
+}
+
+int RunBatchCommand(BatchFlags& flags) {
+  if (!flags.seeds.empty()) flags.options.seeds = ParseSeeds(flags.seeds);
+  return RunBatch(flags.options);
+}
+
+}  // namespace
+
+void AddBatchCommand(CLI::App& app, int* exit_status) {
+  auto flags = std::make_shared<BatchFlags>();
+  BatchOptions& batch = flags->options;
+  auto* b = app.add_subcommand("batch", "evaluate an agent on every route x seed of a config (leaderboard scoring)");
+  b->add_option("--config", batch.config_file, "experiment YAML")->required()->check(CLI::ExistingFile);
+  b->add_option("--out", batch.out_dir, "output folder (default runs/<config name>)");
+  b->add_option("--seeds", flags->seeds, "comma-separated seeds (default: the config's)");
+  b->add_option("--agent", batch.agent, "autopilot | ppo:CHECKPOINT")->default_val("autopilot");
+  b->add_flag("--resume", batch.resume, "skip episodes already in OUT/summary.json");
+  b->add_flag("--quiet", batch.quiet, "no per-episode progress");
+  b->callback([flags, exit_status] { *exit_status = RunBatchCommand(*flags); });
+}
+
+}  // namespace sd
