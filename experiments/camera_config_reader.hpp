@@ -3,9 +3,9 @@
 // says `enabled: false`; `rig:` maps camera names to their mounting (angles in *_deg keys).
 #pragma once
 
+#include "core/weather_presets.hpp"
 #include "experiments/yaml_reader.hpp"
 #include "render/camera/camera_config.hpp"
-#include "render/camera/weather_presets.hpp"
 
 namespace sd {
 

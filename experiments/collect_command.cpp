@@ -7,10 +7,10 @@
 #include <sstream>
 
 #include "core/config_error.hpp"
+#include "core/weather_presets.hpp"
 #include "experiments/experiment_config.hpp"
 #include "experiments/route_set.hpp"
 #include "experiments/yaml_reader.hpp"
-#include "render/camera/weather_presets.hpp"
 
 #ifndef SD_SOURCE_DIR
 #define SD_SOURCE_DIR "."
@@ -22,7 +22,6 @@ namespace fs = std::filesystem;
 std::string DefaultCollectConfig() { return std::string(SD_SOURCE_DIR) + "/experiments/configs/collect.yaml"; }
 
 namespace {
-
 
 std::string ReadText(const std::string& file) {
   std::ifstream in(file);

@@ -17,13 +17,14 @@
 #include <vector>
 
 #include "core/channel_source.hpp"
+#include "core/dynamic_weather.hpp"
 #include "core/episode_monitor.hpp"
 #include "core/sensors.hpp"
 #include "core/traffic_sim.hpp"
 #include "core/vehicle_dynamics.hpp"
+#include "core/weather_presets.hpp"
 #include "render/bev/bev_rasterizer.hpp"
 #include "render/camera/camera_config.hpp"
-#include "render/camera/weather_presets.hpp"
 #include "rl/observation.hpp"
 #include "rl/roach_reward.hpp"
 

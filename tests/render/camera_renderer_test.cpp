@@ -7,8 +7,8 @@
 #include <numeric>
 
 #include "core/config_error.hpp"
+#include "core/weather_presets.hpp"
 #include "render/bev/bev_rasterizer.hpp"
-#include "render/camera/weather_presets.hpp"
 #include "tests/render/camera_test_scenes.hpp"
 
 namespace sd {
@@ -227,37 +227,6 @@ TEST(CameraRenderer, DetailLevelsTradeTrianglesAndAllRender) {
     EXPECT_GE(s.triangles(), prev) << ToString(d);
     prev = s.triangles();
   }
-}
-
-TEST(WeatherPresets, NamedPresetsAndErrors) {
-  EXPECT_GE(WeatherPresetNames().size(), 14u);
-  const Weather noon = WeatherPreset("ClearNoon"), night = WeatherPreset("ClearNight");
-  EXPECT_GT(noon.sun_altitude, 1.0);
-  EXPECT_LT(night.sun_altitude, 0.0);
-  EXPECT_GT(WeatherPreset("HardRainNoon").precipitation, 0.9);
-  try {
-    WeatherPreset("Sunny", "cfg.yaml", "weather.preset");
-    FAIL();
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.key(), "weather.preset");
-    EXPECT_NE(e.hint().find("ClearNoon"), std::string::npos);
-  }
-}
-
-TEST(WeatherPresets, DynamicWeatherDriftsDeterministically) {
-  const Weather start = WeatherPreset("ClearNoon");
-  const DynamicWeather a(start, 5, 1.0), b(start, 5, 1.0), c(start, 6, 1.0);
-  EXPECT_EQ(a.At(0).sun_altitude, start.sun_altitude);
-  EXPECT_EQ(a.At(300).cloudiness, b.At(300).cloudiness);
-  EXPECT_NE(a.At(300).sun_azimuth, c.At(300).sun_azimuth);
-  double max_cloud = 0;
-  for (double t = 0; t < 1200; t += 10) {
-    const Weather w = a.At(t);
-    max_cloud = std::max(max_cloud, w.cloudiness);
-    EXPECT_GE(w.precipitation, 0.0);
-    EXPECT_LE(w.precipitation, 1.0);
-  }
-  EXPECT_GT(max_cloud, 0.3);
 }
 
 TEST(CameraConfig, BadValuesNameTheKey) {
