@@ -10,6 +10,7 @@
 
 #include "render/camera/actor_meshes.hpp"
 #include "render/camera/camera_shaders.hpp"
+#include "render/camera/camera_view.hpp"
 #include "render/camera/gl_api.hpp"
 #include "render/camera/gl_context.hpp"
 #include "render/camera/gl_program.hpp"
@@ -52,28 +53,17 @@ void SetupInstanceLayout() {
   }
 }
 
-// A horizontal view wedge: apex, direction, half angle, range.
-struct Wedge {
-  Vec2 apex;
-  Vec2 n_left, n_right;  // outward normals of the two sides
-  double range = 100;
-  bool Sees(const Vec2& c, double radius) const {
-    const Vec2 d = c - apex;
-    return d.squaredNorm() <= (range + radius) * (range + radius) && d.dot(n_left) <= radius &&
-           d.dot(n_right) <= radius;
-  }
-  bool SeesBox(const Bounds& b) const {
-    const Vec2 cs[4] = {b.min, {b.max.x(), b.min.y()}, b.max, {b.min.x(), b.max.y()}};
-    bool out_l = true, out_r = true;
-    for (const Vec2& c : cs) {
-      out_l = out_l && (c - apex).dot(n_left) > 0;
-      out_r = out_r && (c - apex).dot(n_right) > 0;
-    }
-    if (out_l || out_r) return false;
-    const Vec2 q(std::clamp(apex.x(), b.min.x(), b.max.x()), std::clamp(apex.y(), b.min.y(), b.max.y()));
-    return (q - apex).squaredNorm() <= range * range;
-  }
-};
+// An actor mesh in its own VAO and VBO, instanced from the shared instance buffer `inst_vbo`.
+void UploadActorMesh(const std::vector<Vertex>& mesh, GLuint inst_vbo, GLuint& vao, GLuint& vbo) {
+  glGenVertexArrays(1, &vao);
+  glBindVertexArray(vao);
+  glGenBuffers(1, &vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.size() * sizeof(Vertex)), mesh.data(), GL_STATIC_DRAW);
+  SetupVertexLayout();
+  glBindBuffer(GL_ARRAY_BUFFER, inst_vbo);
+  SetupInstanceLayout();
+}
 
 Rgb VehicleColor(std::uint64_t seed, int uid) {
   static constexpr Rgb kPalette[] = {{200, 200, 205}, {30, 30, 34},    {150, 152, 158}, {160, 20, 24},
@@ -85,6 +75,30 @@ Rgb VehicleColor(std::uint64_t seed, int uid) {
   z ^= z >> 29;
   return kPalette[z % std::size(kPalette)];
 }
+
+// The instance of actor `a`: pose from the scene origin `o`, box size (vehicles) or walk phase
+// at time t_s seconds (pedestrians), colour from the scenery seed, brake lights.
+Instance ActorInstance(const Actor& a, bool vehicle, const Vec2& o, std::uint64_t scenery_seed, double t_s) {
+  Instance in{};
+  in.pose[0] = static_cast<float>(a.center.x() - o.x());
+  in.pose[1] = static_cast<float>(a.center.y() - o.y());
+  in.pose[2] = static_cast<float>(a.yaw);
+  in.pose[3] = 0;
+  const Rgb col = VehicleColor(scenery_seed + (vehicle ? 0 : 99), a.uid);
+  if (vehicle) {
+    in.size[0] = static_cast<float>(a.length);
+    in.size[1] = static_cast<float>(a.width);
+    in.size[2] = a.length > 6.5 ? 3.0f : 1.5f;
+  } else {
+    in.size[3] = static_cast<float>(2.0 * kPi * (a.speed * t_s / 1.4) + a.uid * 0.77);
+    if (a.speed < 0.05) in.size[3] = 0;
+  }
+  for (int c = 0; c < 3; ++c) in.color[c] = col[c] / 255.0f;
+  in.color[3] = a.braking ? 1.0f : 0.0f;
+  return in;
+}
+
+void SetVec3(int loc, const Eigen::Vector3f& v) { glUniform3f(loc, v.x(), v.y(), v.z()); }
 
 }  // namespace
 
@@ -121,6 +135,73 @@ struct CameraRenderer::Gl {
     scene_programs.clear();
     sky_programs.clear();
   }
+
+  // The framebuffer: colour (RGBA8), class (R8UI) and depth renderbuffers of width x height px.
+  void CreateFramebuffer(int width, int height) {
+    glGenFramebuffers(1, &fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    GLuint rbs[3];
+    glGenRenderbuffers(3, rbs);
+    color_rb = rbs[0];
+    class_rb = rbs[1];
+    depth_rb = rbs[2];
+    glBindRenderbuffer(GL_RENDERBUFFER, color_rb);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, class_rb);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_R8UI, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, class_rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth_rb);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_rb);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw std::runtime_error("camera renderer: framebuffer incomplete");
+  }
+
+  // The static scene's VBO, the actor meshes (sharing one instance buffer) and the sky's VAO.
+  void UploadMeshes(const StaticScene& scene, DetailLevel detail) {
+    glGenVertexArrays(1, &static_vao);
+    glBindVertexArray(static_vao);
+    glGenBuffers(1, &static_vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, static_vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(scene.vertices.size() * sizeof(Vertex)),
+                 scene.vertices.data(), GL_STATIC_DRAW);
+    SetupVertexLayout();
+    glGenBuffers(1, &inst_vbo);
+    const std::vector<Vertex> car = VehicleMesh(detail), ped = PedestrianMesh(detail);
+    UploadActorMesh(car, inst_vbo, car_vao, car_vbo);
+    UploadActorMesh(ped, inst_vbo, ped_vao, ped_vbo);
+    car_vertices = static_cast<GLsizei>(car.size());
+    ped_vertices = static_cast<GLsizei>(ped.size());
+    car_tris = car.size() / 3;
+    ped_tris = ped.size() / 3;
+    glGenVertexArrays(1, &sky_vao);
+  }
+
+  // Signal states: one texel per stop line (0 none, 1 green, 2 yellow, 3 red).
+  void CreateSignalTexture(std::size_t stop_lines) {
+    signal_rows = std::max<int>(1, static_cast<int>((stop_lines + kSignalTexWidth - 1) / kSignalTexWidth));
+    signal_states.assign(static_cast<std::size_t>(signal_rows) * kSignalTexWidth, 0);
+    glGenTextures(1, &signal_tex);
+    glBindTexture(GL_TEXTURE_2D, signal_tex);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R8UI, kSignalTexWidth, signal_rows, 0, GL_RED_INTEGER, GL_UNSIGNED_BYTE,
+                 signal_states.data());
+  }
+};
+
+// What the steps of one Render call share.
+struct CameraRenderer::Frame {
+  SceneLighting light;
+  double range = 0, detail_range = 0;               // m, draw distance and detail distance
+  double near = 0, far = 0;                         // m, depth planes
+  double t_s = 0;                                   // s, the world's time
+  std::vector<CameraView> views;                    // per camera
+  std::vector<std::array<int, 4>> ranges;           // per camera: car first, car count, ped first, ped count
+  std::vector<std::pair<double, int>> near_lights;  // (squared distance, street light), nearest first
+  std::array<float, 3 * kMaxLights> lights{};       // their positions from the scene origin (m)
 };
 
 CameraRenderer::CameraRenderer(const RoadMap& map, CameraConfig config)
@@ -132,64 +213,9 @@ CameraRenderer::CameraRenderer(const RoadMap& map, CameraConfig config)
 
   const int n = static_cast<int>(config_.rig.cameras.size());
   const int w = config_.rig.cameras.front().width, h = config_.rig.cameras.front().height;
-  glGenFramebuffers(1, &g.fbo);
-  glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
-  GLuint rbs[3];
-  glGenRenderbuffers(3, rbs);
-  g.color_rb = rbs[0];
-  g.class_rb = rbs[1];
-  g.depth_rb = rbs[2];
-  glBindRenderbuffer(GL_RENDERBUFFER, g.color_rb);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h * n);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, g.color_rb);
-  glBindRenderbuffer(GL_RENDERBUFFER, g.class_rb);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_R8UI, w, h * n);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, g.class_rb);
-  glBindRenderbuffer(GL_RENDERBUFFER, g.depth_rb);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h * n);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, g.depth_rb);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw std::runtime_error("camera renderer: framebuffer incomplete");
-
-  // Static scene.
-  glGenVertexArrays(1, &g.static_vao);
-  glBindVertexArray(g.static_vao);
-  glGenBuffers(1, &g.static_vbo);
-  glBindBuffer(GL_ARRAY_BUFFER, g.static_vbo);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(scene_.vertices.size() * sizeof(Vertex)),
-               scene_.vertices.data(), GL_STATIC_DRAW);
-  SetupVertexLayout();
-  // Actor meshes share one instance buffer.
-  glGenBuffers(1, &g.inst_vbo);
-  auto make_mesh = [&](const std::vector<Vertex>& mesh, GLuint& vao, GLuint& vbo) {
-    glGenVertexArrays(1, &vao);
-    glBindVertexArray(vao);
-    glGenBuffers(1, &vbo);
-    glBindBuffer(GL_ARRAY_BUFFER, vbo);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.size() * sizeof(Vertex)), mesh.data(), GL_STATIC_DRAW);
-    SetupVertexLayout();
-    glBindBuffer(GL_ARRAY_BUFFER, g.inst_vbo);
-    SetupInstanceLayout();
-  };
-  const std::vector<Vertex> car = VehicleMesh(config_.detail), ped = PedestrianMesh(config_.detail);
-  make_mesh(car, g.car_vao, g.car_vbo);
-  make_mesh(ped, g.ped_vao, g.ped_vbo);
-  g.car_vertices = static_cast<GLsizei>(car.size());
-  g.ped_vertices = static_cast<GLsizei>(ped.size());
-  g.car_tris = car.size() / 3;
-  g.ped_tris = ped.size() / 3;
-  glGenVertexArrays(1, &g.sky_vao);
-
-  // Signal states: one texel per stop line (0 none, 1 green, 2 yellow, 3 red).
-  g.signal_rows = std::max<int>(1, static_cast<int>((map.stop_lines.size() + kSignalTexWidth - 1) / kSignalTexWidth));
-  g.signal_states.assign(static_cast<std::size_t>(g.signal_rows) * kSignalTexWidth, 0);
-  glGenTextures(1, &g.signal_tex);
-  glBindTexture(GL_TEXTURE_2D, g.signal_tex);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_R8UI, kSignalTexWidth, g.signal_rows, 0, GL_RED_INTEGER, GL_UNSIGNED_BYTE,
-               g.signal_states.data());
+  g.CreateFramebuffer(w, h * n);
+  g.UploadMeshes(scene_, config_.detail);
+  g.CreateSignalTexture(map.stop_lines.size());
   stats_.scene_triangles = scene_.triangles();
   stats_.submitted_triangles.assign(n, 0);
 }
@@ -212,8 +238,37 @@ GlProgram& CameraRenderer::Program(bool sky, int variant) {
 const std::string& CameraRenderer::gl_version() const { return gl_->context.version(); }
 
 void CameraRenderer::Render(const WorldState& world, CameraImages& out) {
-  Gl& g = *gl_;
-  g.context.MakeCurrent();
+  gl_->context.MakeCurrent();
+  SizeImages(out);
+  out.tick = world.tick;
+
+  Frame f;
+  f.light = LightingFor(world.weather);
+  f.range = DrawDistance(config_);
+  f.detail_range = DetailDistance(config_);
+  f.near = config_.near_plane;
+  f.far = f.range + 20.0;
+  f.t_s = world.time();
+  UploadSignals(world.stop_lines);
+  ComputeViews(world.ego.pose, f);
+  CollectInstances(world.actors, f);
+  UploadInstances();
+  FindStreetLights(world.ego.pose, f);
+
+  BeginFrame();
+  const SceneLighting& light = f.light;
+  const int scene_variant = (light.lamps > 0.01f ? kVariantLamps : 0) | (light.rain > 0.02f ? kVariantRain : 0);
+  GlProgram& sp = Program(false, scene_variant);
+  GlProgram& sk = Program(true, light.cloudiness > 0.1f ? kVariantClouds : 0);
+  SetSceneUniforms(sp, world.ego, f);
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glFrontFace(GL_CW);  // the flipped projection mirrors the winding
+  for (int k = 0; k < static_cast<int>(f.views.size()); ++k) DrawCamera(k, f, sp, sk);
+  ReadBack(f, out);
+}
+
+void CameraRenderer::SizeImages(CameraImages& out) const {
   const auto& cams = config_.rig.cameras;
   const int n = static_cast<int>(cams.size());
   const int w = cams.front().width, h = cams.front().height;
@@ -226,18 +281,13 @@ void CameraRenderer::Render(const WorldState& world, CameraImages& out) {
   }
   if (config_.depth && out.depth.size() != pixels) out.depth.assign(pixels, 0.f);
   if (config_.semantic && out.semantic.size() != pixels) out.semantic.assign(pixels, 0);
-  out.tick = world.tick;
+}
 
-  const SceneLighting light = LightingFor(world.weather);
-  const Vec2 o = scene_.origin;
-  const Pose2& ego = world.ego.pose;
-  const double range = DrawDistance(config_), detail_range = DetailDistance(config_);
-  const double near = config_.near_plane, far = range + 20.0;
-
-  // Signal states.
+void CameraRenderer::UploadSignals(const std::vector<SignalState>& stop_lines) {
+  Gl& g = *gl_;
   bool changed = false;
-  for (std::size_t k = 0; k < world.stop_lines.size() && k < g.signal_states.size(); ++k) {
-    const auto v = static_cast<std::uint8_t>(world.stop_lines[k]);
+  for (std::size_t k = 0; k < stop_lines.size() && k < g.signal_states.size(); ++k) {
+    const auto v = static_cast<std::uint8_t>(stop_lines[k]);
     if (g.signal_states[k] != v) {
       g.signal_states[k] = v;
       changed = true;
@@ -250,91 +300,38 @@ void CameraRenderer::Render(const WorldState& world, CameraImages& out) {
     glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kSignalTexWidth, g.signal_rows, GL_RED_INTEGER, GL_UNSIGNED_BYTE,
                     g.signal_states.data());
   }
+}
 
-  // Camera poses and view wedges.
-  struct View {
-    Eigen::Matrix3d rot;  // camera frame -> map frame
-    Eigen::Vector3d pos;  // map frame
-    Wedge wedge;
-    Eigen::Matrix4f vp;  // scene-origin-relative map frame -> clip
-  };
-  std::vector<View> views(n);
-  const double cy = std::cos(ego.yaw), sy = std::sin(ego.yaw);
-  Eigen::Matrix3d ego_rot;
-  ego_rot << cy, -sy, 0, sy, cy, 0, 0, 0, 1;
-  for (int k = 0; k < n; ++k) {
-    const CameraSpec& c = cams[k];
-    const Eigen::Matrix4d t = c.CameraToEgo();
-    View& v = views[k];
-    v.rot = ego_rot * t.block<3, 3>(0, 0);
-    v.pos = Eigen::Vector3d(ego.x, ego.y, 0) + ego_rot * t.block<3, 1>(0, 3);
-    // Horizontal half angle of the frustum (from its corner rays).
-    const Eigen::Matrix3d kinv = c.Intrinsics().inverse();
-    double half = 0;
-    const double yaw_c = std::atan2(v.rot(1, 2), v.rot(0, 2));
-    for (double u : {0.0, static_cast<double>(c.width)})
-      for (double r : {0.0, static_cast<double>(c.height)}) {
-        const Eigen::Vector3d ray = v.rot * (kinv * Eigen::Vector3d(u, r, 1));
-        const Vec2 hor(ray.x(), ray.y());
-        const double along = hor.dot(Vec2(std::cos(yaw_c), std::sin(yaw_c)));
-        half = along <= 1e-6
-                   ? kPi / 2 - 0.01
-                   : std::max(half, std::abs(std::atan2(hor.dot(Vec2(-std::sin(yaw_c), std::cos(yaw_c))), along)));
-      }
-    half = std::min(half + 2.0 * kPi / 180.0, kPi / 2 - 0.01);
-    v.wedge.apex = Vec2(v.pos.x(), v.pos.y());
-    v.wedge.n_left = Vec2(std::cos(yaw_c + half + kPi / 2), std::sin(yaw_c + half + kPi / 2));
-    v.wedge.n_right = Vec2(std::cos(yaw_c - half - kPi / 2), std::sin(yaw_c - half - kPi / 2));
-    v.wedge.range = range;
-    // View-projection in double, then float.
-    const Eigen::Matrix3d k_m = c.Intrinsics();
-    const double A = (far + near) / (far - near), B = -2.0 * far * near / (far - near);
-    Eigen::Matrix4d proj = Eigen::Matrix4d::Zero();
-    proj(0, 0) = 2.0 * k_m(0, 0) / c.width;
-    proj(0, 2) = 2.0 * k_m(0, 2) / c.width - 1.0;
-    proj(1, 1) = 2.0 * k_m(1, 1) / c.height;
-    proj(1, 2) = 2.0 * k_m(1, 2) / c.height - 1.0;
-    proj(2, 2) = A;
-    proj(2, 3) = B;
-    proj(3, 2) = 1.0;
-    Eigen::Matrix4d view = Eigen::Matrix4d::Identity();
-    view.block<3, 3>(0, 0) = v.rot.transpose();
-    view.block<3, 1>(0, 3) = v.rot.transpose() * (Eigen::Vector3d(o.x(), o.y(), 0) - v.pos);
-    v.vp = (proj * view).cast<float>();
-  }
+void CameraRenderer::ComputeViews(const Pose2& ego, Frame& f) const {
+  const auto& cams = config_.rig.cameras;
+  const Eigen::Matrix3d ego_rot = EgoRotation(ego.yaw);
+  f.views.clear();
+  for (const CameraSpec& c : cams)
+    f.views.push_back(MakeCameraView(c, ego, ego_rot, scene_.origin, f.range, f.near, f.far));
+}
 
-  // Instances per camera (culled to each wedge): vehicles then pedestrians.
+// Instances per camera (culled to each wedge): vehicles then pedestrians.
+void CameraRenderer::CollectInstances(const std::vector<Actor>& actors, Frame& f) {
+  Gl& g = *gl_;
+  const int n = static_cast<int>(f.views.size());
   g.instances.clear();
-  std::vector<std::array<int, 4>> ranges(n);  // car first, car count, ped first, ped count
-  const double t_s = world.time();
+  f.ranges.assign(n, {});
   for (int pass = 0; pass < 2; ++pass)
     for (int k = 0; k < n; ++k) {
-      ranges[k][pass * 2] = static_cast<int>(g.instances.size());
-      for (const Actor& a : world.actors) {
+      f.ranges[k][pass * 2] = static_cast<int>(g.instances.size());
+      for (const Actor& a : actors) {
         const bool vehicle = a.kind == ActorKind::Vehicle;
         if (vehicle != (pass == 0)) continue;
         const double radius = vehicle ? 0.5 * std::hypot(a.length, a.width) : 1.0;
-        if (!views[k].wedge.Sees(a.center, radius)) continue;
-        Instance in{};
-        in.pose[0] = static_cast<float>(a.center.x() - o.x());
-        in.pose[1] = static_cast<float>(a.center.y() - o.y());
-        in.pose[2] = static_cast<float>(a.yaw);
-        in.pose[3] = 0;
-        const Rgb col = VehicleColor(config_.scenery_seed + (vehicle ? 0 : 99), a.uid);
-        if (vehicle) {
-          in.size[0] = static_cast<float>(a.length);
-          in.size[1] = static_cast<float>(a.width);
-          in.size[2] = a.length > 6.5 ? 3.0f : 1.5f;
-        } else {
-          in.size[3] = static_cast<float>(2.0 * kPi * (a.speed * t_s / 1.4) + a.uid * 0.77);
-          if (a.speed < 0.05) in.size[3] = 0;
-        }
-        for (int c = 0; c < 3; ++c) in.color[c] = col[c] / 255.0f;
-        in.color[3] = a.braking ? 1.0f : 0.0f;
-        g.instances.push_back(in);
+        if (!f.views[k].wedge.Sees(a.center, radius)) continue;
+        g.instances.push_back(ActorInstance(a, vehicle, scene_.origin, config_.scenery_seed, f.t_s));
       }
-      ranges[k][pass * 2 + 1] = static_cast<int>(g.instances.size()) - ranges[k][pass * 2];
+      f.ranges[k][pass * 2 + 1] = static_cast<int>(g.instances.size()) - f.ranges[k][pass * 2];
     }
+}
+
+void CameraRenderer::UploadInstances() {
+  Gl& g = *gl_;
   glBindBuffer(GL_ARRAY_BUFFER, g.inst_vbo);
   const std::size_t bytes = std::max<std::size_t>(1, g.instances.size()) * sizeof(Instance);
   if (bytes > g.inst_capacity) {
@@ -344,10 +341,13 @@ void CameraRenderer::Render(const WorldState& world, CameraImages& out) {
   if (!g.instances.empty())
     glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(g.instances.size() * sizeof(Instance)),
                     g.instances.data());
+}
 
-  // Street lights nearest the ego.
-  std::vector<std::pair<double, int>> near_lights;
-  if (light.lamps > 0.01) {
+// Street lights nearest the ego (when the lamps are on).
+void CameraRenderer::FindStreetLights(const Pose2& ego, Frame& f) const {
+  const Vec2 o = scene_.origin;
+  std::vector<std::pair<double, int>>& near_lights = f.near_lights;
+  if (f.light.lamps > 0.01) {
     for (int i = 0; i < static_cast<int>(scene_.street_lights.size()); ++i) {
       const double d = Vec2(scene_.street_lights[i].x() - ego.x, scene_.street_lights[i].y() - ego.y).squaredNorm();
       if (d < 70.0 * 70.0) near_lights.emplace_back(d, i);
@@ -355,16 +355,20 @@ void CameraRenderer::Render(const WorldState& world, CameraImages& out) {
     std::sort(near_lights.begin(), near_lights.end());
     if (near_lights.size() > kMaxLights) near_lights.resize(kMaxLights);
   }
-  std::array<float, 3 * kMaxLights> lights{};
   for (std::size_t i = 0; i < near_lights.size(); ++i) {
     const Eigen::Vector3d& p = scene_.street_lights[near_lights[i].second];
-    lights[3 * i] = static_cast<float>(p.x() - o.x());
-    lights[3 * i + 1] = static_cast<float>(p.y() - o.y());
-    lights[3 * i + 2] = static_cast<float>(p.z());
+    f.lights[3 * i] = static_cast<float>(p.x() - o.x());
+    f.lights[3 * i + 1] = static_cast<float>(p.y() - o.y());
+    f.lights[3 * i + 2] = static_cast<float>(p.z());
   }
+}
 
-  // Frame setup.
-  glBindFramebuffer(GL_FRAMEBUFFER, g.fbo);
+// The framebuffer, all cameras' viewport, depth test on and cleared.
+void CameraRenderer::BeginFrame() {
+  const auto& cams = config_.rig.cameras;
+  const int n = static_cast<int>(cams.size());
+  const int w = cams.front().width, h = cams.front().height;
+  glBindFramebuffer(GL_FRAMEBUFFER, gl_->fbo);
   const GLenum bufs[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
   glDrawBuffers(config_.semantic ? 2 : 1, bufs);
   glViewport(0, 0, w, h * n);
@@ -372,117 +376,143 @@ void CameraRenderer::Render(const WorldState& world, CameraImages& out) {
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_TRUE);
   glClear(GL_DEPTH_BUFFER_BIT);
+}
 
-  const int scene_variant = (light.lamps > 0.01f ? kVariantLamps : 0) | (light.rain > 0.02f ? kVariantRain : 0);
-  GlProgram& sp = Program(false, scene_variant);
-  GlProgram& sk = Program(true, light.cloudiness > 0.1f ? kVariantClouds : 0);
+// The scene program's uniforms that every camera shares: lighting, time, signals, the ego's
+// headlights, the street lights.
+void CameraRenderer::SetSceneUniforms(GlProgram& sp, const EgoState& ego_state, const Frame& f) {
+  const SceneLighting& light = f.light;
+  const Vec2 o = scene_.origin;
+  const Pose2& ego = ego_state.pose;
   sp.Use();
-  auto v3 = [](int loc, const Eigen::Vector3f& v) { glUniform3f(loc, v.x(), v.y(), v.z()); };
-  v3(sp.Uniform("u_sun_dir"), light.sun_dir);
-  v3(sp.Uniform("u_sun_color"), light.sun_color);
-  v3(sp.Uniform("u_ambient"), light.ambient);
-  v3(sp.Uniform("u_fog_color"), light.fog_color);
-  v3(sp.Uniform("u_sky_zenith"), light.sky_zenith);
-  v3(sp.Uniform("u_sky_horizon"), light.sky_horizon);
+  SetVec3(sp.Uniform("u_sun_dir"), light.sun_dir);
+  SetVec3(sp.Uniform("u_sun_color"), light.sun_color);
+  SetVec3(sp.Uniform("u_ambient"), light.ambient);
+  SetVec3(sp.Uniform("u_fog_color"), light.fog_color);
+  SetVec3(sp.Uniform("u_sky_zenith"), light.sky_zenith);
+  SetVec3(sp.Uniform("u_sky_horizon"), light.sky_horizon);
   glUniform1f(sp.Uniform("u_fog_density"), light.fog_density);
   glUniform1f(sp.Uniform("u_wet"), light.wetness);
   glUniform1f(sp.Uniform("u_rain"), light.rain);
   glUniform1f(sp.Uniform("u_lamps"), light.lamps);
-  glUniform1f(sp.Uniform("u_time"), static_cast<float>(t_s));
+  glUniform1f(sp.Uniform("u_time"), static_cast<float>(f.t_s));
   glUniform1i(sp.Uniform("u_signals"), 0);
-  const Vec2 head = ego.position() + ego.forward() * (0.5 * world.ego.length);
+  const Vec2 head = ego.position() + ego.forward() * (0.5 * ego_state.length);
   glUniform3f(sp.Uniform("u_ego_pos"), static_cast<float>(head.x() - o.x()), static_cast<float>(head.y() - o.y()),
               0.7f);
   const Eigen::Vector3f fwd =
       Eigen::Vector3f(static_cast<float>(std::cos(ego.yaw)), static_cast<float>(std::sin(ego.yaw)), -0.08f)
           .normalized();
-  v3(sp.Uniform("u_ego_fwd"), fwd);
-  glUniform1i(sp.Uniform("u_num_lights"), static_cast<int>(near_lights.size()));
-  glUniform3fv(sp.Uniform("u_lights"), kMaxLights, lights.data());
+  SetVec3(sp.Uniform("u_ego_fwd"), fwd);
+  glUniform1i(sp.Uniform("u_num_lights"), static_cast<int>(f.near_lights.size()));
+  glUniform3fv(sp.Uniform("u_lights"), kMaxLights, f.lights.data());
+}
 
-  glEnable(GL_CULL_FACE);
-  glCullFace(GL_BACK);
-  glFrontFace(GL_CW);  // the flipped projection mirrors the winding
-  for (int k = 0; k < n; ++k) {
-    const View& v = views[k];
-    glViewport(0, k * h, w, h);
-    sp.Use();
-    glUniformMatrix4fv(sp.Uniform("u_vp"), 1, GL_FALSE, v.vp.data());
-    glUniform3f(sp.Uniform("u_cam"), static_cast<float>(v.pos.x() - o.x()), static_cast<float>(v.pos.y() - o.y()),
-                static_cast<float>(v.pos.z()));
-    // Static tiles in view.
-    g.visible.clear();
-    std::size_t tris = 0;
-    for (int i = 0; i < static_cast<int>(scene_.tiles.size()); ++i) {
-      const SceneTile& t = scene_.tiles[i];
-      if (!v.wedge.SeesBox(t.bounds)) continue;
-      const Vec2 q(std::clamp(v.wedge.apex.x(), t.bounds.min.x(), t.bounds.max.x()),
-                   std::clamp(v.wedge.apex.y(), t.bounds.min.y(), t.bounds.max.y()));
-      const double d2 = (q - v.wedge.apex).squaredNorm();
-      const int count = t.base_count + (d2 <= detail_range * detail_range ? t.detail_count : 0);
-      if (count == 0) continue;
-      g.visible.emplace_back(d2, i);
-      g.visible_count.push_back(count);
-    }
-    // Front to back (early depth rejection).
-    g.order.resize(g.visible.size());
-    for (std::size_t i = 0; i < g.order.size(); ++i) g.order[i] = static_cast<int>(i);
-    std::sort(g.order.begin(), g.order.end(), [&](int a, int b) { return g.visible[a] < g.visible[b]; });
-    g.firsts.clear();
-    g.counts.clear();
-    for (int i : g.order) {
-      g.firsts.push_back(scene_.tiles[g.visible[i].second].first);
-      g.counts.push_back(g.visible_count[i]);
-      tris += static_cast<std::size_t>(g.visible_count[i]) / 3;
-    }
-    g.visible_count.clear();
-    glUniform1i(sp.Uniform("u_mode"), 0);
-    glBindVertexArray(g.static_vao);
-    if (!g.firsts.empty())
-      glMultiDrawArrays(GL_TRIANGLES, g.firsts.data(), g.counts.data(), static_cast<GLsizei>(g.firsts.size()));
-    // Actors.
-    const auto& r = ranges[k];
-    if (r[1] > 0) {
-      glUniform1i(sp.Uniform("u_mode"), 1);
-      glBindVertexArray(g.car_vao);
-      glDrawArraysInstancedBaseInstance(GL_TRIANGLES, 0, g.car_vertices, r[1], static_cast<GLuint>(r[0]));
-      tris += g.car_tris * r[1];
-    }
-    if (r[3] > 0) {
-      glUniform1i(sp.Uniform("u_mode"), 2);
-      glBindVertexArray(g.ped_vao);
-      glDrawArraysInstancedBaseInstance(GL_TRIANGLES, 0, g.ped_vertices, r[3], static_cast<GLuint>(r[2]));
-      tris += g.ped_tris * r[3];
-    }
-    stats_.submitted_triangles[k] = tris;
-    // Sky where nothing was drawn.
-    glDisable(GL_CULL_FACE);
-    sk.Use();
-    const CameraSpec& c = cams[k];
-    const Eigen::Matrix3d km = c.Intrinsics();
-    glUniform4f(sk.Uniform("u_viewport"), 0.0f, static_cast<float>(k * h), static_cast<float>(w),
-                static_cast<float>(h));
-    glUniform4f(sk.Uniform("u_intr"), static_cast<float>(km(0, 0)), static_cast<float>(km(1, 1)),
-                static_cast<float>(km(0, 2)), static_cast<float>(km(1, 2)));
-    const Eigen::Matrix3f rot = v.rot.cast<float>();
-    glUniformMatrix3fv(sk.Uniform("u_cam_rot"), 1, GL_FALSE, rot.data());
-    v3(sk.Uniform("u_sun_dir"), light.sun_dir);
-    v3(sk.Uniform("u_sun_color"), light.sun_color * (1.0f - 0.9f * light.cloudiness));
-    v3(sk.Uniform("u_sky_zenith"), light.sky_zenith);
-    v3(sk.Uniform("u_sky_horizon"), light.sky_horizon);
-    v3(sk.Uniform("u_fog_color"), light.fog_color);
-    v3(sk.Uniform("u_ground"), Eigen::Vector3f(0.3f, 0.42f, 0.2f).cwiseProduct(light.ambient + light.sun_color * 0.5f));
-    glUniform1f(sk.Uniform("u_cloud"), light.cloudiness);
-    glUniform1f(sk.Uniform("u_rain"), light.rain);
-    glUniform1f(sk.Uniform("u_time"), static_cast<float>(t_s));
-    glBindVertexArray(g.sky_vao);
-    glDepthMask(GL_FALSE);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glDepthMask(GL_TRUE);
-    glEnable(GL_CULL_FACE);
+// Camera k's pass: its viewport and view, the static tiles in view, the actors, then the sky.
+void CameraRenderer::DrawCamera(int k, const Frame& f, GlProgram& sp, GlProgram& sk) {
+  const CameraView& v = f.views[k];
+  const Vec2 o = scene_.origin;
+  const int w = config_.rig.cameras.front().width, h = config_.rig.cameras.front().height;
+  glViewport(0, k * h, w, h);
+  sp.Use();
+  glUniformMatrix4fv(sp.Uniform("u_vp"), 1, GL_FALSE, v.vp.data());
+  glUniform3f(sp.Uniform("u_cam"), static_cast<float>(v.pos.x() - o.x()), static_cast<float>(v.pos.y() - o.y()),
+              static_cast<float>(v.pos.z()));
+  std::size_t tris = DrawStaticTiles(v.wedge, f.detail_range, sp);
+  tris += DrawActors(f.ranges[k], sp);
+  stats_.submitted_triangles[k] = tris;
+  DrawSky(k, v, f, sk);
+}
+
+// The static tiles inside the wedge, front to back (early depth rejection), as one multi-draw;
+// their detail only within detail_range m. Returns the triangles submitted.
+std::size_t CameraRenderer::DrawStaticTiles(const ViewWedge& wedge, double detail_range, GlProgram& sp) {
+  Gl& g = *gl_;
+  g.visible.clear();
+  std::size_t tris = 0;
+  for (int i = 0; i < static_cast<int>(scene_.tiles.size()); ++i) {
+    const SceneTile& t = scene_.tiles[i];
+    if (!wedge.SeesBox(t.bounds)) continue;
+    const Vec2 q(std::clamp(wedge.apex.x(), t.bounds.min.x(), t.bounds.max.x()),
+                 std::clamp(wedge.apex.y(), t.bounds.min.y(), t.bounds.max.y()));
+    const double d2 = (q - wedge.apex).squaredNorm();
+    const int count = t.base_count + (d2 <= detail_range * detail_range ? t.detail_count : 0);
+    if (count == 0) continue;
+    g.visible.emplace_back(d2, i);
+    g.visible_count.push_back(count);
   }
+  g.order.resize(g.visible.size());
+  for (std::size_t i = 0; i < g.order.size(); ++i) g.order[i] = static_cast<int>(i);
+  std::sort(g.order.begin(), g.order.end(), [&](int a, int b) { return g.visible[a] < g.visible[b]; });
+  g.firsts.clear();
+  g.counts.clear();
+  for (int i : g.order) {
+    g.firsts.push_back(scene_.tiles[g.visible[i].second].first);
+    g.counts.push_back(g.visible_count[i]);
+    tris += static_cast<std::size_t>(g.visible_count[i]) / 3;
+  }
+  g.visible_count.clear();
+  glUniform1i(sp.Uniform("u_mode"), 0);
+  glBindVertexArray(g.static_vao);
+  if (!g.firsts.empty())
+    glMultiDrawArrays(GL_TRIANGLES, g.firsts.data(), g.counts.data(), static_cast<GLsizei>(g.firsts.size()));
+  return tris;
+}
 
-  // Read back: rows come out top-down and cameras stacked, i.e. (n, h, w, 3).
+// The camera's instances (r: car first, car count, ped first, ped count). Returns the triangles.
+std::size_t CameraRenderer::DrawActors(const std::array<int, 4>& r, GlProgram& sp) {
+  const Gl& g = *gl_;
+  std::size_t tris = 0;
+  if (r[1] > 0) {
+    glUniform1i(sp.Uniform("u_mode"), 1);
+    glBindVertexArray(g.car_vao);
+    glDrawArraysInstancedBaseInstance(GL_TRIANGLES, 0, g.car_vertices, r[1], static_cast<GLuint>(r[0]));
+    tris += g.car_tris * r[1];
+  }
+  if (r[3] > 0) {
+    glUniform1i(sp.Uniform("u_mode"), 2);
+    glBindVertexArray(g.ped_vao);
+    glDrawArraysInstancedBaseInstance(GL_TRIANGLES, 0, g.ped_vertices, r[3], static_cast<GLuint>(r[2]));
+    tris += g.ped_tris * r[3];
+  }
+  return tris;
+}
+
+// Sky where nothing was drawn in camera k's viewport (depth test on, depth writes off).
+void CameraRenderer::DrawSky(int k, const CameraView& v, const Frame& f, GlProgram& sk) {
+  const SceneLighting& light = f.light;
+  const CameraSpec& c = config_.rig.cameras[k];
+  const int w = config_.rig.cameras.front().width, h = config_.rig.cameras.front().height;
+  glDisable(GL_CULL_FACE);
+  sk.Use();
+  const Eigen::Matrix3d km = c.Intrinsics();
+  glUniform4f(sk.Uniform("u_viewport"), 0.0f, static_cast<float>(k * h), static_cast<float>(w), static_cast<float>(h));
+  glUniform4f(sk.Uniform("u_intr"), static_cast<float>(km(0, 0)), static_cast<float>(km(1, 1)),
+              static_cast<float>(km(0, 2)), static_cast<float>(km(1, 2)));
+  const Eigen::Matrix3f rot = v.rot.cast<float>();
+  glUniformMatrix3fv(sk.Uniform("u_cam_rot"), 1, GL_FALSE, rot.data());
+  SetVec3(sk.Uniform("u_sun_dir"), light.sun_dir);
+  SetVec3(sk.Uniform("u_sun_color"), light.sun_color * (1.0f - 0.9f * light.cloudiness));
+  SetVec3(sk.Uniform("u_sky_zenith"), light.sky_zenith);
+  SetVec3(sk.Uniform("u_sky_horizon"), light.sky_horizon);
+  SetVec3(sk.Uniform("u_fog_color"), light.fog_color);
+  SetVec3(sk.Uniform("u_ground"),
+          Eigen::Vector3f(0.3f, 0.42f, 0.2f).cwiseProduct(light.ambient + light.sun_color * 0.5f));
+  glUniform1f(sk.Uniform("u_cloud"), light.cloudiness);
+  glUniform1f(sk.Uniform("u_rain"), light.rain);
+  glUniform1f(sk.Uniform("u_time"), static_cast<float>(f.t_s));
+  glBindVertexArray(gl_->sky_vao);
+  glDepthMask(GL_FALSE);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDepthMask(GL_TRUE);
+  glEnable(GL_CULL_FACE);
+}
+
+// Read back: rows come out top-down and cameras stacked, i.e. (n, h, w, 3); depth from the
+// depth buffer to metres along the optical axis (infinity where nothing was drawn).
+void CameraRenderer::ReadBack(const Frame& f, CameraImages& out) {
+  const int n = out.count, w = out.width, h = out.height;
+  const double near = f.near, far = f.far;
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glReadPixels(0, 0, w, h * n, GL_RGB, GL_UNSIGNED_BYTE, out.rgb.data());

@@ -6,6 +6,7 @@
 // image kind. Not thread-safe; use from one thread (it binds its own GL context).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -19,6 +20,8 @@
 namespace sd {
 
 class GlProgram;
+struct CameraView;
+struct ViewWedge;
 
 struct CameraRenderStats {
   std::size_t scene_triangles = 0;               // static scene, whole town
@@ -43,8 +46,25 @@ class CameraRenderer {
 
  private:
   struct Gl;
+  struct Frame;  // what the steps of one Render call share (camera_renderer.cpp)
   // The scene (sky = false) or sky program of a shader variant, compiled on first use.
   GlProgram& Program(bool sky, int variant);
+
+  // Render's steps, in their order.
+  void SizeImages(CameraImages& out) const;
+  void UploadSignals(const std::vector<SignalState>& stop_lines);
+  void ComputeViews(const Pose2& ego, Frame& f) const;
+  void CollectInstances(const std::vector<Actor>& actors, Frame& f);
+  void UploadInstances();
+  void FindStreetLights(const Pose2& ego, Frame& f) const;
+  void BeginFrame();
+  void SetSceneUniforms(GlProgram& sp, const EgoState& ego, const Frame& f);
+  void DrawCamera(int k, const Frame& f, GlProgram& sp, GlProgram& sk);
+  std::size_t DrawStaticTiles(const ViewWedge& wedge, double detail_range, GlProgram& sp);
+  std::size_t DrawActors(const std::array<int, 4>& r, GlProgram& sp);
+  void DrawSky(int k, const CameraView& v, const Frame& f, GlProgram& sk);
+  void ReadBack(const Frame& f, CameraImages& out);
+
   CameraConfig config_;
   StaticScene scene_;
   CameraRenderStats stats_;
