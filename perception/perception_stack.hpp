@@ -18,8 +18,11 @@
 #include "core/channel_source.hpp"
 #include "core/geometry.hpp"
 #include "core/sensors.hpp"
+#include "perception/bev_history.hpp"
+#include "perception/bev_warp.hpp"  // WarpBevPlane, with which the stack warps its planes
 #include "perception/pose_localizer.hpp"
 #include "perception/target_heatmap.hpp"
+#include "perception/target_tracker.hpp"
 #include "render/bev/bev_rasterizer.hpp"
 #include "render/bev/bev_spec.hpp"
 #include "render/camera/camera_images.hpp"
@@ -57,10 +60,7 @@ struct PerceptionInputs {
   std::shared_ptr<BevRasterizer> gt;
 };
 
-// Nearest-neighbour warp of one BEV plane (spec geometry) seen from pose `from` into the BEV
-// of pose `to` (map frame); pixels that come from outside the source plane are 0. A copy when
-// the poses are equal.
-void WarpBevPlane(const BevSpec& spec, const std::uint8_t* src, const Pose2& from, const Pose2& to, std::uint8_t* dst);
+struct PerceptionModels;  // the torch side (perception_models.hpp)
 
 class PerceptionStack {
  public:
@@ -102,30 +102,21 @@ class PerceptionStack {
   bool StopAffected(int slot) const;
 
   // Estimates of the current tick.
-  const Pose2& pose() const { return pose_; }                                // map frame
-  int next_target() const { return next_; }                                  // index into Route::targets (-1: none)
-  const std::array<float, 10>& targets_ego() const { return targets_ego_; }  // 5 x (x fwd, y left), m
+  const Pose2& pose() const { return pose_; }          // map frame
+  int next_target() const { return tracker_.next(); }  // index into Route::targets (-1: none)
+  const std::array<float, 10>& targets_ego() const { return tracker_.targets_ego(); }  // 5 x (x fwd, y left), m
   float stop_probability() const { return stop_p_; }
   // Whether the route model's road/lane input comes from the BEV model (see FillRoute).
   bool route_input_predicted() const;
 
  private:
-  struct Models;  // the torch side (perception_stack.cpp)
-  struct Snapshot {
-    std::int64_t tick = -1;
-    Pose2 pose;                     // estimated pose the planes were predicted at
-    std::vector<std::uint8_t> dyn;  // dynamic classes' planes, in dyn_classes_ order
-    bool stop = false;
-  };
-
-  const Snapshot* SlotSnapshot(int slot) const;
+  const BevHistory::Snapshot* SlotSnapshot(int slot) const;
   void PredictBev();
-  void TrackTargets(const Route* route);
   void RequireCameras(const std::string& key, const char* what) const;
 
   PerceptionConfig config_;
   PerceptionInputs in_;
-  std::unique_ptr<Models> models_;
+  std::unique_ptr<PerceptionModels> models_;
   PoseLocalizer localizer_;
   std::vector<int> dyn_classes_;       // BEV class indices kept in the history
   bool bev_road_lane_used_ = false;    // some road or lane channel is predicted
@@ -141,12 +132,10 @@ class PerceptionStack {
   float stop_p_ = 0;
   bool stop_affected_ = false;
   const Route* route_ = nullptr;
-  int next_ = -1;
-  std::array<float, 10> targets_ego_{};
+  TargetTracker tracker_;  // the plan's next targets (reached: config_.target_reached_m)
   std::vector<std::uint8_t> route_plane_;
   std::int64_t route_tick_ = -1;
-  std::vector<Snapshot> ring_;
-  int head_ = -1, count_ = 0;
+  BevHistory history_;  // one snapshot per tick (planes of dyn_classes_, in that order)
 };
 
 }  // namespace sd
