@@ -3,6 +3,8 @@
 // the next 5 target waypoints (ego frame, x forward / y left, m) go through an MLP to 5 tokens;
 // the BEV tokens attend to them (cross-attention), and a U-Net decoder with the encoder's skips
 // gives one logit plane of the route channel (192x192, BevSpec's geometry). Model type "route".
+// Its config is in route_generator_config.hpp, its network in route_generator_network.hpp; here
+// the task: inputs, loss and augmentation, metrics, checkpoint record and run-time prediction.
 #pragma once
 
 #include <cstdint>
@@ -13,29 +15,9 @@
 #include <vector>
 
 #include "perception/perception_task.hpp"
+#include "perception/route_generator_config.hpp"
 
 namespace sd {
-
-// The `model:` keys of the route generator (every one optional; JsonConfig refuses others).
-struct RouteConfig {
-  int d_model = 64;                          // token width
-  int heads = 4;                             // attention heads (divides d_model)
-  int self_layers = 1;                       // self-attention blocks over the BEV tokens
-  int cross_layers = 2;                      // cross-attention blocks, BEV tokens -> waypoint tokens
-  std::vector<int> channels = {16, 32, 64};  // encoder widths, one per level; each level halves
-  int input_stride = 4;                      // the network works at 192 / input_stride px (48: a 12x12 token grid)
-  double target_scale_m = 20.0;              // m, waypoint and token coordinates are divided by this
-  double pos_weight = 1.0;                   // BCE weight of route pixels
-  double dice_weight = 0.0;                  // weight of the soft-dice term added to the BCE
-  double target_noise_m = 0.5;               // m, std of Gaussian noise on the waypoints in training
-  double shift_m = 0.0;                      // m, max random lateral/longitudinal shift of the whole scene in training
-  double threshold = 0.5;                    // probability at or above which a pixel is route
-};
-
-// Reads RouteConfig from a model config object, refusing unknown keys and bad values
-// (ConfigError naming `source` and the key).
-RouteConfig ReadRouteConfig(const nlohmann::json& config, const std::string& source);
-nlohmann::json RouteConfigJson(const RouteConfig& c);
 
 // Pixel counts of a thresholded route mask against its label.
 struct MaskCounts {
