@@ -9,11 +9,11 @@
 #include <sstream>
 
 #include "core/config_error.hpp"
+#include "core/weather_presets.hpp"
 #include "experiments/data_dir.hpp"
 #include "experiments/experiment_config.hpp"
 #include "experiments/route_set.hpp"
 #include "experiments/yaml_reader.hpp"
-#include "render/camera/weather_presets.hpp"
 
 
 namespace sd {
