@@ -9,7 +9,6 @@
 namespace sd {
 namespace {
 
-constexpr double kDeg = kPi / 180.0;
 
 double Clamp01(double v) { return std::clamp(v, 0.0, 1.0); }
 
@@ -29,7 +28,7 @@ Weather DynamicWeather::At(double t) const {
   Weather w = start_;
   w.sun_azimuth = start_.sun_azimuth + sun_rate_ * s;
   // Altitude swings between about -20 and 80 deg around the start, slowly.
-  w.sun_altitude = std::clamp(start_.sun_altitude + 0.6 * std::sin(sun_rate_ * 0.5 * s), -30 * kDeg, 85 * kDeg);
+  w.sun_altitude = std::clamp(start_.sun_altitude + 0.6 * std::sin(sun_rate_ * 0.5 * s), DegToRad(-30), DegToRad(85));
   const double storm = std::sin(storm_phase_ + storm_rate_ * s);  // -1 calm .. 1 storm
   w.cloudiness = Clamp01(start_.cloudiness + 0.6 * std::max(storm, -0.3));
   w.precipitation = Clamp01(start_.precipitation + std::max(0.0, storm - 0.3) * 1.2);

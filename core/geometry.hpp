@@ -13,6 +13,9 @@ using Vec2 = Eigen::Vector2d;
 using Polyline = std::vector<Vec2>;
 
 constexpr double kPi = 3.14159265358979323846;
+// Degrees <-> radians, the one definition (config keys ending in _deg, SUMO's angles).
+constexpr double DegToRad(double deg) { return deg * kPi / 180.0; }
+constexpr double RadToDeg(double rad) { return rad * 180.0 / kPi; }
 
 // Wraps an angle to (-pi, pi].
 double WrapAngle(double a);

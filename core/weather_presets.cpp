@@ -6,7 +6,6 @@
 namespace sd {
 namespace {
 
-constexpr double kDeg = kPi / 180.0;
 
 struct Preset {
   const char* name;
@@ -46,8 +45,8 @@ Weather WeatherPreset(const std::string& name, const std::string& file, const st
     w.precipitation = p.rain;
     w.wetness = p.wet;
     w.fog_density = p.fog;
-    w.sun_altitude = p.altitude_deg * kDeg;
-    w.sun_azimuth = 35.0 * kDeg;  // from east, CCW (the sun stands in the south-east-ish sky)
+    w.sun_altitude = DegToRad(p.altitude_deg);
+    w.sun_azimuth = DegToRad(35.0);  // from east, CCW (the sun stands in the south-east-ish sky)
     return w;
   }
   std::string all;

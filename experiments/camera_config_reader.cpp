@@ -4,7 +4,6 @@
 
 namespace sd {
 namespace {
-constexpr double kDeg = kPi / 180.0;
 }  // namespace
 
 void ReadCameraConfig(YamlReader& y, CameraConfig& c) {
@@ -39,9 +38,9 @@ void ReadCameraConfig(YamlReader& y, CameraConfig& c) {
         y.Read(k + ".y", cam.y);
         y.Read(k + ".z", cam.z);
         double deg = 0;
-        if (y.Read(k + ".yaw_deg", deg)) cam.yaw = deg * kDeg;
-        if (y.Read(k + ".pitch_deg", deg)) cam.pitch = deg * kDeg;
-        if (y.Read(k + ".fov_deg", deg)) cam.fov = deg * kDeg;
+        if (y.Read(k + ".yaw_deg", deg)) cam.yaw = DegToRad(deg);
+        if (y.Read(k + ".pitch_deg", deg)) cam.pitch = DegToRad(deg);
+        if (y.Read(k + ".fov_deg", deg)) cam.fov = DegToRad(deg);
         y.Read(k + ".width", cam.width);
         y.Read(k + ".height", cam.height);
       }

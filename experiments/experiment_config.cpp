@@ -67,7 +67,7 @@ void ReadVehicle(YamlReader& y, VehicleParams& v) {
                {"blend_speed_low", &v.blend_speed_low},
                {"blend_speed_high", &v.blend_speed_high}});
   double deg = 0;
-  if (y.Read("ego.max_steer_deg", deg)) v.max_steer = deg * kPi / 180.0;
+  if (y.Read("ego.max_steer_deg", deg)) v.max_steer = DegToRad(deg);
   y.Read("ego.substeps", v.substeps);
   if (v.mass <= 0 || v.wheelbase <= 0 || v.substeps < 1)
     throw ConfigError(y.file(), "ego", "mass, wheelbase and substeps must be positive");

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/geometry.hpp"
+#include "core/history_ring.hpp"
 
 namespace sd {
 
@@ -22,20 +23,19 @@ class BevHistory {
   };
 
   // Keeps `depth` ticks.
-  void Resize(std::size_t depth) { ring_.resize(depth); }
+  void Resize(std::size_t depth) { ring_.Resize(depth); }
   // Episode start: empty.
-  void Clear();
-  bool empty() const { return count_ == 0; }
+  void Clear() { ring_.Clear(); }
+  bool empty() const { return ring_.empty(); }
 
   // The tick's snapshot: planes `classes` (indices into `bev`, planes of plane_size bytes).
   void Push(std::int64_t tick, const Pose2& pose, bool stop, const std::uint8_t* bev, const std::vector<int>& classes,
             std::size_t plane_size);
   // The snapshot `back` ticks before the newest, clamped to [newest, oldest kept]; null when empty.
-  const Snapshot* Back(int back) const;
+  const Snapshot* Back(int back) const { return ring_.Back(back); }
 
  private:
-  std::vector<Snapshot> ring_;
-  int head_ = -1, count_ = 0;
+  HistoryRing<Snapshot> ring_;
 };
 
 }  // namespace sd

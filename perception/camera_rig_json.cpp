@@ -9,7 +9,6 @@ namespace sd {
 using nlohmann::json;
 
 namespace {
-constexpr double kDeg = 180.0 / kPi;
 }
 
 json CameraRigToJson(const CameraRig& rig) {
@@ -19,9 +18,9 @@ json CameraRigToJson(const CameraRig& rig) {
                     {"x", c.x},
                     {"y", c.y},
                     {"z", c.z},
-                    {"yaw_deg", c.yaw * kDeg},
-                    {"pitch_deg", c.pitch * kDeg},
-                    {"fov_deg", c.fov * kDeg},
+                    {"yaw_deg", RadToDeg(c.yaw)},
+                    {"pitch_deg", RadToDeg(c.pitch)},
+                    {"fov_deg", RadToDeg(c.fov)},
                     {"width", c.width},
                     {"height", c.height}});
   return cams;
@@ -38,9 +37,9 @@ CameraRig CameraRigFromJson(const json& j, const std::string& source) {
       s.x = c.at("x").get<double>();
       s.y = c.at("y").get<double>();
       s.z = c.at("z").get<double>();
-      s.yaw = c.at("yaw_deg").get<double>() / kDeg;
-      s.pitch = c.at("pitch_deg").get<double>() / kDeg;
-      s.fov = c.at("fov_deg").get<double>() / kDeg;
+      s.yaw = DegToRad(c.at("yaw_deg").get<double>());
+      s.pitch = DegToRad(c.at("pitch_deg").get<double>());
+      s.fov = DegToRad(c.at("fov_deg").get<double>());
       s.width = c.at("width").get<int>();
       s.height = c.at("height").get<int>();
     } catch (const json::exception& e) {
@@ -68,9 +67,9 @@ std::string DescribeRigDifference(const CameraRig& a, const CameraRig& b) {
     diff("x", p.x, q.x, 1e-3);
     diff("y", p.y, q.y, 1e-3);
     diff("z", p.z, q.z, 1e-3);
-    diff("yaw_deg", p.yaw * kDeg, q.yaw * kDeg, 0.01);
-    diff("pitch_deg", p.pitch * kDeg, q.pitch * kDeg, 0.01);
-    diff("fov_deg", p.fov * kDeg, q.fov * kDeg, 0.01);
+    diff("yaw_deg", RadToDeg(p.yaw), RadToDeg(q.yaw), 0.01);
+    diff("pitch_deg", RadToDeg(p.pitch), RadToDeg(q.pitch), 0.01);
+    diff("fov_deg", RadToDeg(p.fov), RadToDeg(q.fov), 0.01);
     diff("width", p.width, q.width, 0.5);
     diff("height", p.height, q.height, 0.5);
     if (os.tellp() != 0) return os.str();

@@ -123,7 +123,7 @@ LatLonToMap FitLatLonToMap(const EpisodeMeta& meta, const std::string& file) {
   const double m_per_deg = 111320.0;
   Eigen::MatrixXd centred(n, 2);
   centred.col(0) = design.col(0) * m_per_deg;
-  centred.col(1) = design.col(1) * m_per_deg * std::cos(m.lat0 * kPi / 180.0);
+  centred.col(1) = design.col(1) * m_per_deg * std::cos(DegToRad(m.lat0));
   const Eigen::JacobiSVD<Eigen::MatrixXd> spread(centred);
   const double across = spread.singularValues()(1) / std::sqrt(static_cast<double>(n));
   if (!(across > 1.0))

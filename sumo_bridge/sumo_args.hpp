@@ -13,9 +13,9 @@
 namespace sd {
 
 // SUMO heading (degrees clockwise from north) -> ours (radians counter-clockwise from +x).
-inline double SumoAngleToYaw(double deg) { return WrapAngle(kPi / 2 - deg * kPi / 180.0); }
+inline double SumoAngleToYaw(double deg) { return WrapAngle(kPi / 2 - DegToRad(deg)); }
 inline double YawToSumoAngle(double yaw) {
-  double deg = 90.0 - yaw * 180.0 / kPi;
+  double deg = 90.0 - RadToDeg(yaw);
   deg = std::fmod(deg, 360.0);
   return deg < 0 ? deg + 360.0 : deg;
 }

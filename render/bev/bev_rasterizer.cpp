@@ -30,7 +30,7 @@ int Restrictiveness(SignalState s) {
 }  // namespace
 
 BevRasterizer::BevRasterizer(const RoadMap& map, BevSpec spec) : map_(map), spec_(spec), tiles_(map, spec) {
-  ring_.resize(spec_.history_depth());
+  ring_.Resize(spec_.history_depth());
   buffer_.assign(static_cast<std::size_t>(bev::kNumPlanes) * spec_.plane_size(), 0);
 
   // Signal stop lines grouped by the lane they leave (one drawn line per lane).
@@ -66,24 +66,20 @@ BevRasterizer::BevRasterizer(const RoadMap& map, BevSpec spec) : map_(map), spec
 }
 
 void BevRasterizer::Reset() {
-  head_ = -1;
-  count_ = 0;
+  ring_.Clear();
   ++generation_;
 }
 
 void BevRasterizer::Observe(const TickContext& ctx) {
   if (!ctx.world) throw std::invalid_argument("BevRasterizer::Observe: ctx.world is null");
   const WorldState& world = *ctx.world;
-  if (count_ > 0) {
-    const std::int64_t last = ring_[head_].tick;
+  if (!ring_.empty()) {
+    const std::int64_t last = ring_.Newest().tick;
     if (world.tick == last) return;  // already observed (shared by several sources)
     if (world.tick < last) Reset();  // a new episode without Reset
   }
-  const int cap = static_cast<int>(ring_.size());
-  head_ = (head_ + 1) % cap;
-  count_ = std::min(count_ + 1, cap);
   ++generation_;
-  Snapshot& snap = ring_[head_];
+  Snapshot& snap = ring_.Push();
   snap.tick = world.tick;
   snap.vehicles.clear();
   snap.pedestrians.clear();
@@ -190,10 +186,7 @@ bool BevRasterizer::ComputeRedAffected(const TickContext& ctx) const {
 }
 
 const BevRasterizer::Snapshot* BevRasterizer::SlotSnapshot(int slot) const {
-  if (count_ == 0) return nullptr;
-  const int cap = static_cast<int>(ring_.size());
-  const int back = std::min(std::max(0, -spec_.history[slot] - 1), count_ - 1);
-  return &ring_[(head_ - back + cap) % cap];
+  return ring_.Back(-spec_.history[slot] - 1);
 }
 
 bool BevRasterizer::RedLightAffected(int slot) const {

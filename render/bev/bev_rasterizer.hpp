@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/history_ring.hpp"
 #include "core/channel_source.hpp"
 #include "core/road_map.hpp"
 #include "render/bev/bev_spec.hpp"
@@ -42,7 +43,7 @@ class BevRasterizer {
   // (0 = oldest of BevSpec::history, 3 = current). False before the first Observe.
   bool RedLightAffected(int slot) const;
   // Number of ticks held in the history ring (<= capacity).
-  int history_size() const { return count_; }
+  int history_size() const { return ring_.size(); }
 
   StaticTileCache& tiles() { return tiles_; }
 
@@ -73,9 +74,7 @@ class BevRasterizer {
   StaticTileCache tiles_;
   TileGrid signal_grid_;                  // signal stop-line groups per cell
   std::vector<std::vector<int>> groups_;  // signal stop lines sharing one from_lane
-  std::vector<Snapshot> ring_;
-  int head_ = -1;                // ring index of the newest snapshot
-  int count_ = 0;                // snapshots held
+  HistoryRing<Snapshot> ring_;
   std::int64_t generation_ = 0;  // bumped on every history change
   std::vector<int> scratch_;
   std::vector<cv::Point> pts_;

@@ -32,7 +32,7 @@ CameraRig DefaultCameraRig() {
   for (auto [name, yaw_deg] : {std::pair{"front", 0.0}, {"left", 60.0}, {"right", -60.0}}) {
     CameraSpec c;
     c.name = name;
-    c.yaw = yaw_deg * kPi / 180.0;
+    c.yaw = DegToRad(yaw_deg);
     rig.cameras.push_back(c);
   }
   return rig;

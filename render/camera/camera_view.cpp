@@ -54,7 +54,7 @@ CameraView MakeCameraView(const CameraSpec& c, const Pose2& ego, const Eigen::Ma
   v.rot = ego_rot * t.block<3, 3>(0, 0);
   v.pos = Eigen::Vector3d(ego.x, ego.y, 0) + ego_rot * t.block<3, 1>(0, 3);
   const double yaw_c = std::atan2(v.rot(1, 2), v.rot(0, 2));
-  const double half = std::min(HorizontalHalfAngle(c, v.rot, yaw_c) + 2.0 * kPi / 180.0, kPi / 2 - 0.01);
+  const double half = std::min(HorizontalHalfAngle(c, v.rot, yaw_c) + DegToRad(2.0), kPi / 2 - 0.01);
   v.wedge.apex = Vec2(v.pos.x(), v.pos.y());
   v.wedge.n_left = Vec2(std::cos(yaw_c + half + kPi / 2), std::sin(yaw_c + half + kPi / 2));
   v.wedge.n_right = Vec2(std::cos(yaw_c - half - kPi / 2), std::sin(yaw_c - half - kPi / 2));
