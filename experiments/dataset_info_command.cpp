@@ -9,10 +9,10 @@
 #include <opencv2/imgproc.hpp>
 #include <random>
 
-#include "perception/camera_codec.hpp"
-#include "perception/dataset_error.hpp"
-#include "perception/dataset_reader.hpp"
-#include "perception/dataset_split.hpp"
+#include "perception/dataset/camera_codec.hpp"
+#include "perception/dataset/dataset_error.hpp"
+#include "perception/dataset/dataset_reader.hpp"
+#include "perception/dataset/dataset_split.hpp"
 #include "render/bev/bev_spec.hpp"
 #include "render/viz/color_bev.hpp"
 

@@ -21,7 +21,7 @@
 #include "experiments/render_bev.hpp"
 #include "experiments/render_cams.hpp"
 #include "experiments/train_command.hpp"
-#include "perception/dataset_error.hpp"
+#include "perception/dataset/dataset_error.hpp"
 #include "perception/perception_checkpoint.hpp"
 
 namespace {

@@ -12,7 +12,7 @@
 #include "experiments/yaml_json.hpp"
 #include "experiments/yaml_reader.hpp"
 #include "perception/camera_rig_json.hpp"
-#include "perception/dataset_reader.hpp"
+#include "perception/dataset/dataset_reader.hpp"
 #include "perception/json_config.hpp"
 #include "perception/localization_eval.hpp"
 #include "perception/perception_checkpoint.hpp"

@@ -80,7 +80,7 @@ std::string DescribeRigDifference(const CameraRig& a, const CameraRig& b) {
 
 }  // namespace sd
 
-#include "perception/dataset_frame.hpp"
+#include "perception/dataset/dataset_frame.hpp"
 
 namespace sd {
 

@@ -12,7 +12,7 @@
 #include <sstream>
 
 #include "core/config_error.hpp"
-#include "perception/dataset_error.hpp"
+#include "perception/dataset/dataset_error.hpp"
 #include "perception/json_config.hpp"
 
 namespace sd {

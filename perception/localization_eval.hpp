@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "perception/dataset_reader.hpp"
+#include "perception/dataset/dataset_reader.hpp"
 #include "perception/pose_localizer.hpp"
 
 namespace sd {

@@ -14,8 +14,8 @@
 #include <random>
 #include <string>
 
-#include "perception/batch_loader.hpp"
-#include "perception/dataset_reader.hpp"
+#include "perception/dataset/batch_loader.hpp"
+#include "perception/dataset/dataset_reader.hpp"
 
 namespace sd {
 

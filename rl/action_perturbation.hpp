@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <random>
 
-#include "perception/dataset_frame.hpp"
+#include "perception/dataset/dataset_frame.hpp"
 
 namespace sd {
 

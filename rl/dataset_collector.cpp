@@ -8,12 +8,12 @@
 #include <random>
 
 #include "core/config_error.hpp"
-#include "perception/camera_codec.hpp"
 #include "perception/camera_rig_json.hpp"
-#include "perception/dataset_error.hpp"
-#include "perception/dataset_index.hpp"
-#include "perception/dataset_split.hpp"
-#include "perception/episode_reader.hpp"
+#include "perception/dataset/camera_codec.hpp"
+#include "perception/dataset/dataset_error.hpp"
+#include "perception/dataset/dataset_index.hpp"
+#include "perception/dataset/dataset_split.hpp"
+#include "perception/dataset/episode_reader.hpp"
 #include "render/bev/bev_spec.hpp"
 
 namespace sd {

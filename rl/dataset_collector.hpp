@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "perception/episode_writer.hpp"
+#include "perception/dataset/episode_writer.hpp"
 #include "rl/action_perturbation.hpp"
 #include "rl/autopilot.hpp"
 #include "rl/driving_env.hpp"

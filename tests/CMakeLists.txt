@@ -1,8 +1,10 @@
-# One test program per folder (tests mirror the source tree); CTest runs each GoogleTest
-# case on its own via gtest_discover_tests.
+# One test program per folder, its subfolders included (tests mirror the source tree, e.g.
+# perception/dataset/ in test_perception); CTest runs each GoogleTest case on its own via
+# gtest_discover_tests.
 include(GoogleTest)
 function(sd_test name)
-  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*_test.cpp)
+  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*_test.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*/*_test.cpp)
   if(_src)
     add_executable(test_${name} ${_src})
     target_link_libraries(test_${name} PRIVATE ${ARGN} GTest::gtest_main)

@@ -6,9 +6,9 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
-#include "perception/camera_codec.hpp"
+#include "dataset/dataset_test_data.hpp"
 #include "perception/camera_rig_json.hpp"
-#include "dataset_test_data.hpp"
+#include "perception/dataset/camera_codec.hpp"
 
 namespace sd_test {
 

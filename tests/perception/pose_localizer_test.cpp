@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "core/config_error.hpp"
-#include "dataset_test_data.hpp"
-#include "perception/dataset_reader.hpp"
+#include "dataset/dataset_test_data.hpp"
+#include "perception/dataset/dataset_reader.hpp"
 #include "perception/json_config.hpp"
 #include "perception/localization_eval.hpp"
 

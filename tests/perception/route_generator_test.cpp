@@ -11,7 +11,7 @@
 #include <cstring>
 
 #include "core/config_error.hpp"
-#include "dataset_test_data.hpp"
+#include "dataset/dataset_test_data.hpp"
 #include "render/bev/bev_spec.hpp"
 
 namespace sd {

@@ -14,8 +14,8 @@
 #include <functional>
 
 #include "core/config_error.hpp"
-#include "dataset_test_data.hpp"
-#include "perception/camera_codec.hpp"
+#include "dataset/dataset_test_data.hpp"
+#include "perception/dataset/camera_codec.hpp"
 
 namespace sd {
 namespace {

@@ -12,8 +12,8 @@
 
 #include "core/config_error.hpp"
 #include "core/route_builder.hpp"
-#include "perception/dataset_index.hpp"
-#include "perception/dataset_reader.hpp"
+#include "perception/dataset/dataset_index.hpp"
+#include "perception/dataset/dataset_reader.hpp"
 
 namespace sd {
 namespace {

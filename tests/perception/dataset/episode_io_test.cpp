@@ -5,9 +5,9 @@
 #include <fstream>
 
 #include "dataset_test_data.hpp"
-#include "perception/dataset_error.hpp"
-#include "perception/dataset_reader.hpp"
-#include "perception/episode_reader.hpp"
+#include "perception/dataset/dataset_error.hpp"
+#include "perception/dataset/dataset_reader.hpp"
+#include "perception/dataset/episode_reader.hpp"
 
 namespace sd {
 namespace {

@@ -1,10 +1,10 @@
-#include "perception/dataset_reader.hpp"
+#include "perception/dataset/dataset_reader.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
-#include "perception/dataset_error.hpp"
+#include "perception/dataset/dataset_error.hpp"
 
 namespace sd {
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-#include "perception/episode_writer.hpp"
+#include "perception/dataset/episode_writer.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "perception/hdf5_handle.hpp"
-#include "perception/hdf5_series.hpp"
+#include "perception/dataset/hdf5_handle.hpp"
+#include "perception/dataset/hdf5_series.hpp"
 
 namespace sd {
 namespace fs = std::filesystem;

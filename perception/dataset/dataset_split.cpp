@@ -1,4 +1,4 @@
-#include "perception/dataset_split.hpp"
+#include "perception/dataset/dataset_split.hpp"
 
 namespace sd {
 

@@ -1,4 +1,4 @@
-#include "perception/dataset_index.hpp"
+#include "perception/dataset/dataset_index.hpp"
 
 #include <unistd.h>
 
@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "perception/dataset_error.hpp"
-#include "perception/episode_writer.hpp"
+#include "perception/dataset/dataset_error.hpp"
+#include "perception/dataset/episode_writer.hpp"
 
 namespace sd {
 namespace fs = std::filesystem;

@@ -7,8 +7,8 @@
 #include <random>
 #include <string>
 
-#include "perception/dataset_index.hpp"
-#include "perception/episode_writer.hpp"
+#include "perception/dataset/dataset_index.hpp"
+#include "perception/dataset/episode_writer.hpp"
 
 namespace sd_test {
 namespace fs = std::filesystem;

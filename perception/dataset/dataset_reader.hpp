@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "perception/dataset_frame.hpp"
-#include "perception/dataset_index.hpp"
-#include "perception/episode_reader.hpp"
+#include "perception/dataset/dataset_frame.hpp"
+#include "perception/dataset/dataset_index.hpp"
+#include "perception/dataset/episode_reader.hpp"
 
 namespace sd {
 

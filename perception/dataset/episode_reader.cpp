@@ -1,12 +1,12 @@
-#include "perception/episode_reader.hpp"
+#include "perception/dataset/episode_reader.hpp"
 
 #include <filesystem>
 #include <map>
 #include <sstream>
 
-#include "perception/episode_writer.hpp"
-#include "perception/hdf5_handle.hpp"
-#include "perception/hdf5_series.hpp"
+#include "perception/dataset/episode_writer.hpp"
+#include "perception/dataset/hdf5_handle.hpp"
+#include "perception/dataset/hdf5_series.hpp"
 
 namespace sd {
 

@@ -1,4 +1,4 @@
-#include "perception/camera_codec.hpp"
+#include "perception/dataset/camera_codec.hpp"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>

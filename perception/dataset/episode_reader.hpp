@@ -8,8 +8,8 @@
 #include <memory>
 #include <string>
 
-#include "perception/dataset_error.hpp"
-#include "perception/dataset_frame.hpp"
+#include "perception/dataset/dataset_error.hpp"
+#include "perception/dataset/dataset_frame.hpp"
 
 namespace sd {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "perception/hdf5_handle.hpp"
+#include "perception/dataset/hdf5_handle.hpp"
 
 namespace sd {
 

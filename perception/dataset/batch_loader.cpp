@@ -1,13 +1,13 @@
-#include "perception/batch_loader.hpp"
+#include "perception/dataset/batch_loader.hpp"
 
 #include <algorithm>
 #include <cstring>
 #include <numeric>
 #include <random>
 
-#include "perception/camera_codec.hpp"
-#include "perception/dataset_error.hpp"
-#include "perception/dataset_split.hpp"
+#include "perception/dataset/camera_codec.hpp"
+#include "perception/dataset/dataset_error.hpp"
+#include "perception/dataset/dataset_split.hpp"
 
 namespace sd {
 

@@ -1,14 +1,14 @@
 // BatchLoader: every frame once per epoch, a shuffled order that depends only on (seed,
 // epoch), contiguous batches, JPEG decoding; and the per-episode split is stable for a seed.
-#include "perception/batch_loader.hpp"
+#include "perception/dataset/batch_loader.hpp"
 
 #include <gtest/gtest.h>
 
 #include <set>
 
 #include "dataset_test_data.hpp"
-#include "perception/camera_codec.hpp"
-#include "perception/dataset_split.hpp"
+#include "perception/dataset/camera_codec.hpp"
+#include "perception/dataset/dataset_split.hpp"
 
 namespace sd {
 namespace {

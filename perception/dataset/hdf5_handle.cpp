@@ -1,4 +1,4 @@
-#include "perception/hdf5_handle.hpp"
+#include "perception/dataset/hdf5_handle.hpp"
 
 #include <stdexcept>
 

@@ -9,7 +9,7 @@
 #include <memory>
 #include <string>
 
-#include "perception/dataset_frame.hpp"
+#include "perception/dataset/dataset_frame.hpp"
 
 namespace sd {
 

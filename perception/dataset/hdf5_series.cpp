@@ -1,4 +1,4 @@
-#include "perception/hdf5_series.hpp"
+#include "perception/dataset/hdf5_series.hpp"
 
 #include <algorithm>
 #include <cstring>

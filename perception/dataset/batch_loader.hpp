@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-#include "perception/dataset_reader.hpp"
+#include "perception/dataset/dataset_reader.hpp"
 
 namespace sd {
 
