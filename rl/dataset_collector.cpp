@@ -12,6 +12,7 @@
 #include "perception/dataset/camera_codec.hpp"
 #include "perception/dataset/dataset_error.hpp"
 #include "perception/dataset/dataset_index.hpp"
+#include "perception/dataset/dataset_reconcile.hpp"
 #include "perception/dataset/dataset_split.hpp"
 #include "perception/dataset/episode_reader.hpp"
 #include "render/bev/bev_spec.hpp"
@@ -144,23 +145,6 @@ EpisodeMeta StartMeta(const CollectConfig& c, const EpisodePlan& p, const Drivin
   return m;
 }
 
-IndexEpisode ToIndexEntry(const EpisodeMeta& m) {
-  IndexEpisode e;
-  e.episode = m.episode;
-  e.file = EpisodeFileName(m.episode);
-  e.town = m.town;
-  e.route = m.route;
-  e.split = m.split;
-  e.end = m.end;
-  e.weather = m.weather_preset;
-  e.frames = m.frames;
-  e.red_light_frames = m.red_light_frames;
-  e.vehicles = m.vehicles;
-  e.pedestrians = m.pedestrians;
-  e.truncated = m.truncated;
-  return e;
-}
-
 void ValidateConfig(const CollectConfig& c, const CollectOptions& o) {
   if (c.towns.empty()) throw ConfigError(c.config_name, "collect.towns", "no town to collect in", "e.g. [town01]");
   if (c.autopilot.perturbation.enabled)
@@ -185,53 +169,6 @@ std::uint64_t EpisodeBytes(const std::string& dir, const DatasetIndex& index) {
     if (!ec) b += n;
   }
   return b;
-}
-
-// Brings `index` to the episodes that are really on disk and finished: drops listed ones
-// whose file is missing or unreadable (and all after them: they are re-collected), adopts a
-// finished file the index missed (a crash between rename and index write), removes *.tmp.
-void Reconcile(const std::string& dir, DatasetIndex& index, bool quiet) {
-  for (std::size_t i = 0; i < index.episodes.size(); ++i) {
-    const std::string file = (fs::path(dir) / index.episodes[i].file).string();
-    std::string problem;
-    try {
-      EpisodeReader r(file);
-      if (r.frames() != index.episodes[i].frames || r.meta().episode != index.episodes[i].episode)
-        problem = "does not match index.json";
-    } catch (const DatasetError& e) {
-      problem = e.what();
-    }
-    if (static_cast<int>(i) != index.episodes[i].episode) problem = "index.json lists episodes out of order";
-    if (!problem.empty()) {
-      if (!quiet)
-        std::fprintf(stderr, "collect: resume: %s: %s; re-collecting from episode %zu\n", file.c_str(), problem.c_str(),
-                     i);
-      index.episodes.resize(i);
-      break;
-    }
-  }
-  while (true) {
-    const int e = static_cast<int>(index.episodes.size());
-    const fs::path file = fs::path(dir) / EpisodeFileName(e);
-    if (!fs::exists(file)) break;
-    try {
-      EpisodeReader r(file.string());
-      if (r.meta().episode != e || r.meta().collection_seed != index.seed ||
-          TextHash(r.meta().config) != index.config_hash)
-        break;
-      index.episodes.push_back(ToIndexEntry(r.meta()));
-      if (!quiet) std::fprintf(stderr, "collect: resume: adopted finished %s\n", file.c_str());
-    } catch (const DatasetError&) {
-      break;
-    }
-  }
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    const std::string name = entry.path().filename().string();
-    if (name.ends_with(".h5.tmp")) {
-      if (!quiet) std::fprintf(stderr, "collect: resume: removing unfinished %s\n", entry.path().c_str());
-      fs::remove(entry.path());
-    }
-  }
 }
 
 }  // namespace
@@ -278,7 +215,7 @@ CollectSummary CollectDataset(const CollectConfig& c, const CollectOptions& o) {
           "resume with the same config file, or choose another --out");
     index.episodes = old.episodes;
   }
-  if (o.resume) Reconcile(o.out_dir, index, o.quiet);
+  if (o.resume) ReconcileDatasetIndex(o.out_dir, index, o.quiet);
   index.target_frames = o.frames;
 
   CollectSummary sum;

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "perception/dataset/dataset_error.hpp"
+#include "perception/dataset/dataset_frame.hpp"
 #include "perception/dataset/episode_writer.hpp"
 
 namespace sd {
@@ -155,6 +156,23 @@ std::string EpisodeFileName(int episode) {
   char buf[32];
   std::snprintf(buf, sizeof(buf), "episode_%06d.h5", episode);
   return buf;
+}
+
+IndexEpisode ToIndexEntry(const EpisodeMeta& m) {
+  IndexEpisode e;
+  e.episode = m.episode;
+  e.file = EpisodeFileName(m.episode);
+  e.town = m.town;
+  e.route = m.route;
+  e.split = m.split;
+  e.end = m.end;
+  e.weather = m.weather_preset;
+  e.frames = m.frames;
+  e.red_light_frames = m.red_light_frames;
+  e.vehicles = m.vehicles;
+  e.pedestrians = m.pedestrians;
+  e.truncated = m.truncated;
+  return e;
 }
 
 }  // namespace sd

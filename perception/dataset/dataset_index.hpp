@@ -1,7 +1,8 @@
 // DatasetIndex: `index.json` of a driving-dataset folder: how it was collected (config name
 // and hash, seed, target size), one entry per finished episode file (town, route, split,
 // frames, red-light frames, truncated) and the totals. Rewritten atomically after every
-// episode; it is what `collect --resume` continues from and what readers list.
+// episode; it is what `collect --resume` continues from (ReconcileDatasetIndex, in
+// dataset_reconcile.hpp, first brings it to the files on disk) and what readers list.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +12,8 @@
 #include <vector>
 
 namespace sd {
+
+struct EpisodeMeta;
 
 struct IndexEpisode {
   int episode = 0;
@@ -46,5 +49,7 @@ struct DatasetIndex {
 std::string TextHash(const std::string& text);
 // File name of episode `i` inside the dataset folder: episode_000042.h5.
 std::string EpisodeFileName(int episode);
+// The index entry of a finished episode file, from its attributes.
+IndexEpisode ToIndexEntry(const EpisodeMeta& meta);
 
 }  // namespace sd
