@@ -171,163 +171,243 @@ std::uint64_t EpisodeBytes(const std::string& dir, const DatasetIndex& index) {
   return b;
 }
 
-}  // namespace
-
-CollectSummary CollectDataset(const CollectConfig& c, const CollectOptions& o) {
-  ValidateConfig(c, o);
-  const auto t0 = std::chrono::steady_clock::now();
-  std::error_code ec;
-  fs::create_directories(o.out_dir, ec);
-  if (ec || !fs::is_directory(o.out_dir))
-    throw ConfigError(o.out_dir, "--out", "cannot create the dataset folder (" + ec.message() + ")",
-                      "choose a writable --out");
-  const std::string index_path = (fs::path(o.out_dir) / "index.json").string();
-  DatasetIndex index;
-  index.config_name = c.config_name;
-  index.config_hash = TextHash(c.config_text);
-  index.seed = c.seed;
-  index.validation_every = c.validation_every;
-  index.dt = c.towns.front().env.dt;
-  for (const auto& t : c.towns) index.towns.push_back(t.name);
-  const bool has_index = fs::exists(index_path);
+// Whether `dir` holds an episode file (finished or not).
+bool HasEpisodeFiles(const std::string& dir) {
   bool has_episodes = false;
-  for (const auto& entry : fs::directory_iterator(o.out_dir))
+  for (const auto& entry : fs::directory_iterator(dir))
     has_episodes = has_episodes || entry.path().filename().string().starts_with("episode_");
-  if ((has_index || has_episodes) && !o.resume)
-    throw ConfigError(o.out_dir, "--out", "the folder already holds a dataset",
-                      "pass --resume to continue it, or choose another --out");
-  if (has_index && o.resume) {
+  return has_episodes;
+}
+
+// Throws ConfigError naming the difference unless the folder's index `old` was collected with
+// `c`'s seed and the config of `index` (this collection's).
+void CheckResumable(const std::string& index_path, const DatasetIndex& old, const DatasetIndex& index,
+                    const CollectConfig& c) {
+  if (old.seed != c.seed)
+    throw ConfigError(
+        index_path, "seed",
+        "the dataset was collected with seed " + std::to_string(old.seed) + ", not " + std::to_string(c.seed),
+        "resume with --seed " + std::to_string(old.seed) + " or choose another --out");
+  if (old.config_hash != index.config_hash)
+    throw ConfigError(
+        index_path, "config_hash",
+        "the dataset was collected with another config (" + old.config_name + ", hash " + old.config_hash + ")",
+        "resume with the same config file, or choose another --out");
+}
+
+// One run of CollectDataset: the index it extends, the frame counts, the env of the town being
+// driven and the progress line. Episodes are collected in order until the target size.
+class Collection {
+ public:
+  Collection(const CollectConfig& c, const CollectOptions& o)
+      : c_(c), o_(o), t0_(std::chrono::steady_clock::now()), last_print_(t0_) {
+    ap_config_ = c.autopilot;
+    ap_config_.perturbation.enabled = false;
+  }
+
+  // Creates the folder and sets up the index: a new one, or on --resume the folder's, brought
+  // to the episodes really on disk.
+  void OpenIndex() {
+    CreateFolder();
+    index_path_ = (fs::path(o_.out_dir) / "index.json").string();
+    index_ = NewIndex();
+    const bool has_index = fs::exists(index_path_);
+    const bool has_episodes = HasEpisodeFiles(o_.out_dir);
+    if ((has_index || has_episodes) && !o_.resume)
+      throw ConfigError(o_.out_dir, "--out", "the folder already holds a dataset",
+                        "pass --resume to continue it, or choose another --out");
+    if (has_index && o_.resume) index_.episodes = LoadOldIndex().episodes;
+    if (o_.resume) ReconcileDatasetIndex(o_.out_dir, index_, o_.quiet);
+    index_.target_frames = o_.frames;
+  }
+
+  // Collects episodes until the dataset has o.frames frames (or the test hook fires).
+  CollectSummary Run() {
+    total_ = index_.frames();
+    start_total_ = total_;
+    int episode = static_cast<int>(index_.episodes.size());
+    int run_episode = 0;
+    while (total_ < o_.frames) {
+      if (!CollectEpisode(episode, run_episode)) break;
+      ++episode;
+      ++run_episode;
+    }
+    if (!sum_.aborted) {
+      index_.complete = total_ >= o_.frames;
+      index_.Save(index_path_);
+    }
+    return Summary();
+  }
+
+ private:
+  void CreateFolder() const {
+    std::error_code ec;
+    fs::create_directories(o_.out_dir, ec);
+    if (ec || !fs::is_directory(o_.out_dir))
+      throw ConfigError(o_.out_dir, "--out", "cannot create the dataset folder (" + ec.message() + ")",
+                        "choose a writable --out");
+  }
+
+  // The index of this collection, with no episode yet.
+  DatasetIndex NewIndex() const {
+    DatasetIndex index;
+    index.config_name = c_.config_name;
+    index.config_hash = TextHash(c_.config_text);
+    index.seed = c_.seed;
+    index.validation_every = c_.validation_every;
+    index.dt = c_.towns.front().env.dt;
+    for (const auto& t : c_.towns) index.towns.push_back(t.name);
+    return index;
+  }
+
+  // The folder's index, checked to be of this collection (ConfigError when it cannot be resumed).
+  DatasetIndex LoadOldIndex() const {
     DatasetIndex old;
     try {
-      old = DatasetIndex::Load(index_path);
+      old = DatasetIndex::Load(index_path_);
     } catch (const DatasetError& e) {
-      throw ConfigError(index_path, "", std::string("cannot resume: ") + e.what(), "delete the folder to start over");
+      throw ConfigError(index_path_, "", std::string("cannot resume: ") + e.what(), "delete the folder to start over");
     }
-    if (old.seed != c.seed)
-      throw ConfigError(
-          index_path, "seed",
-          "the dataset was collected with seed " + std::to_string(old.seed) + ", not " + std::to_string(c.seed),
-          "resume with --seed " + std::to_string(old.seed) + " or choose another --out");
-    if (old.config_hash != index.config_hash)
-      throw ConfigError(
-          index_path, "config_hash",
-          "the dataset was collected with another config (" + old.config_name + ", hash " + old.config_hash + ")",
-          "resume with the same config file, or choose another --out");
-    index.episodes = old.episodes;
+    CheckResumable(index_path_, old, index_, c_);
+    return old;
   }
-  if (o.resume) ReconcileDatasetIndex(o.out_dir, index, o.quiet);
-  index.target_frames = o.frames;
 
-  CollectSummary sum;
-  std::int64_t total = index.frames();
-  const std::int64_t start_total = total;
-  std::unique_ptr<DrivingEnv> env;
-  std::vector<Route> routes;
-  int env_town = -1;
-  AutopilotConfig ap_config = c.autopilot;
-  ap_config.perturbation.enabled = false;
-  auto last_print = t0;
-  auto progress = [&](bool force, int episode, const std::string& town) {
-    if (o.quiet) return;
-    const auto now = std::chrono::steady_clock::now();
-    if (!force && now - last_print < std::chrono::seconds(2)) return;
-    last_print = now;
-    const double dt = std::chrono::duration<double>(now - t0).count();
-    const double rate = dt > 0 ? (total - start_total) / dt : 0;
-    std::fprintf(stderr, "collect: %lld/%lld frames (%.1f %%), episode %d %s, %.1f frames/s, ETA %s\n",
-                 static_cast<long long>(total), static_cast<long long>(o.frames), 100.0 * total / o.frames, episode,
-                 town.c_str(), rate, Duration(rate > 0 ? (o.frames - total) / rate : -1).c_str());
-  };
+  // Drives episode `episode` (this run's `run_episode`-th) into its file and adds it to the
+  // index; false when the test hook aborted it (its .tmp left behind).
+  bool CollectEpisode(int episode, int run_episode) {
+    const EpisodePlan plan = PlanEpisode(c_, episode);
+    const CollectTown& town = c_.towns[plan.town];
+    const Route& route = StartEpisode(plan, town);
+    Autopilot autopilot(ap_config_);
+    autopilot.Reset(plan.episode_seed);
+    TriangularPerturbation perturbation(c_.perturbation);
+    perturbation.Reset(SplitMix64(plan.episode_seed ^ 0x7e57ab1eULL));
 
-  int episode = static_cast<int>(index.episodes.size());
-  int run_episode = 0;
-  while (total < o.frames) {
-    const EpisodePlan plan = PlanEpisode(c, episode);
-    const CollectTown& town = c.towns[plan.town];
-    if (!env || env_town != plan.town) {
-      env.reset();  // one libsumo simulation per process: close the old one first
-      env = std::make_unique<DrivingEnv>(town.env);
-      routes = town.plan_routes(env->traffic());
-      if (routes.empty()) throw ConfigError(c.config_name, "routes", "town " + town.name + " has no route to drive");
-      env_town = plan.town;
+    EpisodeMeta meta = StartMeta(c_, plan, *env_, route);
+    if (meta.bev_planes != bev::kNumPlanes)
+      throw ConfigError(c_.config_name, "observation", "the dataset stores the full 15-plane BEV",
+                        "remove the observation: section");
+    const std::string file = (fs::path(o_.out_dir) / EpisodeFileName(episode)).string();
+    EpisodeWriter writer(file, meta, c_.writer);
+    Drive(episode, run_episode, town.name, autopilot, perturbation, writer, meta);
+    if (sum_.aborted) {
+      total_ -= writer.frames();
+      writer.Abandon();  // leaves the unfinished .tmp behind, as a crash would
+      return false;
     }
-    const Route& route = routes[plan.route_draw % routes.size()];
+    writer.Finish(meta);
+    meta.frames = writer.frames();
+    EpisodeReader check(file);  // what was written reads back (cheap: attributes and shapes)
+    index_.episodes.push_back(ToIndexEntry(check.meta()));
+    index_.complete = total_ >= o_.frames;
+    index_.Save(index_path_);
+    ++sum_.episodes_this_run;
+    Progress(true, episode, town.name);
+    return true;
+  }
+
+  // The env of `plan`'s town (a new one when the town changes), reset for the episode: its
+  // route drawn, weather and population set. Returns the route.
+  const Route& StartEpisode(const EpisodePlan& plan, const CollectTown& town) {
+    if (!env_ || env_town_ != plan.town) {
+      env_.reset();  // one libsumo simulation per process: close the old one first
+      env_ = std::make_unique<DrivingEnv>(town.env);
+      routes_ = town.plan_routes(env_->traffic());
+      if (routes_.empty()) throw ConfigError(c_.config_name, "routes", "town " + town.name + " has no route to drive");
+      env_town_ = plan.town;
+    }
+    const Route& route = routes_[plan.route_draw % routes_.size()];
     WeatherConfig weather = town.env.weather;
     weather.preset = plan.weather;
     weather.dynamic = true;
-    env->set_weather(weather);
-    env->traffic().SetPopulation(plan.vehicles, plan.pedestrians);
-    env->Reset(plan.episode_seed, route);
-    Autopilot autopilot(ap_config);
-    autopilot.Reset(plan.episode_seed);
-    TriangularPerturbation perturbation(c.perturbation);
-    perturbation.Reset(SplitMix64(plan.episode_seed ^ 0x7e57ab1eULL));
+    env_->set_weather(weather);
+    env_->traffic().SetPopulation(plan.vehicles, plan.pedestrians);
+    env_->Reset(plan.episode_seed, route);
+    return route;
+  }
 
-    EpisodeMeta meta = StartMeta(c, plan, *env, route);
-    if (meta.bev_planes != bev::kNumPlanes)
-      throw ConfigError(c.config_name, "observation", "the dataset stores the full 15-plane BEV",
-                        "remove the observation: section");
-    const std::string file = (fs::path(o.out_dir) / EpisodeFileName(episode)).string();
-    EpisodeWriter writer(file, meta, c.writer);
-    const long max_ticks = std::lround(c.max_episode_seconds / env->config().dt);
+  // Records one frame per tick (the last one after the episode's end) until the episode ends
+  // (meta.end), the dataset is full (meta.truncated) or the test hook fires (sum_.aborted).
+  void Drive(int episode, int run_episode, const std::string& town, Autopilot& autopilot,
+             TriangularPerturbation& perturbation, EpisodeWriter& writer, EpisodeMeta& meta) {
+    const long max_ticks = std::lround(c_.max_episode_seconds / env_->config().dt);
     DatasetFrame frame;
     std::string end;
     bool done = false;
     while (true) {
-      const std::array<double, 2> expert = autopilot.Act(*env);
-      const std::array<double, 2> applied = perturbation.Apply(expert, env->config().dt);
-      FillFrame(*env, c.jpeg_quality, expert, applied, perturbation.active(), frame);
+      const std::array<double, 2> expert = autopilot.Act(*env_);
+      const std::array<double, 2> applied = perturbation.Apply(expert, env_->config().dt);
+      FillFrame(*env_, c_.jpeg_quality, expert, applied, perturbation.active(), frame);
       writer.Append(frame);
-      ++total;
-      progress(false, episode, town.name);
-      if (o.abort_episode == run_episode && writer.frames() >= o.abort_frame) {
-        sum.aborted = true;
+      ++total_;
+      Progress(false, episode, town);
+      if (o_.abort_episode == run_episode && writer.frames() >= o_.abort_frame) {
+        sum_.aborted = true;
         break;
       }
       if (done) break;
-      if (total >= o.frames) {
+      if (total_ >= o_.frames) {
         meta.truncated = true;
         end = "truncated";
         break;
       }
-      const StepResult r = env->Step(applied);
+      const StepResult r = env_->Step(applied);
       if (r.terminated || r.truncated) {
         done = true;
         end = EpisodeEndName(r.info.end);
-      } else if (env->world().tick >= max_ticks) {
+      } else if (env_->world().tick >= max_ticks) {
         done = true;
         end = "max_length";
       }
     }
-    if (sum.aborted) {
-      total -= writer.frames();
-      writer.Abandon();  // leaves the unfinished .tmp behind, as a crash would
-      break;
-    }
     meta.end = end;
-    writer.Finish(meta);
-    meta.frames = writer.frames();
-    EpisodeReader check(file);  // what was written reads back (cheap: attributes and shapes)
-    index.episodes.push_back(ToIndexEntry(check.meta()));
-    index.complete = total >= o.frames;
-    index.Save(index_path);
-    ++episode;
-    ++run_episode;
-    ++sum.episodes_this_run;
-    progress(true, episode - 1, town.name);
   }
-  if (!sum.aborted) {
-    index.complete = total >= o.frames;
-    index.Save(index_path);
+
+  // The progress line on stderr (at most every 2 s unless `force`; never when quiet).
+  void Progress(bool force, int episode, const std::string& town) {
+    if (o_.quiet) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (!force && now - last_print_ < std::chrono::seconds(2)) return;
+    last_print_ = now;
+    const double dt = std::chrono::duration<double>(now - t0_).count();
+    const double rate = dt > 0 ? (total_ - start_total_) / dt : 0;
+    std::fprintf(stderr, "collect: %lld/%lld frames (%.1f %%), episode %d %s, %.1f frames/s, ETA %s\n",
+                 static_cast<long long>(total_), static_cast<long long>(o_.frames), 100.0 * total_ / o_.frames, episode,
+                 town.c_str(), rate, Duration(rate > 0 ? (o_.frames - total_) / rate : -1).c_str());
   }
-  sum.frames = total;
-  sum.frames_this_run = total - start_total;
-  sum.episodes = static_cast<int>(index.episodes.size());
-  sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  sum.frames_per_second = sum.seconds > 0 ? sum.frames_this_run / sum.seconds : 0;
-  sum.bytes = EpisodeBytes(o.out_dir, index);
-  sum.complete = index.complete;
-  return sum;
+
+  CollectSummary Summary() {
+    sum_.frames = total_;
+    sum_.frames_this_run = total_ - start_total_;
+    sum_.episodes = static_cast<int>(index_.episodes.size());
+    sum_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    sum_.frames_per_second = sum_.seconds > 0 ? sum_.frames_this_run / sum_.seconds : 0;
+    sum_.bytes = EpisodeBytes(o_.out_dir, index_);
+    sum_.complete = index_.complete;
+    return sum_;
+  }
+
+  const CollectConfig& c_;
+  const CollectOptions& o_;
+  const std::chrono::steady_clock::time_point t0_;
+  std::chrono::steady_clock::time_point last_print_;
+  AutopilotConfig ap_config_;  // the collector's: its own perturbation off
+  std::string index_path_;
+  DatasetIndex index_;
+  CollectSummary sum_;
+  std::int64_t total_ = 0, start_total_ = 0;  // frames in the dataset now / when this run started
+  std::unique_ptr<DrivingEnv> env_;
+  std::vector<Route> routes_;  // of env_'s town
+  int env_town_ = -1;
+};
+
+}  // namespace
+
+CollectSummary CollectDataset(const CollectConfig& c, const CollectOptions& o) {
+  ValidateConfig(c, o);
+  Collection collection(c, o);
+  collection.OpenIndex();
+  return collection.Run();
 }
 
 }  // namespace sd
