@@ -23,7 +23,7 @@
 #include "experiments/render_bev_command.hpp"
 #include "experiments/render_cams_command.hpp"
 #include "experiments/train_command.hpp"
-#include "perception/dataset_error.hpp"
+#include "perception/dataset/dataset_error.hpp"
 
 namespace {
 
