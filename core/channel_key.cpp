@@ -30,9 +30,12 @@ struct SourceRow {
   const char* name;
 };
 const SourceRow kSources[] = {
-    {S::Gt, "gt"},           {S::GtBinary, "gt_binary"},
-    {S::Predicted, "predicted"}, {S::Heatmap, "heatmap"},
-    {S::PredictedBinary, "predicted_binary"}, {S::MeasurementBinary, "measurement_binary"},
+    {S::Gt, "gt"},
+    {S::GtBinary, "gt_binary"},
+    {S::Predicted, "predicted"},
+    {S::Heatmap, "heatmap"},
+    {S::PredictedBinary, "predicted_binary"},
+    {S::MeasurementBinary, "measurement_binary"},
     {S::Off, "off"},
 };
 

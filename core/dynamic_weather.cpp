@@ -9,7 +9,6 @@
 namespace sd {
 namespace {
 
-
 double Clamp01(double v) { return std::clamp(v, 0.0, 1.0); }
 
 }  // namespace

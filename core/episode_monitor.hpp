@@ -11,9 +11,9 @@
 
 #include "core/collision_registry.hpp"
 #include "core/infraction.hpp"
-#include "core/town_model.hpp"
 #include "core/route.hpp"
 #include "core/route_tracker.hpp"
+#include "core/town_model.hpp"
 #include "core/world_state.hpp"
 
 namespace sd {

@@ -6,7 +6,6 @@
 namespace sd {
 namespace {
 
-
 struct Preset {
   const char* name;
   double cloud, rain, wet, fog, altitude_deg;

@@ -19,10 +19,10 @@ void SwapInGivenSources(ExperimentConfig& config, const std::string& checkpoint)
   for (const auto& [key, want] : config.observation_given) {
     const SourceKind had = o.source(key);
     if (SourcePlanes(key, want) != SourcePlanes(key, had) || SourceMeasurements(want) != SourceMeasurements(had))
-      throw ConfigError(config.file, std::string("observation.") + ChannelKeyName(key),
-                        Shape(key, want) + " cannot replace the " + Shape(key, had) + " that " + checkpoint +
-                            " was trained with",
-                        "give a source of the same shape, or train a policy for this observation");
+      throw ConfigError(
+          config.file, std::string("observation.") + ChannelKeyName(key),
+          Shape(key, want) + " cannot replace the " + Shape(key, had) + " that " + checkpoint + " was trained with",
+          "give a source of the same shape, or train a policy for this observation");
     o.sources[key] = want;
   }
 }
@@ -33,7 +33,9 @@ std::unique_ptr<Agent> MakeAgent(const std::string& spec, ExperimentConfig& conf
   if (spec == "autopilot") return std::make_unique<Autopilot>(config.autopilot);
   if (spec.rfind("ppo:", 0) == 0) {
     const std::string path = spec.substr(4);
-    if (path.empty()) throw ConfigError("", "--agent", "ppo: needs a checkpoint path", "e.g. --agent ppo:experiments/models/agent_ppo.pt");
+    if (path.empty())
+      throw ConfigError("", "--agent", "ppo: needs a checkpoint path",
+                        "e.g. --agent ppo:experiments/models/agent_ppo.pt");
     auto agent = std::make_unique<PpoAgent>(path, /*threads=*/1);  // batch size 1: threads do not pay
     ApplyCheckpointObservation(agent->meta(), config.env);
     SwapInGivenSources(config, path);

@@ -3,8 +3,7 @@
 #include "core/config_error.hpp"
 
 namespace sd {
-namespace {
-}  // namespace
+namespace {}  // namespace
 
 void ReadCameraConfig(YamlReader& y, CameraConfig& c) {
   if (!y.Has("cameras")) return;

@@ -15,7 +15,6 @@
 #include "experiments/route_set.hpp"
 #include "experiments/yaml_reader.hpp"
 
-
 namespace sd {
 namespace fs = std::filesystem;
 

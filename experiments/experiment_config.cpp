@@ -14,7 +14,6 @@
 #include "experiments/yaml_reader.hpp"
 #include "perception/json_config.hpp"
 
-
 namespace sd {
 namespace fs = std::filesystem;
 

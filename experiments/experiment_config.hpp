@@ -55,7 +55,7 @@ struct ExperimentConfig {
   AutopilotConfig autopilot;
   std::vector<int> seeds = {0};
   std::vector<ExpectBound> expect;
-  PpoConfig ppo;  // `ppo:` (sumodrive train)
+  PpoConfig ppo;               // `ppo:` (sumodrive train)
   TrainEvalConfig train_eval;  // `ppo.eval:`
   std::string device = "cpu";  // `ppo.device`: cpu | cuda
 };

@@ -31,8 +31,8 @@ int RunRenderBev(const RenderBevOptions& opt) {
   vo.name = "bev";
   VideoWriter writer(opt.out_dir, vo);
   int frames = 0;
-  const EpisodeResult r = RunEpisode(
-      env, *agent, routes[opt.route], opt.seed, [&](const DrivingEnv& e, const Agent& a) {
+  const EpisodeResult r =
+      RunEpisode(env, *agent, routes[opt.route], opt.seed, [&](const DrivingEnv& e, const Agent& a) {
         const auto* ap = dynamic_cast<const Autopilot*>(&a);
         if (frames >= opt.max_frames) return;
         cv::Mat img = ColorBev(e.observation().bev.data(), e.config().bev, opt.scale);

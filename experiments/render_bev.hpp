@@ -10,7 +10,7 @@ struct RenderBevOptions {
   int seed = 0;
   int route = 0;  // index into the config's routes
   int max_frames = 3000;
-  int scale = 3;  // upscaling of the 192 x 192 picture
+  int scale = 3;                    // upscaling of the 192 x 192 picture
   std::string agent = "autopilot";  // autopilot | ppo:CHECKPOINT
 };
 

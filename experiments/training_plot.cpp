@@ -96,8 +96,7 @@ void PlotTrainingCurves(const std::string& run_dir) {
     s2.push_back({scaled(eval["env_steps"]), eval["driving_score"], {20, 20, 200}, "eval DS"});
     s2.push_back({scaled(eval["env_steps"]), eval["route_completion"], {160, 60, 160}, "eval RC"});
   }
-  Panel(img, {70, 310, 810, 280}, s2, "route completion and evaluation driving score vs env steps (M)", 0, 1.0,
-        x_max);
+  Panel(img, {70, 310, 810, 280}, s2, "route completion and evaluation driving score vs env steps (M)", 0, 1.0, x_max);
   const std::string out = (fs::path(run_dir) / "learning_curve.png").string();
   const std::string tmp = (fs::path(run_dir) / "learning_curve.tmp.png").string();
   if (cv::imwrite(tmp, img)) fs::rename(tmp, out);

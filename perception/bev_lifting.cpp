@@ -75,7 +75,8 @@ torch::Tensor LiftToBev(const torch::Tensor& features, const LiftingMatrix& l) {
   const int64_t hw = features.size(2) * features.size(3);
   const int64_t z_count = static_cast<int64_t>(l.grid.heights_m.size());
   // (B, cams, C, hw) -> (cams * hw, B * C)
-  const torch::Tensor f = features.reshape({b, l.cameras, c, hw}).permute({1, 3, 0, 2}).reshape({l.cameras * hw, b * c});
+  const torch::Tensor f =
+      features.reshape({b, l.cameras, c, hw}).permute({1, 3, 0, 2}).reshape({l.cameras * hw, b * c});
   const torch::Tensor v = torch::mm(l.weights, f);  // (Z * rows * cols, B * C)
   // (Z, rows, cols, B, C) -> (B, Z, C, rows, cols)
   return v.view({z_count, l.grid.rows, l.grid.cols, b, c})

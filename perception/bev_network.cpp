@@ -80,8 +80,8 @@ BevNetworkImpl::BevNetworkImpl(const BevNetConfig& c, const CameraRig& rig, cons
   fine_out = register_module("fine_out", Conv(e[0] + c.coarse_channels, c.fine_channels, 1, 1, true));
 
   const int z = static_cast<int>(c.grid.heights_m.size());
-  bev_in = register_module("bev_in", nn::Sequential(ConvBnRelu(c.coarse_channels * z, d[0], 1),
-                                                    ConvBnRelu(d[0], d[0], 3)));
+  bev_in =
+      register_module("bev_in", nn::Sequential(ConvBnRelu(c.coarse_channels * z, d[0], 1), ConvBnRelu(d[0], d[0], 3)));
   down1 = register_module("down1", nn::Sequential(ConvBnRelu(d[0], d[1], 3, 2), ConvBnRelu(d[1], d[1], 3)));
   down2 = register_module("down2", nn::Sequential(ConvBnRelu(d[1], d[2], 3, 2), ConvBnRelu(d[2], d[2], 3)));
   up2_reduce = register_module("up2_reduce", Conv(d[2], d[1], 1, 1, true));
@@ -123,7 +123,7 @@ torch::Tensor BevNetworkImpl::forward(const torch::Tensor& images) {
   const torch::Tensor b2 = down2->forward(b1);
   const torch::Tensor u1 = up1->forward(b1 + Up(up2_reduce(b2), b1));
   const torch::Tensor u0 = up0->forward(b0 + Up(up1_reduce(u1), b0));
-  const torch::Tensor ground = LiftToBev(fine, fine_lift);  // (B, fine, bev.height, bev.width)
+  const torch::Tensor ground = LiftToBev(fine, fine_lift);        // (B, fine, bev.height, bev.width)
   const torch::Tensor cells = F::pixel_shuffle(cell_out(u0), 4);  // (B, 8, 4 rows, 4 cols)
   return head(refine->forward(torch::cat({cells, ground}, 1)));
 }

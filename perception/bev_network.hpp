@@ -4,31 +4,31 @@
 // a voxel grid at several heights over BEV cells of 4 x 4 pixels, averaged over the cameras that
 // see each voxel, heights folded into channels, and decoded by a U-Net over the cells; the fine
 // map is lifted on the ground plane at every BEV pixel. The decoded cells, each predicting its
-// 4 x 4 pixels (pixel shuffle) of the full BEV (192 x 192), and the fine ground features meet in a last convolution and one logit plane
-// per class, in ROACH's frame (forward up).
+// 4 x 4 pixels (pixel shuffle) of the full BEV (192 x 192), and the fine ground features meet in a last convolution and
+// one logit plane per class, in ROACH's frame (forward up).
 #pragma once
 
 #include <torch/torch.h>
 
 #include <nlohmann/json.hpp>
-#include "render/bev/bev_spec.hpp"
 #include <string>
 #include <vector>
 
 #include "perception/bev_lifting.hpp"
+#include "render/bev/bev_spec.hpp"
 
 namespace sd {
 
 struct BevNetConfig {
-  std::vector<std::string> classes = {"road", "lane"};  // road | lane | vehicle | pedestrian
-  int input_width = 224, input_height = 112;            // px, camera images resized to this
+  std::vector<std::string> classes = {"road", "lane"};   // road | lane | vehicle | pedestrian
+  int input_width = 224, input_height = 112;             // px, camera images resized to this
   std::vector<int> encoder_channels = {16, 24, 48, 96};  // stem (stride 2), strides 4, 8, 16
   int blocks_per_stage = 1;
-  int coarse_channels = 32;  // lifted per height from the stride-8 map
-  int fine_channels = 16;    // lifted on the ground plane, per BEV pixel, from the stride-2 map
+  int coarse_channels = 32;                      // lifted per height from the stride-8 map
+  int fine_channels = 16;                        // lifted on the ground plane, per BEV pixel, from the stride-2 map
   VoxelGrid grid{48, 48, {0.0, 0.5, 1.0, 1.5}};  // BEV cells (a quarter of the BEV size) and heights
   std::vector<int> decoder_channels = {32, 64, 128};  // U-Net widths at cells / 1, / 2, / 4
-  int refine_channels = 12;  // the last convolution at full BEV resolution
+  int refine_channels = 12;                           // the last convolution at full BEV resolution
 };
 
 nlohmann::json ToJson(const BevNetConfig& c);

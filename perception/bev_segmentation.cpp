@@ -60,9 +60,12 @@ BevTaskConfig ReadBevTaskConfig(const json& config, const std::string& source) {
   y.Read("pos_weight", c.pos_weight);
   {
     const json t = y.Raw("threshold");
-    if (t.is_number()) c.threshold.assign(n.classes.size(), t.get<double>());
-    else if (t.is_array()) y.Read("threshold", c.threshold);
-    else if (!t.is_null()) throw ConfigError(source, y.Path("threshold"), "expected a number or one number per class");
+    if (t.is_number())
+      c.threshold.assign(n.classes.size(), t.get<double>());
+    else if (t.is_array())
+      y.Read("threshold", c.threshold);
+    else if (!t.is_null())
+      throw ConfigError(source, y.Path("threshold"), "expected a number or one number per class");
   }
   y.Read("calibrate", c.calibrate);
   y.Read("augment", c.augment);
@@ -83,15 +86,18 @@ BevTaskConfig ReadBevTaskConfig(const json& config, const std::string& source) {
                       "the voxel grid must be a quarter of the BEV size (" + std::to_string(c.bev.height / 4) + " x " +
                           std::to_string(c.bev.width / 4) + ")");
   if (n.grid.rows % 4 || n.grid.cols % 4)
-    throw ConfigError(source, y.Path("grid_rows"), "grid rows and cols must be multiples of 4 (the U-Net halves twice)");
+    throw ConfigError(source, y.Path("grid_rows"),
+                      "grid rows and cols must be multiples of 4 (the U-Net halves twice)");
   if (n.grid.heights_m.empty()) throw ConfigError(source, y.Path("heights_m"), "needs at least one height");
   if (c.pos_weight.empty())
     for (const std::string& cls : n.classes) c.pos_weight.push_back(DefaultPosWeight(cls));
   if (c.pos_weight.size() != n.classes.size())
-    throw ConfigError(source, y.Path("pos_weight"), "expected one weight per class (" + std::to_string(n.classes.size()) + ")");
+    throw ConfigError(source, y.Path("pos_weight"),
+                      "expected one weight per class (" + std::to_string(n.classes.size()) + ")");
   if (c.threshold.empty()) c.threshold.assign(n.classes.size(), 0.5);
   if (c.threshold.size() != n.classes.size())
-    throw ConfigError(source, y.Path("threshold"), "expected one threshold per class (" + std::to_string(n.classes.size()) + ")");
+    throw ConfigError(source, y.Path("threshold"),
+                      "expected one threshold per class (" + std::to_string(n.classes.size()) + ")");
   if (n.input_width < 32 || n.input_height < 16)
     throw ConfigError(source, y.Path("input_width"), "camera input must be at least 32 x 16 px");
   return c;
@@ -112,20 +118,23 @@ void BevSegmentationTask::CheckRig(const CameraRig& rig, const std::string& what
 
 void BevSegmentationTask::CheckDataset(const DatasetReader& reader) const {
   if (reader.episodes() == 0)
-    throw ConfigError(reader.dir(), "episodes", "the dataset has no readable episode", "collect one with `sumodrive collect`");
+    throw ConfigError(reader.dir(), "episodes", "the dataset has no readable episode",
+                      "collect one with `sumodrive collect`");
   const EpisodeMeta& m = reader.episode_meta(0);
   if (m.camera_names.empty())
-    throw ConfigError(reader.dir(), "cameras", "the dataset has no camera images; the BEV model needs the rig's cameras",
+    throw ConfigError(reader.dir(), "cameras",
+                      "the dataset has no camera images; the BEV model needs the rig's cameras",
                       "collect with cameras enabled");
   for (const std::string& cls : config_.net.classes)
     if (BevLabelPlane(cls) >= m.bev_planes)
-      throw ConfigError(reader.dir(), "bev", "the dataset's BEV has " + std::to_string(m.bev_planes) +
-                                                 " planes, the class '" + cls + "' needs plane " +
-                                                 std::to_string(BevLabelPlane(cls)));
+      throw ConfigError(reader.dir(), "bev",
+                        "the dataset's BEV has " + std::to_string(m.bev_planes) + " planes, the class '" + cls +
+                            "' needs plane " + std::to_string(BevLabelPlane(cls)));
   if (m.bev_height != config_.bev.height || m.bev_width != config_.bev.width ||
       std::abs(m.bev_pixels_per_meter - config_.bev.pixels_per_meter) > 1e-9)
-    throw ConfigError(reader.dir(), "bev", "the dataset's BEV geometry (" + std::to_string(m.bev_height) + " x " +
-                                               std::to_string(m.bev_width) + ") differs from the model's");
+    throw ConfigError(reader.dir(), "bev",
+                      "the dataset's BEV geometry (" + std::to_string(m.bev_height) + " x " +
+                          std::to_string(m.bev_width) + ") differs from the model's");
   for (int e = 0; e < reader.episodes(); ++e) {
     const EpisodeMeta& em = reader.episode_meta(e);
     CheckRig(EpisodeCameraRig(em, reader.dir()), reader.dir() + " (episode " + std::to_string(em.episode) + ")");
@@ -152,7 +161,8 @@ torch::Tensor BevSegmentationTask::Labels(const Batch& batch, torch::Device devi
   return planes.index_select(1, torch::tensor(idx)).gt(0).to(torch::kFloat).to(device);
 }
 
-torch::Tensor BevSegmentationTask::Loss(const Batch& batch, torch::Device device, std::mt19937_64& rng, TaskStats& stats) {
+torch::Tensor BevSegmentationTask::Loss(const Batch& batch, torch::Device device, std::mt19937_64& rng,
+                                        TaskStats& stats) {
   const torch::Tensor logits = Logits(batch, device, &rng);
   const torch::Tensor labels = Labels(batch, device);
   const int64_t k = static_cast<int64_t>(config_.net.classes.size());
@@ -203,9 +213,9 @@ json BevSegmentationTask::Metrics() const {
     precision[cls] = tp + fp > 0 ? tp / (tp + fp) : 0.0;
     recall[cls] = tp + fn > 0 ? tp / (tp + fn) : 0.0;
   }
-  return {{"model", "bev"},     {"variant", config_.net.classes.size() == 2 ? "static" : "classes"},
-          {"iou", iou},         {"precision", precision},
-          {"recall", recall},   {"threshold", config_.threshold},
+  return {{"model", "bev"},   {"variant", config_.net.classes.size() == 2 ? "static" : "classes"},
+          {"iou", iou},       {"precision", precision},
+          {"recall", recall}, {"threshold", config_.threshold},
           {"frames", frames_}};
 }
 
@@ -263,8 +273,10 @@ json BevSegmentationTask::ModelMeta() const {
   cfg["calibrate"] = config_.calibrate;
   cfg["cameras"] = CameraRigToJson(config_.rig);
   return {{"config", cfg},
-          {"bev", {{"height", config_.bev.height}, {"width", config_.bev.width},
-                   {"pixels_per_meter", config_.bev.pixels_per_meter}}}};
+          {"bev",
+           {{"height", config_.bev.height},
+            {"width", config_.bev.width},
+            {"pixels_per_meter", config_.bev.pixels_per_meter}}}};
 }
 
 void BevSegmentationTask::CheckCompatible(const json& meta, const std::string& path) const {
@@ -272,9 +284,9 @@ void BevSegmentationTask::CheckCompatible(const json& meta, const std::string& p
   RequireSame(ours.at("bev"), meta.value("bev", json()), "bev", path);
   const json& theirs = meta.at("config");
   CheckRig(CameraRigFromJson(theirs.value("cameras", json::array()), path), path);
-  for (const char* key : {"classes", "input_width", "input_height", "encoder_channels", "blocks_per_stage",
-                          "coarse_channels", "fine_channels", "grid_rows", "grid_cols", "heights_m", "decoder_channels",
-                          "refine_channels"})
+  for (const char* key :
+       {"classes", "input_width", "input_height", "encoder_channels", "blocks_per_stage", "coarse_channels",
+        "fine_channels", "grid_rows", "grid_cols", "heights_m", "decoder_channels", "refine_channels"})
     RequireSame(ours["config"][key], theirs.value(key, json()), std::string("model.") + key, path);
 }
 

@@ -24,9 +24,9 @@ torch::Tensor PreprocessImages(const torch::Tensor& rgb, int out_width, int out_
     auto col = [&](std::vector<float>& v) { return torch::from_blob(v.data(), {n, 1, 1, 1}).clone().to(device); };
     const torch::Tensor tb = col(b), tc = col(c), ts = col(s);
     const torch::Tensor grey = x.mean(1, true);
-    x = grey + (x - grey) * ts;                            // saturation
+    x = grey + (x - grey) * ts;  // saturation
     const torch::Tensor mean = x.mean({1, 2, 3}, true);
-    x = ((x - mean) * tc + mean) * tb;                     // contrast, brightness
+    x = ((x - mean) * tc + mean) * tb;  // contrast, brightness
     x = x.clamp(0.0, 1.0);
   }
   return (x - 0.45) / 0.25;

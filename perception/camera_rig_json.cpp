@@ -8,8 +8,7 @@
 namespace sd {
 using nlohmann::json;
 
-namespace {
-}
+namespace {}
 
 json CameraRigToJson(const CameraRig& rig) {
   json cams = json::array();
@@ -43,7 +42,8 @@ CameraRig CameraRigFromJson(const json& j, const std::string& source) {
       s.width = c.at("width").get<int>();
       s.height = c.at("height").get<int>();
     } catch (const json::exception& e) {
-      throw ConfigError(source, "cameras[" + std::to_string(i) + "]", std::string("malformed camera record: ") + e.what(),
+      throw ConfigError(source, "cameras[" + std::to_string(i) + "]",
+                        std::string("malformed camera record: ") + e.what(),
                         "each camera needs name, x, y, z, yaw_deg, pitch_deg, fov_deg, width, height");
     }
     rig.cameras.push_back(s);

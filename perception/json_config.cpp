@@ -64,7 +64,8 @@ json JsonConfig::Object(const std::string& key) {
 void JsonConfig::RejectUnused() const {
   for (auto it = object_.begin(); it != object_.end(); ++it)
     if (!used_.count(it.key()))
-      throw ConfigError(source_, Path(it.key()), "unknown key", "check the spelling; experiments/configs/README.md lists the keys");
+      throw ConfigError(source_, Path(it.key()), "unknown key",
+                        "check the spelling; experiments/configs/README.md lists the keys");
 }
 
 void RequireSame(const json& ours, const json& theirs, const std::string& what, const std::string& checkpoint_path) {

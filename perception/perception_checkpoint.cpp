@@ -105,8 +105,7 @@ json LoadPerceptionCheckpoint(const std::string& path, PerceptionTask& task, tor
                       "pass a checkpoint of --model " + type + ", or a " + task.model_type() + " checkpoint");
   task.CheckCompatible(meta.at("model"), path);
   torch::serialize::InputArchive tensors;
-  if (!archive.try_read("tensors", tensors))
-    throw ConfigError(path, "tensors", "missing from the checkpoint", kHint);
+  if (!archive.try_read("tensors", tensors)) throw ConfigError(path, "tensors", "missing from the checkpoint", kHint);
   // Read everything first, check names and shapes, then copy: nothing is loaded half-way.
   auto named = NamedTensors(*task.module());
   std::vector<torch::Tensor> read(named.size());

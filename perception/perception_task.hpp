@@ -21,7 +21,7 @@ namespace sd {
 
 // Which parts of a frame the loader must fill for this task.
 struct TaskNeeds {
-  bool bev = true;      // Batch::bev (the privileged planes: labels or inputs)
+  bool bev = true;       // Batch::bev (the privileged planes: labels or inputs)
   bool cameras = false;  // Batch::rgb (JPEG decoded)
 };
 

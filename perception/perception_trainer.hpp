@@ -29,11 +29,11 @@ struct PerceptionTrainConfig {
   double time_budget_s = 0;           // total training wall time over all resumes; 0 = none
   int threads = 2;                    // LibTorch intra-op threads
   std::uint64_t seed = 0;
-  int frame_stride = 1;               // train on every k-th frame of the train split
-  int eval_every_steps = 500;         // 0 = only at the end
-  int eval_frames = 1000;             // validation frames per evaluation (evenly spread), 0 = all
+  int frame_stride = 1;        // train on every k-th frame of the train split
+  int eval_every_steps = 500;  // 0 = only at the end
+  int eval_frames = 1000;      // validation frames per evaluation (evenly spread), 0 = all
   double checkpoint_every_s = 300;
-  std::string device = "cpu";         // cpu | cuda
+  std::string device = "cpu";  // cpu | cuda
   bool log_every_step = true;
   // Warm start: copy every parameter and buffer of this checkpoint whose name and shape match
   // (e.g. a four-class BEV model from the static one: all but the head). "" = from scratch.

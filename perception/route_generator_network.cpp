@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "perception/dataset_frame.hpp"
+#include "perception/dataset/dataset_frame.hpp"
 #include "render/bev/bev_spec.hpp"
 
 namespace sd {

@@ -180,8 +180,7 @@ void DrivingEnv::AdvanceClock() {
 // 6: the monitors' events of this tick (with a numerical error reported before them).
 EventList DrivingEnv::RunMonitors() {
   EventList events = monitor_->Update(world_);
-  if (monitor_->end() == EpisodeEnd::NumericalError && events.empty())
-    events.push_back(monitor_->all_events().back());
+  if (monitor_->end() == EpisodeEnd::NumericalError && events.empty()) events.push_back(monitor_->all_events().back());
   return events;
 }
 

@@ -26,7 +26,7 @@ struct WorkerSlot {
   std::int32_t route = 0;
   std::int32_t vehicles = 0, pedestrians = 0;
   float action[2] = {0, 0};
-  float start_offset = -1;  // m into the route (< 0: the env's default)
+  float start_offset = -1;       // m into the route (< 0: the env's default)
   std::int32_t want_expert = 0;  // 1: also answer the autopilot's action for each new state
   // worker -> learner
   std::int32_t channels = 0, height = 0, width = 0, measurements = 0;

@@ -18,8 +18,8 @@ namespace sd {
 // map is gt. Keys iterate in the stacked BEV's order.
 struct ObservationConfig {
   std::map<ChannelKey, SourceKind> sources = {
-      {ChannelKey::Road, SourceKind::Gt},     {ChannelKey::Route, SourceKind::Gt},
-      {ChannelKey::Lane, SourceKind::Gt},     {ChannelKey::Vehicles, SourceKind::Gt},
+      {ChannelKey::Road, SourceKind::Gt},        {ChannelKey::Route, SourceKind::Gt},
+      {ChannelKey::Lane, SourceKind::Gt},        {ChannelKey::Vehicles, SourceKind::Gt},
       {ChannelKey::Pedestrians, SourceKind::Gt}, {ChannelKey::StopZone, SourceKind::Gt}};
   SourceKind source(ChannelKey key) const {
     auto it = sources.find(key);

@@ -9,12 +9,8 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 json ShapeToJson(const PolicyShape& s) {
-  return {{"channels", s.channels},
-          {"height", s.height},
-          {"width", s.width},
-          {"measurements", s.measurements},
-          {"actions", s.actions},
-          {"init_concentration", s.init_concentration}};
+  return {{"channels", s.channels},         {"height", s.height},   {"width", s.width},
+          {"measurements", s.measurements}, {"actions", s.actions}, {"init_concentration", s.init_concentration}};
 }
 
 PolicyShape ShapeFromJson(const json& j) {
@@ -99,7 +95,8 @@ PolicyCheckpoint ReadCheckpointMeta(const std::string& path) {
   return c;
 }
 
-PolicyCheckpoint LoadPolicyCheckpoint(const std::string& path, RoachPolicy& policy, torch::optim::Optimizer* optimizer) {
+PolicyCheckpoint LoadPolicyCheckpoint(const std::string& path, RoachPolicy& policy,
+                                      torch::optim::Optimizer* optimizer) {
   auto archive = OpenArchive(path);
   PolicyCheckpoint c;
   c.meta = ReadMeta(archive, path);

@@ -20,8 +20,8 @@ constexpr const char* kPpoCheckpointFormat = "sumodrive-ppo";
 constexpr int kPpoCheckpointVersion = 1;
 
 struct PolicyCheckpoint {
-  nlohmann::json meta;           // format, version, network, shape, observation, config, counters, rng
-  torch::Tensor torch_rng;       // CPU generator state (may be undefined)
+  nlohmann::json meta;      // format, version, network, shape, observation, config, counters, rng
+  torch::Tensor torch_rng;  // CPU generator state (may be undefined)
 };
 
 nlohmann::json ShapeToJson(const PolicyShape& s);

@@ -64,11 +64,15 @@ std::map<ChannelKey, SourceKind> SourcesFromJson(const nlohmann::json& j) {
 
 nlohmann::json ObservationMeta(const EnvConfig& env) {
   return {{"sources", SourcesToJson(env.observation)},
-          {"bev", {{"width", env.bev.width}, {"height", env.bev.height},
-                   {"pixels_per_meter", env.bev.pixels_per_meter}, {"ego_col", env.bev.ego_col},
-                   {"ego_from_bottom", env.bev.ego_from_bottom}, {"route_width_px", env.bev.route_width_px},
-                   {"stop_line_width_px", env.bev.stop_line_width_px},
-                   {"marking_width_px", env.bev.marking_width_px}}}};
+          {"bev",
+           {{"width", env.bev.width},
+            {"height", env.bev.height},
+            {"pixels_per_meter", env.bev.pixels_per_meter},
+            {"ego_col", env.bev.ego_col},
+            {"ego_from_bottom", env.bev.ego_from_bottom},
+            {"route_width_px", env.bev.route_width_px},
+            {"stop_line_width_px", env.bev.stop_line_width_px},
+            {"marking_width_px", env.bev.marking_width_px}}}};
 }
 
 void ApplyCheckpointObservation(const nlohmann::json& meta, EnvConfig& env) {

@@ -22,9 +22,9 @@ struct PpoConfig {
   double entropy_coef = 0.01;
   double exploration_coef = 0.05;
   double max_grad_norm = 0.5;
-  double target_kl = 0.015;    // stop an update's epochs when the mean KL exceeds this
-  int kl_stops_per_halving = 8;  // halve the learning rate after every this many KL stops; 0 = constant
-                                 // learning rate (the config's, also on resume)
+  double target_kl = 0.015;       // stop an update's epochs when the mean KL exceeds this
+  int kl_stops_per_halving = 8;   // halve the learning rate after every this many KL stops; 0 = constant
+                                  // learning rate (the config's, also on resume)
   int exploration_horizon = 100;  // steps before a termination that get exploration suggestions
   bool normalize_advantage = true;
   double init_concentration = 1.0;  // initial Beta alpha = beta
@@ -46,8 +46,8 @@ struct PpoConfig {
   // m into the route where a training episode starts, uniform [min, max] (clamped to the route;
   // {0, 0}: the env's start). Starting part-way sees more junctions per step.
   std::array<int, 2> start_offset = {0, 0};
-  double worker_timeout = 120.0;                // s without a reply before a worker is killed and replaced
-  double time_budget = 0;                       // s of training wall time per invocation (0 = none)
+  double worker_timeout = 120.0;  // s without a reply before a worker is killed and replaced
+  double time_budget = 0;         // s of training wall time per invocation (0 = none)
 };
 
 // The imitation weight after `env_steps` steps of training.

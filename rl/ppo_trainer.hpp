@@ -36,11 +36,11 @@ struct TrainerSetup {
   torch::Device device = torch::kCPU;
   std::string out_dir;
   bool resume = false;
-  long max_updates = -1;                  // stop after this many updates in total (-1: total_steps decides)
-  std::vector<std::string> worker_argv;   // program + args of an env worker (VecEnv appends its fds)
-  int num_routes = 0;                     // training routes the workers know (episode route index < this)
-  nlohmann::json meta;                    // stored in every checkpoint (observation, config)
-  std::function<EvalSummary(RoachPolicy&)> evaluate;      // optional
+  long max_updates = -1;                              // stop after this many updates in total (-1: total_steps decides)
+  std::vector<std::string> worker_argv;               // program + args of an env worker (VecEnv appends its fds)
+  int num_routes = 0;                                 // training routes the workers know (episode route index < this)
+  nlohmann::json meta;                                // stored in every checkpoint (observation, config)
+  std::function<EvalSummary(RoachPolicy&)> evaluate;  // optional
   std::function<void(const std::string& out_dir)> after_update;  // optional (plots)
   bool quiet = false;
 };

@@ -59,11 +59,10 @@ PpoLossTerms PpoLoss(RoachPolicy& policy, const PpoMinibatch& mb, const PpoConfi
   return t;
 }
 
-PpoUpdateStats PpoUpdate(RoachPolicy& policy, torch::optim::Adam& optimizer, RolloutBuffer& rollout,
-                         const PpoConfig& c, at::Generator& gen, double imitation_coef) {
+PpoUpdateStats PpoUpdate(RoachPolicy& policy, torch::optim::Adam& optimizer, RolloutBuffer& rollout, const PpoConfig& c,
+                         at::Generator& gen, double imitation_coef) {
   PpoUpdateStats st;
-  const torch::Tensor valid_idx =
-      rollout.valid.reshape({-1}).nonzero().squeeze(1).to(torch::kCPU, torch::kLong);
+  const torch::Tensor valid_idx = rollout.valid.reshape({-1}).nonzero().squeeze(1).to(torch::kCPU, torch::kLong);
   const int64_t n = valid_idx.size(0);
   if (n == 0) return st;
   const int64_t bs = std::max<int64_t>(1, std::min<int64_t>(c.batch_size, n));

@@ -15,7 +15,7 @@ namespace sd {
 struct PpoLossTerms {
   torch::Tensor total, policy, value, entropy, exploration;  // scalars; entropy is the mean entropy
   torch::Tensor imitation;  // mean -log pi(autopilot action) over labelled samples (0 when none)
-  torch::Tensor kl;                                           // mean KL(old || new), no grad
+  torch::Tensor kl;         // mean KL(old || new), no grad
   torch::Tensor clip_fraction;
 };
 
@@ -28,16 +28,15 @@ struct PpoMinibatch {
 // The minibatch of `rollout` at flat indices `idx` (into T x N).
 PpoMinibatch Gather(const RolloutBuffer& rollout, const torch::Tensor& idx);
 // `imitation_coef` weighs the imitation term (see PpoConfig; ImitationCoef gives the schedule).
-PpoLossTerms PpoLoss(RoachPolicy& policy, const PpoMinibatch& mb, const PpoConfig& config,
-                     double imitation_coef = 0.0);
+PpoLossTerms PpoLoss(RoachPolicy& policy, const PpoMinibatch& mb, const PpoConfig& config, double imitation_coef = 0.0);
 
 struct PpoUpdateStats {
   double policy_loss = 0, value_loss = 0, entropy = 0, exploration_loss = 0, kl = 0, clip_fraction = 0;
   double imitation_loss = 0;
   double explained_variance = 0;
-  int epochs = 0;          // epochs run
-  bool kl_stop = false;    // stopped early on KL
-  long samples = 0;        // minibatch samples processed (for samples/s)
+  int epochs = 0;        // epochs run
+  bool kl_stop = false;  // stopped early on KL
+  long samples = 0;      // minibatch samples processed (for samples/s)
 };
 
 PpoUpdateStats PpoUpdate(RoachPolicy& policy, torch::optim::Adam& optimizer, RolloutBuffer& rollout,

@@ -17,19 +17,19 @@ struct RolloutBuffer {
                 torch::Device device = torch::kCPU);
 
   int n_steps, n_envs;
-  torch::Tensor bev;           // (T, N, C, H, W) uint8
-  torch::Tensor measurements;  // (T, N, M)
-  torch::Tensor actions;       // (T, N, 2) in [0, 1] (the Beta's support)
-  torch::Tensor log_probs;     // (T, N)
-  torch::Tensor values;        // (T, N)
+  torch::Tensor bev;                  // (T, N, C, H, W) uint8
+  torch::Tensor measurements;         // (T, N, M)
+  torch::Tensor actions;              // (T, N, 2) in [0, 1] (the Beta's support)
+  torch::Tensor log_probs;            // (T, N)
+  torch::Tensor values;               // (T, N)
   torch::Tensor old_alpha, old_beta;  // (T, N, 2), the rollout policy
-  torch::Tensor rewards;       // (T, N), incl. the bootstrap of time-limit truncations
-  torch::Tensor dones;         // (T, N) 1 where the episode ended after this step
-  torch::Tensor valid;         // (T, N) 0 for transitions of a dropped episode (dead worker)
+  torch::Tensor rewards;              // (T, N), incl. the bootstrap of time-limit truncations
+  torch::Tensor dones;                // (T, N) 1 where the episode ended after this step
+  torch::Tensor valid;                // (T, N) 0 for transitions of a dropped episode (dead worker)
   torch::Tensor explore_alpha, explore_beta, explore_mask;  // (T, N, 2)
-  torch::Tensor expert_actions;  // (T, N, 2) the autopilot's action in [0, 1] (imitation loss)
-  torch::Tensor expert_mask;     // (T, N) 1 where expert_actions holds a label
-  torch::Tensor advantages, returns;                        // (T, N), after ComputeGae
+  torch::Tensor expert_actions;       // (T, N, 2) the autopilot's action in [0, 1] (imitation loss)
+  torch::Tensor expert_mask;          // (T, N) 1 where expert_actions holds a label
+  torch::Tensor advantages, returns;  // (T, N), after ComputeGae
 
   // GAE with `last_values` (N) = V(observation after the last step).
   void ComputeGae(const torch::Tensor& last_values, double gamma, double lambda);

@@ -117,8 +117,8 @@ void VecEnv::Restart(int i, const std::string& why) {
   pollfd p{workers_[i].control, POLLIN, 0};
   char c = 0;
   if (poll(&p, 1, static_cast<int>(timeout_ * 1000)) <= 0 || ::read(workers_[i].control, &c, 1) != 1 || c != 'H')
-    throw std::runtime_error("env worker " + std::to_string(i) + " could not be restarted: " +
-                             (c == 'E' ? workers_[i].slot->message : "no answer"));
+    throw std::runtime_error("env worker " + std::to_string(i) +
+                             " could not be restarted: " + (c == 'E' ? workers_[i].slot->message : "no answer"));
 }
 
 std::vector<char> VecEnv::Exchange(const std::vector<int>& ids, char cmd) {
@@ -135,7 +135,8 @@ std::vector<char> VecEnv::Exchange(const std::vector<int>& ids, char cmd) {
         which.push_back(k);
       }
     if (fds.empty()) break;
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) {
       for (std::size_t k : which) reply[k] = 'D';
       break;
@@ -174,8 +175,9 @@ std::vector<bool> VecEnv::Reset(const std::vector<int>& envs, const std::vector<
     bool again = false;
     for (std::size_t j = 0; j < todo.size(); ++j) {
       if (reply[j] == 'K') continue;
-      if (reply[j] == 'E') throw std::runtime_error("env worker " + std::to_string(todo[j]) +
-                                                    " failed to reset: " + workers_[todo[j]].slot->message);
+      if (reply[j] == 'E')
+        throw std::runtime_error("env worker " + std::to_string(todo[j]) +
+                                 " failed to reset: " + workers_[todo[j]].slot->message);
       if (attempt == 1) throw std::runtime_error("env worker " + std::to_string(todo[j]) + " died twice in a reset");
       Restart(todo[j], "died during a reset");
       restarted[pos[j]] = true;

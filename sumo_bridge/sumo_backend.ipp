@@ -96,8 +96,8 @@ class SumoBackend final : public TrafficSim {
     SetEgo(ego, std::max(0.0, s0));
     Api::Simulation::step();
 
-    const std::vector<int> veh_vars = {libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_LENGTH,
-                                       libsumo::VAR_WIDTH,    libsumo::VAR_SPEED, libsumo::VAR_SIGNALS,
+    const std::vector<int> veh_vars = {libsumo::VAR_POSITION, libsumo::VAR_ANGLE,       libsumo::VAR_LENGTH,
+                                       libsumo::VAR_WIDTH,    libsumo::VAR_SPEED,       libsumo::VAR_SIGNALS,
                                        libsumo::VAR_LANE_ID,  libsumo::VAR_LANEPOSITION};
     const std::vector<int> ped_vars = {libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_LENGTH,
                                        libsumo::VAR_WIDTH, libsumo::VAR_SPEED};
@@ -245,7 +245,8 @@ class SumoBackend final : public TrafficSim {
         a.braking = (sig->value & kBrakeLightBit) != 0;
       if (const auto* lane = dynamic_cast<const libsumo::TraCIString*>(get(libsumo::VAR_LANE_ID))) {
         a.lane = map_.FindLane(lane->value);
-        if (const auto* ls = dynamic_cast<const libsumo::TraCIDouble*>(get(libsumo::VAR_LANEPOSITION))) a.lane_s = ls->value;
+        if (const auto* ls = dynamic_cast<const libsumo::TraCIDouble*>(get(libsumo::VAR_LANEPOSITION)))
+          a.lane_s = ls->value;
       }
       a.yaw = SumoAngleToYaw(ang->value);
       const Vec2 front(pos->x, pos->y);
@@ -329,7 +330,7 @@ class SumoBackend final : public TrafficSim {
   std::int64_t tick_ = 0;
   std::int64_t respawn_every_ = 10;  // ticks per second
   double reset_time_ = 0;            // s, SUMO's clock at the end of Reset
-  typename Api::Connection conn_;  // this backend's simulation (and server, for libtraci)
+  typename Api::Connection conn_;    // this backend's simulation (and server, for libtraci)
   const Route* route_ = nullptr;
   std::vector<std::string> tls_state_;
   std::vector<std::pair<double, double>> sizes_;  // length, width per uid

@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/history_ring.hpp"
 #include "core/channel_source.hpp"
+#include "core/history_ring.hpp"
 #include "core/road_map.hpp"
 #include "render/bev/bev_spec.hpp"
 #include "render/bev/static_tile_cache.hpp"

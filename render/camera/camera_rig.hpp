@@ -21,7 +21,7 @@ struct CameraSpec {
   double x = 1.0, y = 0.0, z = 1.7;  // m, lens position in the ego frame
   double yaw = 0.0;                  // rad, + = to the left
   double pitch = 0.0;                // rad, + = up
-  double fov = DegToRad(100.0);  // rad, horizontal field of view
+  double fov = DegToRad(100.0);      // rad, horizontal field of view
   int width = 320, height = 160;     // px
 
   // 3x3 pinhole intrinsics K (square pixels, principal point at the image centre).

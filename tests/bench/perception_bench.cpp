@@ -49,7 +49,8 @@ void BM_BevTrainStep(benchmark::State& state) {
     task->Loss(b, torch::kCPU, rng, stats).backward();
     opt.step();
   }
-  state.counters["samples_per_s"] = benchmark::Counter(static_cast<double>(batch) * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["samples_per_s"] =
+      benchmark::Counter(static_cast<double>(batch) * state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_BevTrainStep)->Args({8, 2})->Args({8, 4})->Unit(benchmark::kMillisecond)->UseRealTime();
 

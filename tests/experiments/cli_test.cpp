@@ -35,9 +35,8 @@ TEST(Cli, SmokeScenarioDrivesWithoutCollision) {
     EXPECT_EQ(e["infractions"]["collision_vehicle"].get<int>(), 0) << e.dump();
     EXPECT_EQ(e["infractions"]["collision_pedestrian"].get<int>(), 0) << e.dump();
     EXPECT_EQ(e["end"], "completed");
-    for (const char* k :
-         {"route", "seed", "driving_score", "route_completion", "infraction_score", "events", "sim_seconds",
-          "sumo_seconds", "steps"})
+    for (const char* k : {"route", "seed", "driving_score", "route_completion", "infraction_score", "events",
+                          "sim_seconds", "sumo_seconds", "steps"})
       EXPECT_TRUE(e.contains(k)) << k;
     EXPECT_NEAR(e["sumo_seconds"].get<double>(), e["steps"].get<long>() * 0.1, 1e-6) << e.dump();
   }

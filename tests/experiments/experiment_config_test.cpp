@@ -1,12 +1,13 @@
 // Config assembly: YAML keys land in the owning structs, degrees only in *_deg keys,
 // relative paths against the config's folder, unknown keys rejected by name.
+#include "experiments/experiment_config.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "core/config_error.hpp"
-#include "experiments/experiment_config.hpp"
 
 namespace sd {
 namespace {

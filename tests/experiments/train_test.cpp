@@ -57,7 +57,7 @@ TEST(Train, StopAndResumeGivesTheSameParametersAsOneRun) {
   EXPECT_NE(Column(ra, 1, "params_hash"), Column(ra, 3, "params_hash"));  // it did learn something
   for (const char* f : {"last.pt", "best.pt", "learning_curve.png"}) EXPECT_TRUE(fs::exists(a / "run" / f)) << f;
   const auto ea = ReadCsv(a / "run" / "episodes.csv");
-  EXPECT_GT(ea.size(), 3u);  // episodes ended (and restarted) inside the rollouts
+  EXPECT_GT(ea.size(), 3u);                            // episodes ended (and restarted) inside the rollouts
   EXPECT_EQ(ea, ReadCsv(b / "run" / "episodes.csv"));  // the same episodes, in the same order
   // A second run into the same folder without --resume is refused.
   r = Sumodrive("train --quiet --config " + kTiny + " --out " + (a / "run").string() + " --updates 1");
@@ -73,7 +73,8 @@ TEST(Train, ResumeWithAnotherObservationIsRefusedWithTheDifference) {
   std::string text((std::istreambuf_iterator<char>(in)), {});
   text += "observation: {stop_zone: off}\n";
   const fs::path other = Write(d / "other.yaml", text);
-  r = Sumodrive("train --quiet --config " + other.string() + " --out " + (d / "run").string() + " --updates 2 --resume");
+  r = Sumodrive("train --quiet --config " + other.string() + " --out " + (d / "run").string() +
+                " --updates 2 --resume");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("15x48x48"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("11x48x48"), std::string::npos) << r.output;
@@ -91,8 +92,9 @@ TEST(Train, MeasurementBinaryTrainsEvaluatesAndRefusesAnotherWidth) {
   std::ifstream meta_in(d / "run" / "last.pt", std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(meta_in)), {});
   EXPECT_NE(bytes.find("measurement_binary"), std::string::npos);  // the checkpoint records the source
-  const std::string eval = "scenario: {network: town01, routes: test, route_limit: 1}\n"
-                           "traffic: {vehicles: 5, pedestrians: 5}\nseeds: [0]\n";
+  const std::string eval =
+      "scenario: {network: town01, routes: test, route_limit: 1}\n"
+      "traffic: {vehicles: 5, pedestrians: 5}\nseeds: [0]\n";
   const fs::path ok = Write(d / "eval.yaml", eval);
   const std::string agent = " --agent ppo:" + (d / "run" / "last.pt").string();
   r = Sumodrive("batch --quiet --config " + ok.string() + agent + " --out " + (d / "eval").string());

@@ -1,12 +1,13 @@
 // BEV segmentation: the lifting geometry on a synthetic scene, the model fitting a few frames,
 // checkpoints (round trip, float16, refusals), and the trainer's bit-exact resume.
+#include "perception/bev_segmentation.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
 
 #include "core/config_error.hpp"
 #include "perception/bev_lifting.hpp"
-#include "perception/bev_segmentation.hpp"
 #include "perception/perception_checkpoint.hpp"
 #include "perception/perception_task_factory.hpp"
 #include "perception/perception_trainer.hpp"
@@ -47,7 +48,7 @@ void ExpectLiftedAt(int cam, const Eigen::Vector3d& p_ego) {
 
 TEST(BevLifting, FrontCameraFeatureLandsAtItsGroundCell) { ExpectLiftedAt(0, {12.0, 3.0, 0.0}); }
 TEST(BevLifting, SideCamerasMapToTheirSides) {
-  ExpectLiftedAt(1, {6.0, 9.0, 0.0});    // left camera (yaw +60 deg)
+  ExpectLiftedAt(1, {6.0, 9.0, 0.0});   // left camera (yaw +60 deg)
   ExpectLiftedAt(2, {6.0, -9.0, 0.0});  // right camera
 }
 

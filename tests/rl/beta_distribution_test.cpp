@@ -12,7 +12,8 @@ namespace sd {
 namespace {
 
 double Pdf(double a, double b, double x) {
-  return std::exp((a - 1) * std::log(x) + (b - 1) * std::log1p(-x) - (std::lgamma(a) + std::lgamma(b) - std::lgamma(a + b)));
+  return std::exp((a - 1) * std::log(x) + (b - 1) * std::log1p(-x) -
+                  (std::lgamma(a) + std::lgamma(b) - std::lgamma(a + b)));
 }
 
 // Midpoint rule on (0, 1) with a fine grid (the integrands below are smooth for a, b >= 1.5).
@@ -36,7 +37,10 @@ TEST(BetaDistribution, LogProbMatchesTheDensity) {
 
 TEST(BetaDistribution, EntropyMatchesNumericalIntegral) {
   for (auto [a, b] : {std::pair{2.0, 3.0}, {1.5, 1.5}, {4.0, 2.5}}) {
-    const double h = -Integrate([&](double x) { const double p = Pdf(a, b, x); return p * std::log(p); });
+    const double h = -Integrate([&](double x) {
+      const double p = Pdf(a, b, x);
+      return p * std::log(p);
+    });
     EXPECT_NEAR(Make(a, b).Entropy().item<double>(), h, 1e-4) << a << " " << b;
   }
   EXPECT_NEAR(Make(1, 1).Entropy().item<double>(), 0.0, 1e-12);  // uniform
@@ -55,9 +59,9 @@ TEST(BetaDistribution, KlMatchesNumericalIntegralAndIsZeroForEqual) {
 }
 
 TEST(BetaDistribution, ModeFollowsRoachsCases) {
-  EXPECT_NEAR(Make(3, 2).Mode().item<double>(), 2.0 / 3.0, 1e-12);  // (a-1)/(a+b-2)
-  EXPECT_EQ(Make(0.5, 2).Mode().item<double>(), 0.0);                 // only b > 1
-  EXPECT_EQ(Make(2, 0.5).Mode().item<double>(), 1.0);                 // only a > 1
+  EXPECT_NEAR(Make(3, 2).Mode().item<double>(), 2.0 / 3.0, 1e-12);      // (a-1)/(a+b-2)
+  EXPECT_EQ(Make(0.5, 2).Mode().item<double>(), 0.0);                   // only b > 1
+  EXPECT_EQ(Make(2, 0.5).Mode().item<double>(), 1.0);                   // only a > 1
   EXPECT_NEAR(Make(0.5, 0.8).Mode().item<double>(), 0.5 / 1.3, 1e-12);  // the mean
   EXPECT_NEAR(Make(1, 1).Mode().item<double>(), 0.5, 1e-12);
 }

@@ -1,6 +1,8 @@
 // GAE against a hand-computed case, exploration suggestions, the policy network's shapes,
 // one PPO update lowering its loss on a fixed batch, checkpoints round-tripping and refusing
 // mismatched or damaged files.
+#include "rl/ppo_update.hpp"
+
 #include <ATen/CPUGeneratorImpl.h>
 #include <gtest/gtest.h>
 
@@ -10,7 +12,6 @@
 #include "core/config_error.hpp"
 #include "rl/policy_checkpoint.hpp"
 #include "rl/policy_network.hpp"
-#include "rl/ppo_update.hpp"
 #include "rl/rollout_buffer.hpp"
 
 namespace sd {

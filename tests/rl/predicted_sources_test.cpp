@@ -150,8 +150,8 @@ bool Constant(const std::uint8_t* p, int n) {
 TEST(PredictedSources, FillEveryChannelFromTheModels) {
   EnvConfig c = Config(true);
   c.observation.perception.bev_model = TinyCheckpoints().bev_four;
-  for (ChannelKey key : {ChannelKey::Road, ChannelKey::Lane, ChannelKey::Vehicles, ChannelKey::Pedestrians,
-                         ChannelKey::Route})
+  for (ChannelKey key :
+       {ChannelKey::Road, ChannelKey::Lane, ChannelKey::Vehicles, ChannelKey::Pedestrians, ChannelKey::Route})
     c.observation.sources[key] = SourceKind::Predicted;
   c.observation.sources[ChannelKey::StopZone] = SourceKind::PredictedBinary;
   DrivingEnv env(c);
@@ -384,9 +384,15 @@ TEST(PredictedSources, DISABLED_LatencyPerTick) {
   };
   const std::vector<Case> cases = {
       {"all gt (baseline)", {}, stat, true},
-      {"road+lane predicted (static BEV)", {{ChannelKey::Road, SourceKind::Predicted}, {ChannelKey::Lane, SourceKind::Predicted}}, stat, true},
+      {"road+lane predicted (static BEV)",
+       {{ChannelKey::Road, SourceKind::Predicted}, {ChannelKey::Lane, SourceKind::Predicted}},
+       stat,
+       true},
       {"road+lane+vehicles+pedestrians predicted (four-class BEV)",
-       {{ChannelKey::Road, SourceKind::Predicted}, {ChannelKey::Lane, SourceKind::Predicted}, {ChannelKey::Vehicles, SourceKind::Predicted}, {ChannelKey::Pedestrians, SourceKind::Predicted}},
+       {{ChannelKey::Road, SourceKind::Predicted},
+        {ChannelKey::Lane, SourceKind::Predicted},
+        {ChannelKey::Vehicles, SourceKind::Predicted},
+        {ChannelKey::Pedestrians, SourceKind::Predicted}},
        four,
        true},
       {"route predicted (GT road/lane input)", {{ChannelKey::Route, SourceKind::Predicted}}, stat, true},

@@ -72,8 +72,8 @@ TEST(RoachReward, RedLightAheadLowersTheDesiredSpeed) {
 TEST(RoachReward, PositionRotationAndActionTerms) {
   Tick k(30, 1.0, 0.2, 6.0);
   const RewardTerms r = k.Reward(/*prev_steer=*/0.0);
-  EXPECT_NEAR(r.position, -0.5, 1e-6);   // 1 m off the route / 2
-  EXPECT_NEAR(r.rotation, -0.2, 1e-9);   // heading error
+  EXPECT_NEAR(r.position, -0.5, 1e-6);  // 1 m off the route / 2
+  EXPECT_NEAR(r.rotation, -0.2, 1e-9);  // heading error
   Tick s(30, 0, 0, 6.0);
   s.world.ego.control.steer = 0.3;
   EXPECT_DOUBLE_EQ(s.Reward(/*prev_steer=*/0.0).action, -0.1);

@@ -37,9 +37,7 @@ TEST(TownLoader, BackendsOnOneNetShareItsModel) {
   EXPECT_EQ(&first->map(), &second->map());
 }
 
-TEST(TownLoader, AMissingNetIsAConfigError) {
-  EXPECT_THROW(LoadTown("/nonexistent/none.net.xml"), ConfigError);
-}
+TEST(TownLoader, AMissingNetIsAConfigError) { EXPECT_THROW(LoadTown("/nonexistent/none.net.xml"), ConfigError); }
 
 }  // namespace
 }  // namespace sd
