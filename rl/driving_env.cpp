@@ -13,6 +13,17 @@
 
 namespace sd {
 
+namespace {
+
+// ROACH's history offsets are frames at 10 Hz; at another tick length each plane keeps its
+// moment in seconds (-16: 1.5 s back, -16 ticks at 0.1 s, -31 at 0.05 s).
+std::array<int, bev::kHistory> HistoryAtTick(std::array<int, bev::kHistory> history, double dt) {
+  for (int& offset : history) offset = -(static_cast<int>(std::lround((-offset - 1) * 0.1 / dt)) + 1);
+  return history;
+}
+
+}  // namespace
+
 EgoControl ActionToControl(const std::array<double, 2>& action) {
   EgoControl c;
   const double acc = std::clamp(action[0], -1.0, 1.0);
@@ -27,6 +38,7 @@ DrivingEnv::DrivingEnv(EnvConfig config, std::unique_ptr<TrafficSim> sim)
   // One definition of the stop-sign zone and of "affected by a red light" for every part.
   config_.bev.stop_zone_length = config_.monitors.stop_zone_length;
   config_.bev.red_light_distance = config_.monitors.light_distance;
+  config_.bev.history = HistoryAtTick(config_.bev.history, config_.dt);
   config_.traffic.dt = config_.dt;  // SUMO steps as long as the ego's tick
   if (!sim_) sim_ = MakeTrafficSim(config_.net_file, config_.traffic);
   town_ = sim_->town();  // read and indexed once per net in this process

@@ -194,6 +194,18 @@ TEST(DrivingEnv, ChannelSourcesComeFromConfig) {
   }
 }
 
+// The BEV history keeps ROACH's moments in seconds at any tick length.
+TEST(DrivingEnv, BevHistoryIsInSecondsWhateverTheTick) {
+  EnvConfig c = Config();
+  c.traffic.backend = "libtraci";
+  c.dt = 0.05;
+  DrivingEnv half(c);
+  EXPECT_EQ(half.config().bev.history, (std::array<int, 4>{-31, -21, -11, -1}));
+  c.dt = 0.1;
+  DrivingEnv roach(c);
+  EXPECT_EQ(roach.config().bev.history, (std::array<int, 4>{-16, -11, -6, -1}));
+}
+
 TEST(DrivingEnv, MeasurementBinaryAddsTheRedLightAsASeventhMeasurement) {
   EnvConfig c = Config();
   c.traffic.backend = "libtraci";
