@@ -14,7 +14,7 @@
 #include "core/road_map.hpp"
 #include "render/bev/bev_spec.hpp"
 #include "render/bev/static_tile_cache.hpp"
-#include "render/bev/tile_grid.hpp"
+#include "core/tile_grid.hpp"
 
 namespace sd {
 

@@ -88,7 +88,7 @@ void StaticTileCache::RasteriseTile(int i, int j, cv::Mat& road, cv::Mat& lane) 
                      static_cast<int>(std::lround(((top - p.y()) * ppm + kMargin) * k)));
   };
   std::vector<cv::Point> pts;
-  const int cell = lanes_.CellId(i, j);
+  const std::int64_t cell = lanes_.CellId(i, j);
 
   auto [l0, l1] = lanes_.Items(cell);
   for (const int* it = l0; it != l1; ++it) {
@@ -122,7 +122,7 @@ void StaticTileCache::RasteriseTile(int i, int j, cv::Mat& road, cv::Mat& lane) 
 }
 
 const StaticTileCache::Tile& StaticTileCache::GetTile(int i, int j) {
-  const int id = lanes_.CellId(i, j);
+  const std::int64_t id = lanes_.CellId(i, j);
   ++clock_;
   for (Tile& t : tiles_)
     if (t.id == id) {
@@ -168,7 +168,7 @@ void StaticTileCache::Render(const Pose2& ego, std::uint8_t* road, std::uint8_t*
   lanes_.CellRange(fp, i0, i1, j0, j1);
   for (int j = j0; j <= j1; ++j) {
     for (int i = i0; i <= i1; ++i) {
-      const int cell = lanes_.CellId(i, j);
+      const std::int64_t cell = lanes_.CellId(i, j);
       auto [l0, l1] = lanes_.Items(cell);
       auto [m0, m1] = markings_.Items(cell);
       if (l0 == l1 && m0 == m1) continue;  // nothing drawn in this tile

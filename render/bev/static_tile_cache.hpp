@@ -12,7 +12,7 @@
 
 #include "core/road_map.hpp"
 #include "render/bev/bev_spec.hpp"
-#include "render/bev/tile_grid.hpp"
+#include "core/tile_grid.hpp"
 
 namespace sd {
 
@@ -38,7 +38,7 @@ class StaticTileCache {
 
  private:
   struct Tile {
-    int id = -1;
+    std::int64_t id = -1;
     long long last_used = 0;
     cv::Mat both;  // tile_pixels() square, CV_8UC2: (road, lane) interleaved
   };

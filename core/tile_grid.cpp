@@ -1,4 +1,4 @@
-#include "render/bev/tile_grid.hpp"
+#include "core/tile_grid.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@ TileGrid::TileGrid(const Bounds& bounds, double cell) : cell_(cell) {
   y0_ = std::floor(bounds.min.y() / cell) * cell;
   nx_ = std::max(1, static_cast<int>(std::floor((bounds.max.x() - x0_) / cell)) + 1);
   ny_ = std::max(1, static_cast<int>(std::floor((bounds.max.y() - y0_) / cell)) + 1);
-  offsets_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
+  offsets_.assign(1, 0);
 }
 
 void TileGrid::CellRange(const Bounds& b, int& i0, int& i1, int& j0, int& j1) const {
@@ -30,13 +30,26 @@ void TileGrid::Add(int item, const Bounds& b) {
 void TileGrid::Finalize() {
   std::sort(pending_.begin(), pending_.end());
   pending_.erase(std::unique(pending_.begin(), pending_.end()), pending_.end());
-  offsets_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
-  for (const auto& [c, item] : pending_) ++offsets_[c + 1];
-  for (std::size_t k = 1; k < offsets_.size(); ++k) offsets_[k] += offsets_[k - 1];
+  cells_.clear();
+  offsets_.assign(1, 0);
   items_.resize(pending_.size());
-  for (std::size_t k = 0; k < pending_.size(); ++k) items_[k] = pending_[k].second;
+  for (std::size_t k = 0; k < pending_.size(); ++k) {
+    if (cells_.empty() || cells_.back() != pending_[k].first) {
+      cells_.push_back(pending_[k].first);
+      offsets_.push_back(offsets_.back());
+    }
+    items_[k] = pending_[k].second;
+    ++offsets_.back();
+  }
   pending_.clear();
   pending_.shrink_to_fit();
+}
+
+std::pair<const int*, const int*> TileGrid::Items(std::int64_t cell_id) const {
+  const auto it = std::lower_bound(cells_.begin(), cells_.end(), cell_id);
+  if (it == cells_.end() || *it != cell_id) return {items_.data(), items_.data()};
+  const std::size_t k = static_cast<std::size_t>(it - cells_.begin());
+  return {items_.data() + offsets_[k], items_.data() + offsets_[k + 1]};
 }
 
 void TileGrid::Query(const Bounds& b, std::vector<int>& out) const {
@@ -55,6 +68,8 @@ void TileGrid::Query(const Bounds& b, std::vector<int>& out) const {
   }
 }
 
-std::size_t TileGrid::memory_bytes() const { return (offsets_.capacity() + items_.capacity()) * sizeof(int); }
+std::size_t TileGrid::memory_bytes() const {
+  return cells_.capacity() * sizeof(std::int64_t) + (offsets_.capacity() + items_.capacity()) * sizeof(int);
+}
 
 }  // namespace sd
