@@ -1,19 +1,22 @@
-// The autopilot in ROACH's traffic density on the real stack (SUMO over libtraci, town01):
-// it hits no pedestrian, completes the route, and hardly ever stands on a crossing.
+// The autopilot on the real stack (SUMO, town01 and town02): in ROACH's traffic density it
+// hits no pedestrian, completes the route and hardly ever stands on a crossing; it waits at red
+// lights and runs none, halts at all-way stops, and its perturbation is seeded. Each test
+// builds its own env.
 #include "rl/autopilot.hpp"
 
 #include <gtest/gtest.h>
 
 #include "core/crossing_overlap.hpp"
 #include "core/route_builder.hpp"
+#include "tests/rl/town01_env.hpp"
 
 namespace sd {
 namespace {
 
 EnvConfig DenseTown01() {
   EnvConfig c;
-  c.net_file = std::string(SD_SOURCE_DIR) + "/networks/town01/town01.net.xml";
-  c.traffic.backend = "libtraci";  // this test binary may hold the one libsumo elsewhere
+  c.net_file = test::kTown01Net;
+  c.traffic.backend = "libtraci";  // a sumo server process
   c.traffic.vehicles = 150;
   c.traffic.pedestrians = 200;
   c.monitors = DefaultLeaderboardMonitors();
@@ -56,6 +59,80 @@ TEST(Autopilot, AtRoachDensityHitsNoPedestrianAndKeepsOffCrossings) {
   // Measured: 3.9 s in all (seed 1: a late yield leaves the front 0.5 m over the entry
   // line); the autopilot before the keep-clear rules waited 20-30 s on crossings here.
   EXPECT_LT(standing, 50) << "ticks stopped on a crossing";
+}
+
+TEST(Autopilot, StopsAtRedLightsAndRunsNone) {
+  DrivingEnv env(test::Town01Config());
+  const Route route = BuildRoute(env.map(), test::kTown01Loop, "r");
+  int stopped_at_red = 0;
+  for (std::uint64_t seed : {0, 1, 2}) {
+    Autopilot ap;
+    ap.Reset(seed);
+    env.Reset(seed, route);
+    for (int i = 0; i < 3000; ++i) {
+      const StepResult r = env.Step(ap.Act(env));
+      for (const Event& e : r.info.events) EXPECT_NE(e.type, EventType::RedLight) << "seed " << seed;
+      double d = 0;
+      const int light = env.monitor().next_signal(&d);
+      if (light >= 0 && d >= 0 && d < 4 && env.world().stop_lines[light] == SignalState::Red &&
+          env.world().ego.speed() < 0.1)
+        ++stopped_at_red;
+      if (r.terminated || r.truncated) break;
+    }
+  }
+  EXPECT_GT(stopped_at_red, 0) << "the autopilot never waited at a red light on this route";
+}
+
+TEST(Autopilot, PerturbationIsSeededAndChangesActions) {
+  DrivingEnv env(test::Town01Config());
+  const Route route = BuildRoute(env.map(), test::kTown01Loop, "r");
+  AutopilotConfig cfg;
+  cfg.perturbation.enabled = true;
+  cfg.perturbation.probability = 0.2;
+  cfg.perturbation.cooldown = 0.5;
+  auto actions = [&](const AutopilotConfig& c, std::uint64_t seed) {
+    Autopilot ap(c);
+    ap.Reset(seed);
+    env.Reset(9, route);
+    std::vector<double> out;
+    for (int i = 0; i < 100; ++i) {
+      const auto a = ap.Act(env);
+      out.push_back(a[1]);
+      env.Step(a);
+    }
+    return out;
+  };
+  const auto p1 = actions(cfg, 1), p2 = actions(cfg, 1), plain = actions(AutopilotConfig{}, 1);
+  EXPECT_EQ(p1, p2);
+  EXPECT_NE(p1, plain);
+}
+
+TEST(Autopilot, HaltsAtAllWayStopsAndCommitsNoStopSignInfraction) {
+  EnvConfig c;
+  c.net_file = std::string(SD_SOURCE_DIR) + "/networks/town02/town02.net.xml";
+  c.traffic.backend = "libtraci";  // a sumo server process, as the dense-traffic test above
+  c.traffic.vehicles = 10;
+  c.traffic.pedestrians = 10;
+  c.monitors = DefaultLeaderboardMonitors();
+  DrivingEnv env(c);
+  const Route route = BuildRoute(env.map(), {"B4B5", "B5C5", "C5C4", "C4D4"}, "stops");
+  int signs = 0;
+  for (const RouteStop& s : route.stops) signs += env.map().stop_lines[s.stop_line].control == LinkControl::AllWayStop;
+  ASSERT_GE(signs, 1) << "the route should cross the all-way stop C5";
+  Autopilot ap;
+  ap.Reset(0);
+  env.Reset(0, route);
+  bool halted_at_sign = false;
+  for (int i = 0; i < 3000; ++i) {
+    double sign_d = 1e9;
+    const bool sign_ahead = env.monitor().next_stop_sign(&sign_d) >= 0 && sign_d < 5.0;  // in its zone
+    const StepResult r = env.Step(ap.Act(env));
+    for (const Event& e : r.info.events) EXPECT_NE(e.type, EventType::StopSign);
+    if (sign_ahead && env.world().ego.speed() < 0.1 && env.world().time() > 1.0) halted_at_sign = true;
+    if (r.terminated || r.truncated) break;
+  }
+  EXPECT_TRUE(halted_at_sign);
+  EXPECT_EQ(env.monitor().end(), EpisodeEnd::Completed);
 }
 
 }  // namespace

@@ -1,4 +1,6 @@
-// DrivingEnv and the autopilot on the real stack (libsumo, town01).
+// DrivingEnv on the real stack (libsumo, town01): the observation, determinism in the seed, the
+// autopilot driving it, the action mapping, the measurements and the configured channel
+// sources. Each test builds its own env (town01_env.hpp), so none depends on another's episodes.
 #include "rl/driving_env.hpp"
 
 #include <gtest/gtest.h>
@@ -8,21 +10,14 @@
 #include "core/config_error.hpp"
 #include "core/route_builder.hpp"
 #include "rl/autopilot.hpp"
+#include "tests/rl/town01_env.hpp"
 
 namespace sd {
 namespace {
 
-const std::string kTown01 = std::string(SD_SOURCE_DIR) + "/networks/town01/town01.net.xml";
-// town01_test_00's edges would do as well; a fixed route keeps the test independent of routes.yaml.
-const std::vector<std::string> kEdges = {"A0B0", "B0B1", "B1B2", "B2A2", "A2A1"};
+using test::kTown01Loop;
 
-EnvConfig Config() {
-  EnvConfig c;
-  c.net_file = kTown01;
-  c.traffic.vehicles = 30;
-  c.traffic.pedestrians = 30;
-  return c;
-}
+EnvConfig Config() { return test::Town01Config(); }
 
 std::size_t Hash(const Observation& o) {
   std::size_t h = 1469598103934665603ull;
@@ -31,15 +26,9 @@ std::size_t Hash(const Observation& o) {
   return h;
 }
 
-// One shared env per test binary: libsumo allows one simulation per process.
-DrivingEnv& SharedEnv() {
-  static DrivingEnv env(Config());
-  return env;
-}
-
 TEST(DrivingEnv, ObservationLayoutIsRoach) {
-  DrivingEnv& env = SharedEnv();
-  const Route route = BuildRoute(env.map(), kEdges, "r");
+  DrivingEnv env(Config());
+  const Route route = BuildRoute(env.map(), kTown01Loop, "r");
   const Observation& obs = env.Reset(1, route);
   EXPECT_EQ(obs.channels, 15);
   EXPECT_EQ(obs.bev.size(), 15u * 192 * 192);
@@ -52,8 +41,8 @@ TEST(DrivingEnv, ObservationLayoutIsRoach) {
 }
 
 TEST(DrivingEnv, SameSeedSameEpisodeBitForBit) {
-  DrivingEnv& env = SharedEnv();
-  const Route route = BuildRoute(env.map(), kEdges, "r");
+  DrivingEnv env(Config());
+  const Route route = BuildRoute(env.map(), kTown01Loop, "r");
   auto run = [&](std::uint64_t seed) {
     Autopilot ap;
     ap.Reset(seed);
@@ -74,8 +63,8 @@ TEST(DrivingEnv, SameSeedSameEpisodeBitForBit) {
 }
 
 TEST(DrivingEnv, AutopilotFollowsTheRouteAndEarnsReward) {
-  DrivingEnv& env = SharedEnv();
-  const Route route = BuildRoute(env.map(), kEdges, "r");
+  DrivingEnv env(Config());
+  const Route route = BuildRoute(env.map(), kTown01Loop, "r");
   Autopilot ap;
   ap.Reset(2);
   env.Reset(2, route);
@@ -108,8 +97,8 @@ TEST(DrivingEnv, ActionMappingFollowsRoach) {
 }
 
 TEST(DrivingEnv, MeasurementsReportAppliedControlAndVelocity) {
-  DrivingEnv& env = SharedEnv();
-  const Route route = BuildRoute(env.map(), kEdges, "r");
+  DrivingEnv env(Config());
+  const Route route = BuildRoute(env.map(), kTown01Loop, "r");
   env.Reset(3, route);
   for (int i = 0; i < 30; ++i) env.Step({0.6, 0.0});
   const auto& m = env.observation().measurements;
@@ -119,61 +108,15 @@ TEST(DrivingEnv, MeasurementsReportAppliedControlAndVelocity) {
   EXPECT_NEAR(m[4], env.world().ego.vx, 1e-5);
 }
 
-TEST(Autopilot, StopsAtRedLightsAndRunsNone) {
-  DrivingEnv& env = SharedEnv();
-  const Route route = BuildRoute(env.map(), kEdges, "r");
-  int stopped_at_red = 0;
-  for (std::uint64_t seed : {0, 1, 2}) {
-    Autopilot ap;
-    ap.Reset(seed);
-    env.Reset(seed, route);
-    for (int i = 0; i < 3000; ++i) {
-      const StepResult r = env.Step(ap.Act(env));
-      for (const Event& e : r.info.events) EXPECT_NE(e.type, EventType::RedLight) << "seed " << seed;
-      double d = 0;
-      const int light = env.monitor().next_signal(&d);
-      if (light >= 0 && d >= 0 && d < 4 && env.world().stop_lines[light] == SignalState::Red &&
-          env.world().ego.speed() < 0.1)
-        ++stopped_at_red;
-      if (r.terminated || r.truncated) break;
-    }
-  }
-  EXPECT_GT(stopped_at_red, 0) << "the autopilot never waited at a red light on this route";
-}
-
-TEST(Autopilot, PerturbationIsSeededAndChangesActions) {
-  DrivingEnv& env = SharedEnv();
-  const Route route = BuildRoute(env.map(), kEdges, "r");
-  AutopilotConfig cfg;
-  cfg.perturbation.enabled = true;
-  cfg.perturbation.probability = 0.2;
-  cfg.perturbation.cooldown = 0.5;
-  auto actions = [&](const AutopilotConfig& c, std::uint64_t seed) {
-    Autopilot ap(c);
-    ap.Reset(seed);
-    env.Reset(9, route);
-    std::vector<double> out;
-    for (int i = 0; i < 100; ++i) {
-      const auto a = ap.Act(env);
-      out.push_back(a[1]);
-      env.Step(a);
-    }
-    return out;
-  };
-  const auto p1 = actions(cfg, 1), p2 = actions(cfg, 1), plain = actions(AutopilotConfig{}, 1);
-  EXPECT_EQ(p1, p2);
-  EXPECT_NE(p1, plain);
-}
-
 TEST(DrivingEnv, ChannelSourcesComeFromConfig) {
-  // A second env would need a second libsumo: use the libtraci backend.
+  // `refused` is built while `env` lives, and libsumo allows one simulation per process: libtraci.
   EnvConfig c = Config();
   c.traffic.backend = "libtraci";
   c.observation.sources[ChannelKey::Road] = SourceKind::Off;
   c.observation.sources[ChannelKey::Lane] = SourceKind::Off;
   c.observation.sources[ChannelKey::StopZone] = SourceKind::GtBinary;
   DrivingEnv env(c);
-  const Route route = BuildRoute(env.map(), kEdges, "r");
+  const Route route = BuildRoute(env.map(), kTown01Loop, "r");
   const Observation& obs = env.Reset(1, route);
   EXPECT_EQ(obs.channels, 13);
   // stop_zone gt_binary planes are all 0 or all 255.
@@ -200,7 +143,7 @@ TEST(DrivingEnv, MeasurementBinaryAddsTheRedLightAsASeventhMeasurement) {
   c.observation.sources[ChannelKey::StopZone] = SourceKind::MeasurementBinary;
   DrivingEnv env(c);
   EXPECT_EQ(env.observation_channels(), 11);  // no stop planes
-  const Observation& obs = env.Reset(1, BuildRoute(env.map(), kEdges, "r"));
+  const Observation& obs = env.Reset(1, BuildRoute(env.map(), kTown01Loop, "r"));
   ASSERT_EQ(obs.measurements.size(), 7u);
   for (int t = 0; t < 30; ++t) {
     const StepResult r = env.Step({0.6, 0.0});
@@ -209,50 +152,10 @@ TEST(DrivingEnv, MeasurementBinaryAddsTheRedLightAsASeventhMeasurement) {
   }
 }
 
-}  // namespace
-}  // namespace sd
-
-namespace sd {
-namespace {
-
-TEST(Autopilot, HaltsAtAllWayStopsAndCommitsNoStopSignInfraction) {
-  EnvConfig c;
-  c.net_file = std::string(SD_SOURCE_DIR) + "/networks/town02/town02.net.xml";
-  c.traffic.backend = "libtraci";  // this process may already hold the one libsumo
-  c.traffic.vehicles = 10;
-  c.traffic.pedestrians = 10;
-  c.monitors = DefaultLeaderboardMonitors();
-  DrivingEnv env(c);
-  const Route route = BuildRoute(env.map(), {"B4B5", "B5C5", "C5C4", "C4D4"}, "stops");
-  int signs = 0;
-  for (const RouteStop& s : route.stops) signs += env.map().stop_lines[s.stop_line].control == LinkControl::AllWayStop;
-  ASSERT_GE(signs, 1) << "the route should cross the all-way stop C5";
-  Autopilot ap;
-  ap.Reset(0);
-  env.Reset(0, route);
-  bool halted_at_sign = false;
-  for (int i = 0; i < 3000; ++i) {
-    double sign_d = 1e9;
-    const bool sign_ahead = env.monitor().next_stop_sign(&sign_d) >= 0 && sign_d < 5.0;  // in its zone
-    const StepResult r = env.Step(ap.Act(env));
-    for (const Event& e : r.info.events) EXPECT_NE(e.type, EventType::StopSign);
-    if (sign_ahead && env.world().ego.speed() < 0.1 && env.world().time() > 1.0) halted_at_sign = true;
-    if (r.terminated || r.truncated) break;
-  }
-  EXPECT_TRUE(halted_at_sign);
-  EXPECT_EQ(env.monitor().end(), EpisodeEnd::Completed);
-}
-
-}  // namespace
-}  // namespace sd
-
-namespace sd {
-namespace {
-
 // A non-finite action ends the episode with a numerical-error event instead of crashing.
 TEST(DrivingEnv, NonFiniteActionEndsTheEpisodeCleanly) {
-  DrivingEnv& env = SharedEnv();
-  const Route route = BuildRoute(env.map(), kEdges, "r");
+  DrivingEnv env(Config());
+  const Route route = BuildRoute(env.map(), kTown01Loop, "r");
   env.Reset(1, route);
   const StepResult r = env.Step({std::nan(""), 0.0});
   EXPECT_TRUE(r.terminated);
@@ -264,15 +167,9 @@ TEST(DrivingEnv, NonFiniteActionEndsTheEpisodeCleanly) {
   EXPECT_TRUE(env.Step({0.5, 0.0}).terminated);
 }
 
-}  // namespace
-}  // namespace sd
-
-namespace sd {
-namespace {
-
 TEST(DrivingEnv, ResetCanStartPartWayAlongTheRoute) {
-  DrivingEnv& env = SharedEnv();
-  const Route route = BuildRoute(env.map(), kEdges, "r");
+  DrivingEnv env(Config());
+  const Route route = BuildRoute(env.map(), kTown01Loop, "r");
   env.Reset(2, route, 60.0);
   const Vec2 at = env.world().ego.pose.position();
   // The ego's centre is 60 m + half its length along the route, on the route.
