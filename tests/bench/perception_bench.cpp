@@ -1,14 +1,29 @@
 // Google Benchmark: training step and per-tick inference of the learned predictors on this CPU
 // (synthetic inputs of the real shapes: three 320 x 160 cameras, 192 x 192 BEV). Threads follow
 // SD_TORCH_THREADS (default 2). Run: build/tests/bench_perception [--benchmark_filter=Bev]
+// On a real dataset (each skipped, with the reason, when its variable is unset):
+//   SD_STOP_BENCH=<dataset dir>: the stop classifier's training step (batch 32 of the train
+//     split, after a warm-up step) at 224 x 112 and 320 x 160, and its inference per image;
+//     SD_STOP_BENCH_WIDTH=<multiplier> overrides the classifier's width multiplier.
+//   SD_LOCALIZATION_DATASET=<dataset dir>: the localiser's evaluation on the validation split,
+//     with simulated (/0) and recorded (/1) sensors; its table and JSON are printed.
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
+#include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
+#include "perception/batch_loader.hpp"
 #include "perception/bev_segmentation.hpp"
+#include "perception/dataset_reader.hpp"
+#include "perception/localization_eval.hpp"
 #include "perception/perception_task_factory.hpp"
+#include "perception/stop_classifier.hpp"
 
 namespace {
 
@@ -49,7 +64,8 @@ void BM_BevTrainStep(benchmark::State& state) {
     task->Loss(b, torch::kCPU, rng, stats).backward();
     opt.step();
   }
-  state.counters["samples_per_s"] = benchmark::Counter(static_cast<double>(batch) * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["samples_per_s"] =
+      benchmark::Counter(static_cast<double>(batch) * state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_BevTrainStep)->Args({8, 2})->Args({8, 4})->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -66,5 +82,99 @@ void BM_BevInference(benchmark::State& state) {
   for (auto _ : state) bev.Predict(images, planes.data(), torch::kCPU);
 }
 BENCHMARK(BM_BevInference)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Two training batches (32 frames each, no BEV) of the dataset in `dir`.
+struct StopBenchData {
+  explicit StopBenchData(const std::string& dir) : reader(dir, "train", true) {
+    sd::BatchLoaderOptions opt;
+    opt.batch_size = 32;
+    opt.with_bev = false;
+    opt.seed = 1;
+    sd::BatchLoader loader(reader, opt);
+    loader.StartEpoch(0);
+    for (auto& b : batches)
+      if (!loader.Next(b)) throw std::runtime_error(dir + ": fewer than two batches of 32 training frames");
+  }
+  sd::DatasetReader reader;
+  std::vector<sd::Batch> batches = std::vector<sd::Batch>(2);
+};
+
+// A stop classifier of input `width` x `height` (SD_STOP_BENCH_WIDTH: its width multiplier),
+// checked against `reader`.
+std::unique_ptr<sd::StopTask> StopTaskFor(int width, int height, const sd::DatasetReader& reader) {
+  torch::manual_seed(0);
+  nlohmann::json cfg = {{"input_width", width}, {"input_height", height}};
+  if (const char* wm = std::getenv("SD_STOP_BENCH_WIDTH")) cfg["width_multiplier"] = std::atof(wm);
+  auto task = std::make_unique<sd::StopTask>(sd::StopConfig::FromJson(cfg, "bench"));
+  task->CheckDataset(reader);
+  return task;
+}
+
+std::int64_t CountParameters(torch::nn::Module& m) {
+  std::int64_t n = 0;
+  for (const auto& p : m.parameters()) n += p.numel();
+  return n;
+}
+
+void BM_StopTrainStep(benchmark::State& state) {
+  const char* dir = std::getenv("SD_STOP_BENCH");
+  if (dir == nullptr) return state.SkipWithError("set SD_STOP_BENCH=<dataset dir> to measure");
+  SetThreads();
+  const StopBenchData data(dir);
+  const auto owned = StopTaskFor(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), data.reader);
+  sd::StopTask& task = *owned;
+  torch::optim::Adam adam(task.module()->parameters(), torch::optim::AdamOptions(1e-4));
+  std::mt19937_64 rng(0);
+  sd::TaskStats stats;
+  task.module()->train();
+  auto step = [&](const sd::Batch& b) {
+    adam.zero_grad();
+    task.Loss(b, torch::kCPU, rng, stats).backward();
+    adam.step();
+  };
+  step(data.batches[0]);  // warm-up
+  std::size_t i = 1;
+  for (auto _ : state) step(data.batches[i++ % 2]);
+  state.counters["samples_per_s"] = benchmark::Counter(32.0 * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["params"] = static_cast<double>(CountParameters(*task.module()));
+  state.counters["width_multiplier"] = task.config().width_multiplier;
+}
+BENCHMARK(BM_StopTrainStep)->Args({224, 112})->Args({320, 160})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_StopInference(benchmark::State& state) {
+  const char* dir = std::getenv("SD_STOP_BENCH");
+  if (dir == nullptr) return state.SkipWithError("set SD_STOP_BENCH=<dataset dir> to measure");
+  SetThreads();
+  const StopBenchData data(dir);
+  const auto owned = StopTaskFor(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), data.reader);
+  sd::StopTask& task = *owned;
+  task.module()->eval();
+  const sd::EpisodeMeta& meta = data.reader.episode_meta(0);
+  const std::size_t image = static_cast<std::size_t>(meta.camera_width) * meta.camera_height * 3;
+  const std::size_t cams = meta.camera_names.size();
+  const std::uint8_t* rgb = data.batches[0].rgb.data();
+  task.Probability(rgb, meta.camera_width, meta.camera_height, torch::kCPU);  // warm-up
+  std::size_t i = 0;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        task.Probability(rgb + (i++ % 32) * cams * image, meta.camera_width, meta.camera_height, torch::kCPU));
+}
+BENCHMARK(BM_StopInference)->Args({224, 112})->Args({320, 160})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_LocalizationEval(benchmark::State& state) {
+  const char* dir = std::getenv("SD_LOCALIZATION_DATASET");
+  if (dir == nullptr) return state.SkipWithError("set SD_LOCALIZATION_DATASET=<dataset dir> to measure");
+  const sd::DatasetReader reader(dir, "validation", true);
+  sd::LocalizationEvalConfig cfg;
+  cfg.use_recorded_sensors = state.range(0) == 1;
+  sd::LocalizationResult r;
+  for (auto _ : state) r = sd::EvaluateLocalization(reader, cfg);
+  std::printf("%s%s\n", r.Table().c_str(), r.ToJson().dump().c_str());
+  state.counters["frames"] = static_cast<double>(r.frames);
+  state.counters["rmse_m"] = r.rmse_m;
+  state.counters["gnss_rmse_m"] = r.gnss_rmse_m;
+  state.counters["yaw_rmse_rad"] = r.yaw_rmse_rad;
+}
+BENCHMARK(BM_LocalizationEval)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace

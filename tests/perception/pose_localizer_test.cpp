@@ -1,13 +1,13 @@
 // PoseLocalizer on a simulated 60 s drive (straight, a 90-degree turn of radius 10 m, a stop and
 // a restart) with seeded sensor noise, and the dataset evaluator on a small synthetic dataset
-// whose frames follow one consistent trajectory.
+// whose frames follow one consistent trajectory. The evaluation on a real dataset is
+// tests/bench/perception_bench.cpp's BM_LocalizationEval.
 #include "perception/pose_localizer.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <ctime>
 #include <random>
 #include <stdexcept>
@@ -336,17 +336,4 @@ TEST(LocalizationEval, LatLonFitRefusesCollinearTargets) {
   const Vec2 p = fit(44.00009, 11.000125);
   EXPECT_NEAR(p.x(), 10, 1e-6);
   EXPECT_NEAR(p.y(), 10, 1e-6);
-}
-
-// Not run by default: the localiser on the real dataset's validation split (simulated sensors).
-//   build/tests/test_perception --gtest_also_run_disabled_tests --gtest_filter='*DISABLED_HourDataset*'
-TEST(LocalizationEval, DISABLED_HourDataset) {
-  const char* dir = std::getenv("SD_LOCALIZATION_DATASET");
-  sd::DatasetReader reader(dir ? dir : "/tmp/cj/ds_hour", "validation", true);
-  sd::LocalizationEvalConfig cfg;
-  const sd::LocalizationResult r = sd::EvaluateLocalization(reader, cfg);
-  std::printf("%s%s\n", r.Table().c_str(), r.ToJson().dump().c_str());
-  cfg.use_recorded_sensors = true;
-  const sd::LocalizationResult rec = sd::EvaluateLocalization(reader, cfg);
-  std::printf("%s%s\n", rec.Table().c_str(), rec.ToJson().dump().c_str());
 }

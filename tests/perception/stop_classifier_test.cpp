@@ -1,16 +1,12 @@
 // Stop-zone classifier: EfficientNet-B0's published shape and parameter count, the classifier
 // learning red blobs on a handful of synthetic frames (through the dataset and batch loader),
 // exact F1 / ROC AUC on hand-made scores, config and checkpoint refusals, augmentation seeded.
-// SD_STOP_BENCH=<dataset dir> enables the throughput measurement (off by default: minutes).
+// The throughput measurement on a real dataset is tests/bench/perception_bench.cpp's BM_Stop*.
 #include "perception/stop_classifier.hpp"
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <ctime>
 #include <functional>
 
 #include "core/config_error.hpp"
@@ -373,87 +369,6 @@ TEST(StopTask, RefusesADatasetWithoutCameras) {
   std::mt19937_64 rng(0);
   TaskStats stats;
   EXPECT_THROW(task.Loss(empty, torch::kCPU, rng, stats), std::logic_error) << "CheckDataset must come first";
-}
-
-// ------------------------------------------------------------------------------- measurement
-
-// Training samples/s (batch 32, 2 threads) and inference ms per image on a real dataset.
-// SD_STOP_BENCH=/tmp/cj/ds_hour [SD_STOP_BENCH_SIZES=224x112,320x160] [SD_STOP_BENCH_STEPS=6]
-TEST(StopTask, MeasureThroughput) {
-  const char* dir = std::getenv("SD_STOP_BENCH");
-  if (dir == nullptr) GTEST_SKIP() << "set SD_STOP_BENCH=<dataset dir> to measure";
-  const char* sizes_env = std::getenv("SD_STOP_BENCH_SIZES");
-  const char* steps_env = std::getenv("SD_STOP_BENCH_STEPS");
-  const int steps = steps_env ? std::atoi(steps_env) : 6;
-  std::vector<std::pair<int, int>> sizes;
-  {
-    std::string s = sizes_env ? sizes_env : "224x112,320x160";
-    std::size_t at = 0;
-    while (at < s.size()) {
-      const std::size_t comma = std::min(s.find(',', at), s.size());
-      const std::string item = s.substr(at, comma - at);
-      const std::size_t x = item.find('x');
-      sizes.emplace_back(std::stoi(item.substr(0, x)), std::stoi(item.substr(x + 1)));
-      at = comma + 1;
-    }
-  }
-  const char* wm_env = std::getenv("SD_STOP_BENCH_WIDTH");
-  at::set_num_threads(2);
-  DatasetReader reader(dir, "train", true);
-  BatchLoaderOptions opt;
-  opt.batch_size = 32;
-  opt.with_bev = false;
-  opt.seed = 1;
-  BatchLoader loader(reader, opt);
-  loader.StartEpoch(0);
-  std::vector<Batch> batches(2);
-  for (auto& b : batches) ASSERT_TRUE(loader.Next(b));
-  using Clock = std::chrono::steady_clock;
-  for (auto [w, h] : sizes) {
-    torch::manual_seed(0);
-    json cfg = {{"input_width", w}, {"input_height", h}};
-    if (wm_env) cfg["width_multiplier"] = std::atof(wm_env);
-    StopTask task(StopConfig::FromJson(cfg, "bench"));
-    task.CheckDataset(reader);
-    torch::optim::Adam adam(task.module()->parameters(), torch::optim::AdamOptions(1e-4));
-    std::mt19937_64 rng(0);
-    TaskStats stats;
-    task.module()->train();
-    double seconds = 0, best = 1e9, cpu = 0;
-    for (int i = 0; i < steps + 1; ++i) {
-      const auto t0 = Clock::now();
-      const std::clock_t c0 = std::clock();
-      adam.zero_grad();
-      task.Loss(batches[i % 2], torch::kCPU, rng, stats).backward();
-      adam.step();
-      const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
-      if (i > 0) {  // the first step is a warm-up
-        seconds += dt, best = std::min(best, dt);
-        cpu += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-      }
-    }
-    const double train_rate = 32.0 * steps / seconds;
-    task.module()->eval();
-    const int frames = 20;
-    const std::size_t image =
-        static_cast<std::size_t>(reader.episode_meta(0).camera_width) * reader.episode_meta(0).camera_height * 3;
-    const int cams = static_cast<int>(reader.episode_meta(0).camera_names.size());
-    task.Probability(batches[0].rgb.data(), reader.episode_meta(0).camera_width, reader.episode_meta(0).camera_height,
-                     torch::kCPU);
-    double total = 0, best_ms = 1e9;
-    for (int i = 0; i < frames; ++i) {
-      const auto t0 = Clock::now();
-      task.Probability(batches[0].rgb.data() + static_cast<std::size_t>(i % 32) * cams * image,
-                       reader.episode_meta(0).camera_width, reader.episode_meta(0).camera_height, torch::kCPU);
-      const double ms = 1000 * std::chrono::duration<double>(Clock::now() - t0).count();
-      total += ms, best_ms = std::min(best_ms, ms);
-    }
-    std::printf(
-        "stop classifier %dx%d width %.2f: %lld params, train %.1f samples/s mean, %.1f best step "
-        "(batch 32, 2 threads; %.1f per CPU-second), inference %.1f ms/image mean, %.1f best\n",
-        w, h, task.config().width_multiplier, static_cast<long long>(CountParameters(*task.module())), train_rate,
-        32 / best, 32.0 * steps / cpu, total / frames, best_ms);
-  }
 }
 
 }  // namespace

@@ -2,27 +2,23 @@
 // town01: each fills its channel with the right planes and values, the heatmap peaks at the
 // next target, the vehicle history is the past predictions warped into the current estimated
 // frame, and what the stack cannot serve is refused by key. Tiny untrained checkpoints are
-// written by the test (the shipped models may not exist); libtraci, as this binary's one
-// libsumo simulation belongs to driving_env_test.
+// written by the test (the shipped models may not exist); the env is predicted_sources_env.hpp's
+// (libtraci). The per-tick cost of each source is measured by tests/bench/env_bench.cpp.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "core/config_error.hpp"
 #include "core/route_builder.hpp"
 #include "perception/camera_rig_json.hpp"
-#include "perception/perception_checkpoint.hpp"
-#include "perception/perception_task.hpp"
-#include "perception/perception_task_factory.hpp"
 #include "perception/predicted_channel_sources.hpp"
 #include "rl/autopilot.hpp"
 #include "rl/driving_env.hpp"
 #include "sumo_bridge/net_reader.hpp"
+#include "tests/rl/predicted_sources_env.hpp"
 
 namespace sd {
 namespace {
@@ -30,29 +26,13 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-const std::string kTown01 = std::string(SD_SOURCE_DIR) + "/networks/town01/town01.net.xml";
-const std::vector<std::string> kEdges = {"A0B0", "B0B1", "B1B2", "B2A2", "A2A1"};
+using test::kTown01Loop;
+using test::kTown01Net;
 constexpr int kPlane = 192 * 192;
 
 struct Checkpoints {
   std::string bev_static, bev_four, bev_other_rig, route, stop;
 };
-
-std::string Save(const fs::path& dir, const std::string& name, const std::string& type, const json& config) {
-  auto task = MakePerceptionTask(type, config, "predicted_sources_test");
-  if (type == "bev") {
-    // Zero-mean output weights and a small negative bias: the untrained masks then vary
-    // across the plane instead of being all 255 (the head's input is a ReLU's output).
-    torch::NoGradGuard no_grad;
-    for (auto& p : task->module()->named_parameters()) {
-      if (p.key() == "head.weight") p.value().normal_(0.0, 1.0);
-      if (p.key() == "head.bias") p.value().fill_(-0.1);
-    }
-  }
-  const std::string path = (dir / name).string();
-  SavePerceptionCheckpoint(path, *task, nullptr, json::object());
-  return path;
-}
 
 // Where this process writes its checkpoints; removed when the tests end.
 fs::path ScratchDir() { return fs::temp_directory_path() / ("sd_predicted_sources_" + std::to_string(::getpid())); }
@@ -76,33 +56,25 @@ const Checkpoints& TinyCheckpoints() {
     Checkpoints k;
     json b = bev;
     b["classes"] = {"road", "lane"};
-    k.bev_static = Save(dir, "bev_static.pt", "bev", b);
+    k.bev_static = test::SaveUntrainedCheckpoint(dir, "bev_static.pt", "bev", b);
     b["classes"] = {"road", "lane", "vehicle", "pedestrian"};
-    k.bev_four = Save(dir, "bev_four.pt", "bev", b);
+    k.bev_four = test::SaveUntrainedCheckpoint(dir, "bev_four.pt", "bev", b);
     CameraRig rig = DefaultCameraRig();
     rig.cameras[1].yaw = 45.0 * kPi / 180.0;
     b["cameras"] = CameraRigToJson(rig);
-    k.bev_other_rig = Save(dir, "bev_other_rig.pt", "bev", b);
-    k.route = Save(dir, "route.pt", "route", {{"d_model", 16}, {"heads", 2}, {"channels", {8, 8, 16}}});
-    k.stop = Save(dir, "stop.pt", "stop",
-                  {{"width_multiplier", 0.25}, {"depth_multiplier", 0.25}, {"input_width", 64}, {"input_height", 32}});
+    k.bev_other_rig = test::SaveUntrainedCheckpoint(dir, "bev_other_rig.pt", "bev", b);
+    k.route = test::SaveUntrainedCheckpoint(dir, "route.pt", "route",
+                                            {{"d_model", 16}, {"heads", 2}, {"channels", {8, 8, 16}}});
+    k.stop = test::SaveUntrainedCheckpoint(
+        dir, "stop.pt", "stop",
+        {{"width_multiplier", 0.25}, {"depth_multiplier", 0.25}, {"input_width", 64}, {"input_height", 32}});
     return k;
   }();
   return c;
 }
 
 EnvConfig Config(bool cameras) {
-  EnvConfig c;
-  c.net_file = kTown01;
-  c.traffic.backend = "libtraci";
-  c.traffic.vehicles = 10;
-  c.traffic.pedestrians = 10;
-  c.noise.gnss_position_std = 0.3;
-  c.noise.compass_std = 0.01;
-  c.noise.gyro_std = 0.005;
-  c.noise.speed_std = 0.05;
-  c.cameras.enabled = cameras;
-  c.cameras.detail = DetailLevel::Low;
+  EnvConfig c = test::PredictedSourcesEnvConfig(cameras);
   const Checkpoints& k = TinyCheckpoints();
   c.observation.perception.bev_model = k.bev_static;
   c.observation.perception.route_model = k.route;
@@ -116,7 +88,7 @@ class MapOnlySim final : public TrafficSim {
  public:
   const RoadMap& map() const override { return town()->map; }
   std::shared_ptr<const TownModel> town() const override {
-    static const auto t = std::make_shared<const TownModel>(ReadSumoNet(kTown01));
+    static const auto t = std::make_shared<const TownModel>(ReadSumoNet(kTown01Net));
     return t;
   }
   const char* backend_name() const override { return "map-only"; }
@@ -150,15 +122,15 @@ bool Constant(const std::uint8_t* p, int n) {
 TEST(PredictedSources, FillEveryChannelFromTheModels) {
   EnvConfig c = Config(true);
   c.observation.perception.bev_model = TinyCheckpoints().bev_four;
-  for (ChannelKey key : {ChannelKey::Road, ChannelKey::Lane, ChannelKey::Vehicles, ChannelKey::Pedestrians,
-                         ChannelKey::Route})
+  for (ChannelKey key :
+       {ChannelKey::Road, ChannelKey::Lane, ChannelKey::Vehicles, ChannelKey::Pedestrians, ChannelKey::Route})
     c.observation.sources[key] = SourceKind::Predicted;
   c.observation.sources[ChannelKey::StopZone] = SourceKind::PredictedBinary;
   DrivingEnv env(c);
   ASSERT_NE(env.perception(), nullptr);
   EXPECT_TRUE(env.perception()->route_input_predicted());
   EXPECT_EQ(env.observation_channels(), 15);  // road 1, route 1, lane 1, vehicles 4, pedestrians 4, stop 4
-  const Route route = BuildRoute(env.map(), kEdges, "r");
+  const Route route = BuildRoute(env.map(), kTown01Loop, "r");
   const Observation& obs = env.Reset(1, route);
   ASSERT_EQ(obs.channels, 15);
   ASSERT_EQ(obs.bev.size(), 15u * kPlane);
@@ -210,7 +182,7 @@ TEST(PredictedSources, HeatmapPeaksAtTheNextTarget) {
   c.observation.perception.heatmap_sigma_m = 2.0;
   DrivingEnv env(c);
   EXPECT_EQ(env.observation_channels(), 15);  // the GT channels and the heatmap
-  const Route route = BuildRoute(env.map(), kEdges, "r");
+  const Route route = BuildRoute(env.map(), kTown01Loop, "r");
   ASSERT_GE(route.targets.size(), 3u);
   // Start 12 m before the second target, so tracking moves on to the third within the test.
   const double start = std::max(0.0, route.targets[1].s - 12.0);
@@ -257,7 +229,7 @@ TEST(PredictedSources, RouteModelReadsGtPlanesWhenRoadAndLaneAreNotPredicted) {
   ASSERT_NE(env.perception(), nullptr);
   EXPECT_FALSE(env.perception()->route_input_predicted());
   EXPECT_EQ(env.observation_channels(), 15);
-  const Observation& obs = env.Reset(3, BuildRoute(env.map(), kEdges, "r"));
+  const Observation& obs = env.Reset(3, BuildRoute(env.map(), kTown01Loop, "r"));
   for (int t = 0; t < 5; ++t) {
     if (t > 0) env.Step({0.5, 0.0});
     EXPECT_TRUE(Binary(obs.bev.data() + kPlane, kPlane)) << "tick " << t;
@@ -346,68 +318,6 @@ TEST(PredictedSources, WarpMovesThePlaneWithTheEgo) {
   // The same pose copies.
   WarpBevPlane(spec, src.data(), from, from, dst.data());
   EXPECT_EQ(src, dst);
-}
-
-// Inference latency per tick of each source: the shipped models where they exist
-// (experiments/models/), else untrained ones of the shipped configs' sizes (the Save helper's
-// head re-initialisation does not change the cost). Run by hand:
-//   test_rl --gtest_also_run_disabled_tests --gtest_filter='*Latency*'
-TEST(PredictedSources, DISABLED_LatencyPerTick) {
-  at::set_num_threads(2);
-  const fs::path dir = ScratchDir() / "latency";
-  fs::create_directories(dir);
-  const json bev = {{"classes", {"road", "lane", "vehicle", "pedestrian"}},
-                    {"input_width", 224},
-                    {"input_height", 112},
-                    {"encoder_channels", {16, 24, 48, 96}},
-                    {"coarse_channels", 32},
-                    {"fine_channels", 16},
-                    {"decoder_channels", {32, 64, 128}},
-                    {"refine_channels", 12}};
-  json bev_static = bev;
-  bev_static["classes"] = {"road", "lane"};
-  auto shipped_or = [&](const char* name, const char* type, const json& config) {
-    const fs::path p = fs::path(SD_SOURCE_DIR) / "experiments" / "models" / name;
-    if (fs::exists(p)) return p.string();
-    std::printf("%s: not shipped yet, timing an untrained one\n", name);
-    return Save(dir, name, type, config);
-  };
-  const std::string four = shipped_or("bev_four_class.pt", "bev", bev);
-  const std::string stat = shipped_or("bev_static.pt", "bev", bev_static);
-  const std::string route = shipped_or("route.pt", "route", json::object());
-  const std::string stop = shipped_or("stop.pt", "stop", json::object());
-  struct Case {
-    const char* name;
-    std::map<ChannelKey, SourceKind> sources;
-    std::string bev;
-    bool cameras;
-  };
-  const std::vector<Case> cases = {
-      {"all gt (baseline)", {}, stat, true},
-      {"road+lane predicted (static BEV)", {{ChannelKey::Road, SourceKind::Predicted}, {ChannelKey::Lane, SourceKind::Predicted}}, stat, true},
-      {"road+lane+vehicles+pedestrians predicted (four-class BEV)",
-       {{ChannelKey::Road, SourceKind::Predicted}, {ChannelKey::Lane, SourceKind::Predicted}, {ChannelKey::Vehicles, SourceKind::Predicted}, {ChannelKey::Pedestrians, SourceKind::Predicted}},
-       four,
-       true},
-      {"route predicted (GT road/lane input)", {{ChannelKey::Route, SourceKind::Predicted}}, stat, true},
-      {"route heatmap", {{ChannelKey::Route, SourceKind::Heatmap}}, stat, true},
-      {"stop_zone predicted_binary", {{ChannelKey::StopZone, SourceKind::PredictedBinary}}, stat, true},
-  };
-  for (const Case& k : cases) {
-    EnvConfig c = Config(k.cameras);
-    for (const auto& [key, src] : k.sources) c.observation.sources[key] = src;
-    c.observation.perception.bev_model = k.bev;
-    c.observation.perception.route_model = route;
-    c.observation.perception.stop_model = stop;
-    DrivingEnv env(c);
-    env.Reset(0, BuildRoute(env.map(), kEdges, "r"));
-    for (int i = 0; i < 3; ++i) env.Step({0.5, 0.0});  // warm-up
-    const int n = 30;
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int i = 0; i < n; ++i) env.Step({0.5, 0.0});
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / n;
-    std::printf("%-60s %8.1f ms per env step\n", k.name, ms);
-  }
 }
 
 }  // namespace
