@@ -12,11 +12,13 @@
 #include <string>
 
 #include "cli_run.hpp"
+#include "tests/shared_data.hpp"
 
 namespace {
 namespace fs = std::filesystem;
 
 using sd_test::RunResult;
+using sd_test::SharedFile;
 using sd_test::Sumodrive;
 using sd_test::TempDir;
 using sd_test::Write;
@@ -35,9 +37,8 @@ TEST(Cli, SmokeScenarioDrivesWithoutCollision) {
     EXPECT_EQ(e["infractions"]["collision_vehicle"].get<int>(), 0) << e.dump();
     EXPECT_EQ(e["infractions"]["collision_pedestrian"].get<int>(), 0) << e.dump();
     EXPECT_EQ(e["end"], "completed");
-    for (const char* k :
-         {"route", "seed", "driving_score", "route_completion", "infraction_score", "events", "sim_seconds",
-          "sumo_seconds", "steps"})
+    for (const char* k : {"route", "seed", "driving_score", "route_completion", "infraction_score", "events",
+                          "sim_seconds", "sumo_seconds", "steps"})
       EXPECT_TRUE(e.contains(k)) << k;
     EXPECT_NEAR(e["sumo_seconds"].get<double>(), e["steps"].get<long>() * 0.1, 1e-6) << e.dump();
   }
@@ -194,10 +195,10 @@ TEST(Cli, RenderBevWritesFramesAndVideo) {
 
 // Any SUMO network works: a real city (Bologna) with random routes planned by SUMO's router.
 TEST(Cli, RealNetworkWithRandomRoutes) {
-  fs::path net = fs::path(kSource) / "../shared/real-networks/bologna_acosta_peds/bologna_acosta_peds.net.xml";
-  if (!fs::exists(net)) net = "/work/shared/real-networks/bologna_acosta_peds/bologna_acosta_peds.net.xml";
-  if (!fs::exists(net))
-    GTEST_SKIP() << "shared/real-networks/bologna_acosta_peds is absent; skipping the real-network test";
+  const std::string net = SharedFile("real-networks/bologna_acosta_peds/bologna_acosta_peds.net.xml");
+  if (net.empty())
+    GTEST_SKIP() << "shared/real-networks/bologna_acosta_peds is absent (../shared or SUMODRIVE_SHARED_DIR); "
+                    "skipping the real-network test";
   const fs::path d = TempDir("bologna");
   const fs::path cfg =
       Write(d / "c.yaml", "network: " + fs::weakly_canonical(net).string() +

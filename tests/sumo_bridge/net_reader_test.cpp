@@ -14,6 +14,7 @@
 #include <string>
 
 #include "core/config_error.hpp"
+#include "tests/shared_data.hpp"
 
 namespace sd {
 namespace {
@@ -270,14 +271,8 @@ TEST(NetReader, BadLaneShapeNamesTheFile) {
 }
 
 TEST(NetReader, RealBolognaNetwork) {
-  const std::string rel = "/real-networks/bologna_acosta_peds/bologna_acosta_peds.net.xml";
-  std::string path;
-  for (const std::string& c : {std::string(SD_SOURCE_DIR) + "/../shared" + rel, "/work/shared" + rel})
-    if (std::filesystem::exists(c)) {
-      path = c;
-      break;
-    }
-  if (path.empty()) GTEST_SKIP() << "bologna_acosta_peds.net.xml not found under ../shared or /work/shared";
+  const std::string path = sd_test::SharedFile("real-networks/bologna_acosta_peds/bologna_acosta_peds.net.xml");
+  if (path.empty()) GTEST_SKIP() << "bologna_acosta_peds.net.xml not found under ../shared or SUMODRIVE_SHARED_DIR";
   const RoadMap m = ReadSumoNet(path);
   const FileCounts c = CountFile(path);
   EXPECT_GT(static_cast<int>(m.crossings.size()), 100);
