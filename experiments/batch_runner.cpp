@@ -12,6 +12,7 @@
 #include "experiments/agent_factory.hpp"
 #include "experiments/batch_summary.hpp"
 #include "experiments/episode_runner.hpp"
+#include "experiments/expect_check.hpp"
 #include "experiments/route_set.hpp"
 #include "sumo_bridge/sumo_sim.hpp"
 
@@ -65,16 +66,9 @@ int CheckExpectations(const ExperimentConfig& config, const BatchSummary& summar
   std::fprintf(stderr, "mean DS %.3f  RC %.3f  IS %.3f over %zu episodes -> %s\n",
                agg["driving_score"]["mean"].get<double>(), agg["route_completion"]["mean"].get<double>(),
                agg["infraction_score"]["mean"].get<double>(), summary.episodes().size(), summary.path().c_str());
-  int status = 0;
-  for (const ExpectBound& b : config.expect) {
-    const double v = agg[b.metric]["mean"].get<double>();
-    if ((b.has_min && v < b.min) || (b.has_max && v > b.max)) {
-      std::fprintf(stderr, "expect: %s mean %.3f is outside [%s, %s]\n", b.metric.c_str(), v,
-                   b.has_min ? std::to_string(b.min).c_str() : "-", b.has_max ? std::to_string(b.max).c_str() : "-");
-      status = 1;
-    }
-  }
-  return status;
+  const std::vector<MissedExpectation> missed = MissedExpectations(agg, config.expect);
+  for (const MissedExpectation& m : missed) std::fprintf(stderr, "expect: %s\n", DescribeMiss(m).c_str());
+  return missed.empty() ? 0 : 1;
 }
 
 }  // namespace
