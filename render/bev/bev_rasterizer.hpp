@@ -12,9 +12,9 @@
 #include "core/channel_source.hpp"
 #include "core/history_ring.hpp"
 #include "core/road_map.hpp"
+#include "core/tile_grid.hpp"
 #include "render/bev/bev_spec.hpp"
 #include "render/bev/static_tile_cache.hpp"
-#include "core/tile_grid.hpp"
 
 namespace sd {
 

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "core/road_map.hpp"
-#include "render/bev/bev_spec.hpp"
 #include "core/tile_grid.hpp"
+#include "render/bev/bev_spec.hpp"
 
 namespace sd {
 

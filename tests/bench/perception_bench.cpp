@@ -18,8 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "perception/dataset/batch_loader.hpp"
 #include "perception/bev_segmentation.hpp"
+#include "perception/dataset/batch_loader.hpp"
 #include "perception/dataset/dataset_reader.hpp"
 #include "perception/localization_eval.hpp"
 #include "perception/perception_task_factory.hpp"
