@@ -9,6 +9,7 @@
 
 #include "core/config_error.hpp"
 #include "experiments/batch_runner.hpp"
+#include "experiments/experiment_config.hpp"
 
 namespace sd {
 namespace {
@@ -33,6 +34,7 @@ std::vector<int> ParseSeeds(const std::string& s) {
       throw ConfigError("", "--seeds", "expected comma-separated integers, got '" + s + "'", "e.g. --seeds 0,1,2");
     }
   }
+  CheckSeeds("", "--seeds", seeds);
   return seeds;
 }
 

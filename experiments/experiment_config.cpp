@@ -42,7 +42,25 @@ namespace {
 // Reads `section.key` into each number that the config gives.
 void ReadNumbers(YamlReader& y, const std::string& section,
                  std::initializer_list<std::pair<const char*, double*>> keys) {
-  for (const auto& [key, value] : keys) y.Read(section + "." + key, *value);
+  for (const auto& [key, value] : keys)
+    if (y.Read(section + "." + key, *value) && !std::isfinite(*value))
+      throw ConfigError(y.file(), section + "." + key, "expected a finite number", "not .nan or .inf");
+}
+
+// expect.<metric>: {min, max}: fractions in [0, 1], min <= max, at least one of them.
+ExpectBound ReadExpectBound(YamlReader& y, const std::string& metric) {
+  const std::string key = "expect." + metric;
+  ExpectBound b;
+  b.metric = metric;
+  b.has_min = y.Read(key + ".min", b.min);
+  b.has_max = y.Read(key + ".max", b.max);
+  auto fraction = [](double v) { return v >= 0 && v <= 1; };  // false for NaN
+  if (!b.has_min && !b.has_max) throw ConfigError(y.file(), key, "expected min and/or max", "e.g. {min: 0.9}");
+  if ((b.has_min && !fraction(b.min)) || (b.has_max && !fraction(b.max)))
+    throw ConfigError(y.file(), key, "bounds are scores, fractions in [0, 1]");
+  if (b.has_min && b.has_max && b.min > b.max)
+    throw ConfigError(y.file(), key, "min is above max: no episode could meet it");
+  return b;
 }
 
 void ReadVehicle(YamlReader& y, VehicleParams& v) {
@@ -87,8 +105,11 @@ void ReadTraffic(YamlReader& y, TrafficConfig& t) {
   if (t.signal_mode != "sumo" && t.signal_mode != "scaled" && t.signal_mode != "actuated" && t.signal_mode != "off")
     throw ConfigError(y.file(), "traffic.signal_mode", "unknown value '" + t.signal_mode + "'",
                       "use sumo, scaled, actuated or off");
-  if (t.cycle_scale <= 0 || t.yellow_scale <= 0)
+  if (!(t.cycle_scale > 0) || !(t.yellow_scale > 0))
     throw ConfigError(y.file(), "traffic.cycle_scale", "scales must be positive");
+  if (!(t.sense_radius > 0))
+    throw ConfigError(y.file(), "traffic.sense_radius", "expected a positive radius (m)",
+                      "actors beyond it are not read, so collisions with them would not be scored; e.g. 60");
 }
 
 void ReadSensors(YamlReader& y, SensorNoise& n) {
@@ -323,18 +344,22 @@ ExperimentConfig ReadExperimentConfig(YamlReader& y) {
   ReadBev(y, c.env);
   ReadPpo(y, c);
   y.Read("seeds", c.seeds);
-  if (c.seeds.empty()) throw ConfigError(file, "seeds", "expected at least one seed");
+  CheckSeeds(file, "seeds", c.seeds);
   for (const std::string& metric : y.Keys("expect")) {
     if (metric != "driving_score" && metric != "route_completion" && metric != "infraction_score")
       throw ConfigError(file, "expect." + metric, "unknown metric",
                         "use driving_score, route_completion or infraction_score");
-    ExpectBound b;
-    b.metric = metric;
-    b.has_min = y.Read("expect." + metric + ".min", b.min);
-    b.has_max = y.Read("expect." + metric + ".max", b.max);
-    c.expect.push_back(b);
+    c.expect.push_back(ReadExpectBound(y, metric));
   }
   return c;
+}
+
+void CheckSeeds(const std::string& file, const std::string& key, const std::vector<int>& seeds) {
+  if (seeds.empty()) throw ConfigError(file, key, "expected at least one seed");
+  for (std::size_t i = 0; i < seeds.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (seeds[i] == seeds[j])
+        throw ConfigError(file, key, "seed " + std::to_string(seeds[i]) + " is given twice", "list each seed once");
 }
 
 ExperimentConfig LoadExperimentConfig(const std::string& file) {

@@ -66,6 +66,9 @@ std::string NetworksDir();
 std::string ResolveNetwork(const std::string& value, const std::string& base_dir, const std::string& config_file);
 
 ExperimentConfig LoadExperimentConfig(const std::string& file);
+// ConfigError naming `file` (or a flag) and `key` unless `seeds` has at least one seed and
+// none twice (a repeated seed would silently run once).
+void CheckSeeds(const std::string& file, const std::string& key, const std::vector<int>& seeds);
 // The same from an open reader, without rejecting unread keys: for commands whose config has
 // sections of their own (e.g. `collect:`), which read those and then call y.RejectUnused().
 ExperimentConfig ReadExperimentConfig(YamlReader& y);

@@ -139,6 +139,7 @@ TEST(Cli, WrongFlagsExitTwoAndHelpExitsZero) {
   EXPECT_EQ(Sumodrive("batch --no-such-flag").status, 2);
   EXPECT_EQ(Sumodrive("frobnicate").status, 2);
   EXPECT_EQ(Sumodrive("batch --config " + kSource + "/experiments/configs/smoke.yaml --seeds 0,x").status, 2);
+  EXPECT_EQ(Sumodrive("batch --config " + kSource + "/experiments/configs/smoke.yaml --seeds 0,0").status, 2);
   for (const char* sub : {"batch", "bench", "render-bev"}) {
     const RunResult h = Sumodrive(std::string(sub) + " --help");
     EXPECT_EQ(h.status, 0) << sub;

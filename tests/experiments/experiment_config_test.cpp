@@ -91,6 +91,15 @@ TEST(ExperimentConfig, BadValuesAreNamed) {
   EXPECT_EQ(error_of("network: town01\nseeds: []\n"), "seeds");
   EXPECT_EQ(error_of("network: town01\nautopilot: {time_gapp: 1}\n"), "autopilot.time_gapp");
   EXPECT_EQ(error_of("network: town01\ndt: .nan\n"), "dt");
+  EXPECT_EQ(error_of("network: town01\nego: {mass: .nan}\n"), "ego.mass");
+  EXPECT_EQ(error_of("network: town01\ntraffic: {cycle_scale: .nan}\n"), "traffic.cycle_scale");
+  EXPECT_EQ(error_of("network: town01\ntraffic: {sense_radius: 0}\n"), "traffic.sense_radius");
+  EXPECT_EQ(error_of("network: town01\nautopilot: {time_gap: .inf}\n"), "autopilot.time_gap");
+  EXPECT_EQ(error_of("network: town01\nseeds: [0, 0]\n"), "seeds");
+  EXPECT_EQ(error_of("network: town01\nexpect: {driving_score: {min: .nan}}\n"), "expect.driving_score");
+  EXPECT_EQ(error_of("network: town01\nexpect: {driving_score: {min: 0.9, max: 0.5}}\n"), "expect.driving_score");
+  EXPECT_EQ(error_of("network: town01\nexpect: {driving_score: {min: 90}}\n"), "expect.driving_score");
+  EXPECT_EQ(error_of("network: town01\nexpect: {driving_score: {min: 0.9, max: 1}}\n"), "accepted");
   EXPECT_EQ(error_of("network: town01\ndt: 0.0333\n"), "dt");  // SUMO counts whole milliseconds
 }
 
