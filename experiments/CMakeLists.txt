@@ -5,7 +5,7 @@ add_library(sd_experiments STATIC ${SD_EXP_SRC})
 sd_include_root(sd_experiments experiments)
 target_link_libraries(sd_experiments PUBLIC sd_rl yaml-cpp nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11 opencv_imgcodecs opencv_videoio)
 # The source tree: the data folder of last resort (experiments/data_dir.hpp) and git describe.
-target_compile_definitions(sd_experiments PRIVATE SD_SOURCE_DIR="${SD_ROOT}")
+target_compile_definitions(sd_experiments PRIVATE SD_SOURCE_DIR="${SD_ROOT}" SD_VERSION="${PROJECT_VERSION}")
 add_executable(sumodrive ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 target_link_libraries(sumodrive PRIVATE sd_experiments CLI11::CLI11)
 set_target_properties(sumodrive PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

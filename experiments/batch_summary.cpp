@@ -10,6 +10,7 @@
 #include "core/config_error.hpp"
 #include "core/metrics.hpp"
 #include "experiments/atomic_file.hpp"
+#include "experiments/run_fingerprint.hpp"
 
 #ifndef SD_SOURCE_DIR
 #define SD_SOURCE_DIR "."
@@ -114,7 +115,8 @@ BatchSummary::BatchSummary(const ExperimentConfig& config, std::string agent, co
       summary_path_((fs::path(out_dir) / "summary.json").string()),
       running_path_((fs::path(out_dir) / "running.json").string()),
       planned_(planned),
-      run_({{"git", GitRevision()}, {"started", NowIso()}}) {}
+      run_({{"git", GitRevision()}, {"started", NowIso()}}),
+      fingerprint_(RunFingerprint(config, agent_)) {}
 
 void BatchSummary::Resume() {
   if (fs::exists(summary_path_)) ReadSummary();
@@ -128,12 +130,29 @@ void BatchSummary::ReadSummary() {
   json old;
   try {
     in >> old;
+    RefuseAnotherRun(old);
     for (const json& e : old.at("episodes")) done_.push_back(EpisodeFromJson(e));
     if (old.contains("run")) run_ = old["run"];
+  } catch (const ConfigError&) {
+    throw;
   } catch (const std::exception& ex) {
     throw ConfigError(summary_path_, "episodes", std::string("cannot resume: ") + ex.what(),
                       "delete the file or run without --resume");
   }
+}
+
+// The folder's episodes must come from this run's config, agent and version (summaries
+// written before the fingerprint existed are checked by config name and agent).
+void BatchSummary::RefuseAnotherRun(const json& old) const {
+  std::string diff;
+  if (old.contains("fingerprint")) {
+    diff = FingerprintDifference(old["fingerprint"], fingerprint_);
+  } else if (old.value("config", "") != config_.name || old.value("agent", "") != agent_) {
+    diff = "config or agent ('" + old.value("config", "") + "', '" + old.value("agent", "") + "' in the folder)";
+  }
+  if (!diff.empty())
+    throw ConfigError(summary_path_, "fingerprint", "cannot resume: the folder holds a run made with another " + diff,
+                      "resume with the same config and agent, or give another --out");
 }
 
 void BatchSummary::RecordCrashedEpisode() {
@@ -176,6 +195,7 @@ void BatchSummary::Write() const {
                   {"network", config_.network},
                   {"agent", agent_},
                   {"run", run_},
+                  {"fingerprint", fingerprint_},
                   {"planned_episodes", planned_},
                   {"episodes", json::array()}};
   for (const auto& e : done_) summary["episodes"].push_back(EpisodeToJson(e));

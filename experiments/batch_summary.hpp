@@ -2,7 +2,8 @@
 // OUT/summary.json and OUT/summary.md (rewritten atomically after each episode; the schema is in
 // DESIGN.md) and OUT/running.json, which names the episode being run. --resume reads both back:
 // the episodes already recorded, and the one that was running when the process died, recorded
-// as crashed (score 0) so that the batch moves past it.
+// as crashed (score 0) so that the batch moves past it. A folder made with another config,
+// agent or program version is refused (RunFingerprint).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -42,12 +43,14 @@ class BatchSummary {
 
  private:
   void ReadSummary();
+  void RefuseAnotherRun(const nlohmann::json& old) const;
   void RecordCrashedEpisode();
 
   const ExperimentConfig& config_;
   const std::string agent_, out_, summary_path_, running_path_;
   const int planned_;
-  nlohmann::json run_;  // {"git": ..., "started": ...}, of the first invocation when resumed
+  nlohmann::json run_;                // {"git": ..., "started": ...}, of the first invocation when resumed
+  const nlohmann::json fingerprint_;  // RunFingerprint of this invocation
   std::vector<EpisodeResult> done_;
 };
 

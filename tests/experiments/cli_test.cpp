@@ -87,6 +87,34 @@ TEST(Cli, UnknownObservationSourceExitsTwoNamingFileAndKey) {
   EXPECT_NE(r.output.find("gt, predicted, off"), std::string::npos) << r.output;
 }
 
+// --resume into a folder made with another config or agent exits 2 saying what differs, and
+// relabels nothing.
+TEST(Cli, ResumeRefusesARunMadeWithAnotherConfigOrAgent) {
+  const fs::path d = TempDir("resume_mix");
+  const std::string base = "scenario: {network: town01, routes: [town01_test_05]}\nseeds: [0]\n";
+  const fs::path cfg = Write(d / "c.yaml", base + "traffic: {vehicles: 5, pedestrians: 5}\n");
+  const std::string out = " --out " + (d / "out").string();
+  RunResult r = Sumodrive("batch --quiet --config " + cfg.string() + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(d / "out" / "summary.json");
+  const nlohmann::json before = nlohmann::json::parse(in);
+  EXPECT_TRUE(before.contains("fingerprint"));
+  Write(d / "c.yaml", base + "traffic: {vehicles: 6, pedestrians: 5}\n");  // same name, other config
+  r = Sumodrive("batch --quiet --resume --config " + cfg.string() + out);
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("summary.json"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("another config"), std::string::npos) << r.output;
+  Write(d / "c.yaml", base + "traffic: {vehicles: 5, pedestrians: 5}\n");
+  r = Sumodrive("batch --quiet --resume --config " + cfg.string() + out + " --agent ppo:" + kSource +
+                "/experiments/models/agent_ppo.pt");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("another agent"), std::string::npos) << r.output;
+  r = Sumodrive("batch --quiet --resume --config " + cfg.string() + out);  // the same run resumes
+  EXPECT_EQ(r.status, 0) << r.output;
+  std::ifstream again(d / "out" / "summary.json");
+  EXPECT_EQ(nlohmann::json::parse(again)["episodes"], before["episodes"]);
+}
+
 TEST(Cli, MissedExpectBoundExitsOne) {
   const fs::path d = TempDir("expect");
   const fs::path cfg = Write(d / "c.yaml", "network: " + kSource +
