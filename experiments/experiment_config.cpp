@@ -1,5 +1,6 @@
 #include "experiments/experiment_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -356,10 +357,11 @@ ExperimentConfig ReadExperimentConfig(YamlReader& y) {
 
 void CheckSeeds(const std::string& file, const std::string& key, const std::vector<int>& seeds) {
   if (seeds.empty()) throw ConfigError(file, key, "expected at least one seed");
-  for (std::size_t i = 0; i < seeds.size(); ++i)
-    for (std::size_t j = 0; j < i; ++j)
-      if (seeds[i] == seeds[j])
-        throw ConfigError(file, key, "seed " + std::to_string(seeds[i]) + " is given twice", "list each seed once");
+  std::vector<int> sorted = seeds;
+  std::sort(sorted.begin(), sorted.end());
+  const auto twice = std::adjacent_find(sorted.begin(), sorted.end());
+  if (twice != sorted.end())
+    throw ConfigError(file, key, "seed " + std::to_string(*twice) + " is given twice", "list each seed once");
 }
 
 ExperimentConfig LoadExperimentConfig(const std::string& file) {

@@ -116,13 +116,30 @@ std::int64_t CountParameters(torch::nn::Module& m) {
   return n;
 }
 
-void BM_StopTrainStep(benchmark::State& state) {
+// The dataset of $SD_STOP_BENCH and a stop classifier of the benchmark's (width, height)
+// arguments; null (the benchmark skipped) when the variable is unset.
+struct StopBench {
+  StopBenchData data;
+  std::unique_ptr<sd::StopTask> task;
+  explicit StopBench(const benchmark::State& state, const char* dir)
+      : data(dir), task(StopTaskFor(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), data.reader)) {}
+};
+
+std::unique_ptr<StopBench> MakeStopBench(benchmark::State& state) {
   const char* dir = std::getenv("SD_STOP_BENCH");
-  if (dir == nullptr) return state.SkipWithError("set SD_STOP_BENCH=<dataset dir> to measure");
+  if (dir == nullptr) {
+    state.SkipWithError("set SD_STOP_BENCH=<dataset dir> to measure");
+    return nullptr;
+  }
   SetThreads();
-  const StopBenchData data(dir);
-  const auto owned = StopTaskFor(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), data.reader);
-  sd::StopTask& task = *owned;
+  return std::make_unique<StopBench>(state, dir);
+}
+
+void BM_StopTrainStep(benchmark::State& state) {
+  const auto bench = MakeStopBench(state);
+  if (!bench) return;
+  const StopBenchData& data = bench->data;
+  sd::StopTask& task = *bench->task;
   torch::optim::Adam adam(task.module()->parameters(), torch::optim::AdamOptions(1e-4));
   std::mt19937_64 rng(0);
   sd::TaskStats stats;
@@ -142,12 +159,10 @@ void BM_StopTrainStep(benchmark::State& state) {
 BENCHMARK(BM_StopTrainStep)->Args({224, 112})->Args({320, 160})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_StopInference(benchmark::State& state) {
-  const char* dir = std::getenv("SD_STOP_BENCH");
-  if (dir == nullptr) return state.SkipWithError("set SD_STOP_BENCH=<dataset dir> to measure");
-  SetThreads();
-  const StopBenchData data(dir);
-  const auto owned = StopTaskFor(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)), data.reader);
-  sd::StopTask& task = *owned;
+  const auto bench = MakeStopBench(state);
+  if (!bench) return;
+  const StopBenchData& data = bench->data;
+  sd::StopTask& task = *bench->task;
   task.module()->eval();
   const sd::EpisodeMeta& meta = data.reader.episode_meta(0);
   const std::size_t image = static_cast<std::size_t>(meta.camera_width) * meta.camera_height * 3;
