@@ -16,17 +16,22 @@
 namespace sd {
 
 struct TrafficConfig {
-  int vehicles = 50;                 // background vehicles kept alive (re-spawned to hold density)
-  int pedestrians = 50;              // walking pedestrians kept alive
-  double sense_radius = 60.0;        // m, actors within this distance of the ego are read
-  double vehicle_min_trip = 200.0;   // m, shortest background trip
-  std::string signal_mode = "sumo";  // sumo | scaled | actuated | off
-  double cycle_scale = 1.0;          // green/red phase durations x this (signal_mode scaled)
-  double yellow_scale = 1.0;         // yellow phase durations x this (signal_mode scaled)
-  double ego_min_gap = 2.0;          // m, minGap of the ego's SUMO type
-  std::string backend = "libsumo";   // libsumo | libtraci
-  bool sumo_warnings = false;        // pass SUMO's warnings through
-  double dt = 0.1;                   // s per tick: SUMO's step and action-step length (the env sets it)
+  int vehicles = 50;                // background vehicles kept alive (re-spawned to hold density)
+  int pedestrians = 50;             // walking pedestrians kept alive
+  double sense_radius = 60.0;       // m, actors within this distance of the ego are read
+  double vehicle_min_trip = 200.0;  // m, shortest background trip
+  // Signal programmes (sumo_bridge/signal_programmes.hpp says what each does).
+  std::string signal_mode = "sumo";       // sumo | static (= scaled) | actuated | delay_based | off
+  double cycle_scale = 1.0;               // green/red phase durations x this
+  double yellow_scale = 1.0;              // yellow phase durations x this
+  double all_red = 0.0;                   // s of all-red clearance after every yellow
+  std::string signal_convention = "net";  // net | eu (red+yellow before green) | us (right on red)
+  double red_light_runners = 0.0;         // fraction of background vehicles that run fresh reds
+  double red_runner_time = 3.0;           // s: a red younger than this is run (jmDriveAfterRedTime)
+  double ego_min_gap = 2.0;               // m, minGap of the ego's SUMO type
+  std::string backend = "libsumo";        // libsumo | libtraci
+  bool sumo_warnings = false;             // pass SUMO's warnings through
+  double dt = 0.1;                        // s per tick: SUMO's step and action-step length (the env sets it)
 };
 
 class TrafficSim {

@@ -91,23 +91,45 @@ void ReadVehicle(YamlReader& y, VehicleParams& v) {
     throw ConfigError(y.file(), "ego", "mass, wheelbase and substeps must be positive");
 }
 
+// The signal programme keys (sumo_bridge/signal_programmes.hpp).
+void ReadSignals(YamlReader& y, TrafficConfig& t) {
+  y.Read("traffic.signal_mode", t.signal_mode);
+  y.Read("traffic.signal_convention", t.signal_convention);
+  ReadNumbers(y, "traffic",
+              {{"cycle_scale", &t.cycle_scale},
+               {"yellow_scale", &t.yellow_scale},
+               {"all_red", &t.all_red},
+               {"red_light_runners", &t.red_light_runners},
+               {"red_runner_time", &t.red_runner_time}});
+  const std::string& m = t.signal_mode;
+  if (m != "sumo" && m != "static" && m != "scaled" && m != "actuated" && m != "delay_based" && m != "off")
+    throw ConfigError(y.file(), "traffic.signal_mode", "unknown value '" + m + "'",
+                      "use sumo, static (or scaled), actuated, delay_based or off");
+  const std::string& v = t.signal_convention;
+  if (v != "net" && v != "eu" && v != "us")
+    throw ConfigError(y.file(), "traffic.signal_convention", "unknown value '" + v + "'", "use net, eu or us");
+  if (!(t.cycle_scale >= 0.1 && t.cycle_scale <= 10) || !(t.yellow_scale >= 0.1 && t.yellow_scale <= 10))
+    throw ConfigError(y.file(), "traffic.cycle_scale", "scales must be in [0.1, 10]", "e.g. 1.0 (as in the net)");
+  if (!(t.all_red >= 0 && t.all_red <= 10))
+    throw ConfigError(y.file(), "traffic.all_red", "expected seconds in [0, 10]", "e.g. 2");
+  if (!(t.red_light_runners >= 0 && t.red_light_runners <= 1))
+    throw ConfigError(y.file(), "traffic.red_light_runners", "expected a fraction of the vehicles in [0, 1]",
+                      "e.g. 0.1");
+  if (!(t.red_runner_time > 0 && t.red_runner_time <= 60))
+    throw ConfigError(y.file(), "traffic.red_runner_time", "expected seconds in (0, 60]", "e.g. 3");
+}
+
 void ReadTraffic(YamlReader& y, TrafficConfig& t) {
   y.Read("traffic.vehicles", t.vehicles);
   y.Read("traffic.pedestrians", t.pedestrians);
   y.Read("traffic.backend", t.backend);
-  y.Read("traffic.signal_mode", t.signal_mode);
-  ReadNumbers(y, "traffic",
-              {{"cycle_scale", &t.cycle_scale}, {"yellow_scale", &t.yellow_scale}, {"sense_radius", &t.sense_radius}});
+  ReadNumbers(y, "traffic", {{"sense_radius", &t.sense_radius}});
+  ReadSignals(y, t);
   y.Read("traffic.sumo_warnings", t.sumo_warnings);
   if (t.vehicles < 0 || t.pedestrians < 0)
     throw ConfigError(y.file(), "traffic", "vehicles and pedestrians must be >= 0");
   if (t.backend != "libsumo" && t.backend != "libtraci")
     throw ConfigError(y.file(), "traffic.backend", "unknown backend '" + t.backend + "'", "use libsumo or libtraci");
-  if (t.signal_mode != "sumo" && t.signal_mode != "scaled" && t.signal_mode != "actuated" && t.signal_mode != "off")
-    throw ConfigError(y.file(), "traffic.signal_mode", "unknown value '" + t.signal_mode + "'",
-                      "use sumo, scaled, actuated or off");
-  if (!(t.cycle_scale > 0) || !(t.yellow_scale > 0))
-    throw ConfigError(y.file(), "traffic.cycle_scale", "scales must be positive");
   if (!(t.sense_radius > 0))
     throw ConfigError(y.file(), "traffic.sense_radius", "expected a positive radius (m)",
                       "actors beyond it are not read, so collisions with them would not be scored; e.g. 60");

@@ -1,10 +1,6 @@
 #include "sumo_bridge/sumo_args.hpp"
 
-#include <unistd.h>
-
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 
 #include "core/config_error.hpp"
 #include "core/runtime_failure.hpp"
@@ -78,37 +74,6 @@ std::vector<std::string> SumoArgs(const std::string& net_file, const TrafficConf
     args.push_back(additional_file);
   }
   return args;
-}
-
-std::string WriteSignalProgrammes(const RoadMap& map, const TrafficConfig& config, const std::string& tag) {
-  const std::string& mode = config.signal_mode;
-  if (mode == "sumo" || mode == "off") return "";
-  if (mode != "scaled" && mode != "actuated")
-    throw ConfigError("", "traffic.signal_mode", "unknown value '" + mode + "'",
-                      "use one of: sumo, scaled, actuated, off");
-  namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / ("sumodrive_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  const fs::path file = dir / ("signals_" + mode + "_" + tag + ".add.xml");
-  std::ofstream out(file);
-  out << "<additional>\n";
-  for (const TrafficLight& tl : map.traffic_lights) {
-    out << "  <tlLogic id=\"" << tl.id << "\" programID=\"sd_" << mode << "\" type=\""
-        << (mode == "actuated" ? "actuated" : "static") << "\" offset=\"" << tl.offset << "\">\n";
-    for (const SignalPhase& ph : tl.phases) {
-      const bool yellow = ph.state.find_first_of("yY") != std::string::npos;
-      double d = ph.duration;
-      if (mode == "scaled") d *= yellow ? config.yellow_scale : config.cycle_scale;
-      out << "    <phase duration=\"" << std::max(1.0, d) << "\" state=\"" << ph.state << "\"";
-      if (mode == "actuated" && !yellow)
-        out << " minDur=\"" << std::max(5.0, 0.5 * d) << "\" maxDur=\"" << 2.0 * d << "\"";
-      out << "/>\n";
-    }
-    out << "  </tlLogic>\n";
-  }
-  out << "</additional>\n";
-  if (!out) throw RuntimeFailure(file.string() + ": cannot write the signal programmes (traffic.signal_mode)");
-  return file.string();
 }
 
 }  // namespace sd

@@ -28,9 +28,4 @@ std::string SumoSeconds(double seconds);
 std::vector<std::string> SumoArgs(const std::string& net_file, const TrafficConfig& config, std::uint64_t seed,
                                   const std::string& additional_file);
 
-// Writes a SUMO additional file with the signal programmes changed per config.signal_mode
-// (scaled / actuated); returns its path, or "" when the net's programmes are used as is.
-// `tag` makes the file name unique per simulation within one process.
-std::string WriteSignalProgrammes(const RoadMap& map, const TrafficConfig& config, const std::string& tag = "0");
-
 }  // namespace sd

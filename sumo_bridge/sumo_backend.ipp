@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/config_error.hpp"
+#include "sumo_bridge/signal_programmes.hpp"
 #include "sumo_bridge/sumo_args.hpp"
 #include "sumo_bridge/town_loader.hpp"
 
@@ -277,10 +278,12 @@ class SumoBackend final : public TrafficSim {
       double length = 0;
       for (const std::string& e : edges) length += map_.edges[map_.FindEdge(e)].length;
       if (edges.empty() || length < config_.vehicle_min_trip) continue;
+      const bool runner = config_.red_light_runners > 0 && std::bernoulli_distribution(config_.red_light_runners)(rng_);
       const std::string id = "sd_v" + std::to_string(spawned_++);
       try {
         Api::Route::add(id + "_r", edges);
-        Api::Vehicle::add(id, id + "_r", "DEFAULT_VEHTYPE", "now", "best", initial ? "random_free" : "base", "max");
+        Api::Vehicle::add(id, id + "_r", runner ? kRedRunnerType : "DEFAULT_VEHTYPE", "now", "best",
+                          initial ? "random_free" : "base", "max");
       } catch (const libsumo::TraCIException&) {
         continue;
       }

@@ -14,7 +14,7 @@ function(sd_test name)
   endif()
 endfunction()
 sd_test(core sd_core)
-sd_test(sumo_bridge sd_sumo_bridge)
+sd_test(sumo_bridge sd_sumo_bridge SUMO::libsumocpp)  # libsumo: tests read SUMO back
 sd_test(render sd_render sd_camera)
 sd_test(perception sd_perception)
 sd_test(rl sd_rl)

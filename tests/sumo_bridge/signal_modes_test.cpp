@@ -8,7 +8,7 @@
 #include "core/config_error.hpp"
 #include "core/route_builder.hpp"
 #include "sumo_bridge/net_reader.hpp"
-#include "sumo_bridge/sumo_args.hpp"
+#include "sumo_bridge/signal_programmes.hpp"
 #include "sumo_bridge/sumo_sim.hpp"
 
 namespace sd {
