@@ -164,6 +164,44 @@ TEST(DrivingEnv, MeasurementBinaryAddsTheRedLightAsASeventhMeasurement) {
   }
 }
 
+// With every light off the monitor records no red light and nothing is "affected by a red
+// light"; the same drive (no traffic, so the same trajectory) under lit programmes runs reds. The autopilot drives the
+// lights-off env; its actions are replayed in the other.
+TEST(DrivingEnv, LightsOffMeansNoRedLightIsRecorded) {
+  EnvConfig c = Config();
+  c.traffic.vehicles = 0;
+  c.traffic.pedestrians = 0;
+  EnvConfig off = c;
+  off.traffic.signal_mode = "off";
+  c.traffic.backend = "libtraci";  // libsumo runs one simulation per process
+  c.traffic.cycle_scale = 0.3;     // short greens: the drive meets reds
+  DrivingEnv dark(off), lit(c);
+  const Route route = BuildRoute(dark.map(), kTown01Loop, "r");
+  dark.Reset(3, route);
+  lit.Reset(3, route);
+  Autopilot pilot;
+  pilot.Reset(3);
+  int red_dark = 0, red_lit = 0, affected_dark = 0, affected_lit = 0;
+  bool lit_done = false;
+  for (int t = 0; t < 3000; ++t) {
+    const auto action = pilot.Act(dark);
+    const StepResult d = dark.Step(action);
+    for (const Event& e : d.info.events) red_dark += e.type == EventType::RedLight;
+    affected_dark += d.info.affected_by_red_light;
+    if (!lit_done) {
+      const StepResult l = lit.Step(action);
+      for (const Event& e : l.info.events) red_lit += e.type == EventType::RedLight;
+      affected_lit += l.info.affected_by_red_light;
+      lit_done = l.terminated || l.truncated;
+    }
+    if (d.terminated || d.truncated) break;
+  }
+  EXPECT_EQ(red_dark, 0);
+  EXPECT_EQ(affected_dark, 0);
+  EXPECT_GT(red_lit, 0);
+  EXPECT_GT(affected_lit, 0);
+}
+
 // A non-finite action ends the episode with a numerical-error event instead of crashing.
 TEST(DrivingEnv, NonFiniteActionEndsTheEpisodeCleanly) {
   DrivingEnv env(Config());
