@@ -22,6 +22,7 @@
 #include "experiments/perception_commands.hpp"
 #include "experiments/render_bev_command.hpp"
 #include "experiments/render_cams_command.hpp"
+#include "experiments/study_command.hpp"
 #include "experiments/train_command.hpp"
 #include "perception/dataset/dataset_error.hpp"
 
@@ -84,6 +85,7 @@ int main(int argc, char** argv) {
   sd::AddTrainPerceptionCommand(app, &status);
   sd::AddEvalPerceptionCommand(app, &status);
   sd::AddExportPerceptionCommand(app, &status);
+  sd::AddStudyCommand(app, &status);
   try {
     app.parse(argc, argv);  // runs the subcommand named
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,136 @@
+#include "experiments/study_cell_config.hpp"
+
+#include <filesystem>
+
+#include "core/config_error.hpp"
+#include "experiments/experiment_config.hpp"
+#include "experiments/yaml_reader.hpp"
+
+namespace sd {
+namespace fs = std::filesystem;
+
+void SetKeyPath(YAML::Node root, const std::string& key, const YAML::Node& value, const std::string& file,
+                const std::string& study_key) {
+  YAML::Node node = root;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t dot = key.find('.', start);
+    const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (part.empty())
+      throw ConfigError(file, study_key, "'" + key + "' is not a key path", "e.g. traffic.yellow_scale");
+    if (node.IsDefined() && !node.IsNull() && !node.IsMap())
+      throw ConfigError(file, study_key, "'" + key + "' runs through a value that is not a section of the config");
+    if (dot == std::string::npos) {
+      node[part] = YAML::Clone(value);
+      return;
+    }
+    YAML::Node child = node[part];
+    node.reset(child);
+    start = dot + 1;
+  }
+}
+
+namespace {
+
+// `node` (a string path) made absolute against `dir` when relative.
+void Absolute(YAML::Node node, const std::string& dir, bool network) {
+  if (!node || !node.IsScalar()) return;
+  const std::string v = node.Scalar();
+  const bool is_path = !network || v.find('/') != std::string::npos || (v.size() > 8 && v.ends_with(".net.xml"));
+  if (is_path && fs::path(v).is_relative()) node = (fs::path(dir) / v).lexically_normal().string();
+}
+
+// The config as the reader sees it, checked; ConfigError as the reader throws it.
+void CheckWithReader(const YAML::Node& config, const std::string& file) {
+  YamlReader y(YAML::Clone(config), file);
+  ReadExperimentConfig(y);
+  y.RejectUnused();
+}
+
+YAML::Node LoadYaml(const std::string& file) {
+  LoadExperimentConfig(file);  // the file's own errors name the file
+  YAML::Node root = YAML::LoadFile(file);
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  MakePathsAbsolute(root, fs::absolute(file).parent_path().string());
+  return root;
+}
+
+// `base` with `point`'s values, the agent's observation overrides and the study's seeds.
+YAML::Node Derive(const StudyConfig& s, const YAML::Node& base, const StudyAgent& agent, const AxisPoint& point,
+                  bool seeds) {
+  YAML::Node c = YAML::Clone(base);
+  for (const auto& [key, value] : s.set) SetKeyPath(c, key, value, s.file, "set." + key);
+  for (const auto& [key, value] : point) {
+    const StudyAxis* axis = s.FindAxis(key);
+    SetKeyPath(c, key, value, s.file, axis ? axis->study_key : key);
+  }
+  MakePathsAbsolute(c, fs::absolute(s.file).parent_path().string());
+  if (agent.observation.IsMap())
+    for (const auto& kv : agent.observation)
+      SetKeyPath(c, "observation." + kv.first.as<std::string>(), kv.second, s.file, agent.name + ".observation");
+  if (seeds && !s.seeds.empty()) c["seeds"] = s.seeds;
+  return c;
+}
+
+// Checks `config`; a rejection becomes a ConfigError of the study file naming `study_key`.
+void CheckAs(const YAML::Node& config, const StudyConfig& s, const std::string& study_key, const std::string& what) {
+  try {
+    CheckWithReader(config, s.file);
+  } catch (const ConfigError& e) {
+    throw ConfigError(s.file, study_key,
+                      what + " is rejected by the experiment config reader: '" + e.key() + "': " + e.problem(),
+                      e.hint().empty() ? "check the key path and the value's type" : e.hint());
+  }
+}
+
+// Each axis value alone, then each agent's overrides alone: errors name the axis or agent.
+void CheckEachValue(const StudyConfig& s, const YAML::Node& base) {
+  const StudyAgent plain{"", "autopilot", YAML::Node(), ""};
+  for (const auto& item : s.set) {
+    StudyConfig one = s;  // this value alone
+    one.set = {item};
+    CheckAs(Derive(one, base, plain, {}, true), s, "set." + item.first, "value '" + AxisValueText(item.second) + "'");
+  }
+  for (const auto& g : s.groups)
+    for (const auto& a : g.axes)
+      for (const YAML::Node& v : a.values)
+        CheckAs(Derive(s, base, plain, {{a.key, v}}, true), s, a.study_key, "value '" + AxisValueText(v) + "'");
+  for (std::size_t i = 0; i < s.agents.size(); ++i)
+    if (s.agents[i].observation.IsMap())
+      CheckAs(Derive(s, base, s.agents[i], {}, true), s, "agents[" + std::to_string(i) + "].observation",
+              "the observation override");
+}
+
+}  // namespace
+
+void MakePathsAbsolute(YAML::Node config, const std::string& dir) {
+  if (!config.IsMap()) return;
+  for (const char* section : {"", "scenario"}) {
+    YAML::Node sec = *section ? config[section] : config;
+    if (!sec || !sec.IsMap()) continue;
+    Absolute(sec["network"], dir, true);
+    Absolute(sec["routes_file"], dir, false);
+  }
+  YAML::Node obs = config["observation"];
+  if (obs && obs.IsMap() && obs["models"] && obs["models"].IsMap())
+    for (auto kv : obs["models"]) Absolute(kv.second, dir, false);
+}
+
+std::vector<PreparedCell> PrepareStudyCells(const StudyConfig& s) {
+  const YAML::Node base = LoadYaml(s.base_config);
+  CheckEachValue(s, base);
+  std::vector<PreparedCell> cells;
+  for (const StudyCell& cell : ExpandStudy(s)) {
+    const StudyAgent& agent = s.agents[cell.agent];
+    PreparedCell p{cell, Derive(s, base, agent, cell.point, true), YAML::Node()};
+    CheckAs(p.config, s, "axes", "cell " + cell.name);
+    if (!agent.train_config.empty()) {
+      p.train_config = Derive(s, LoadYaml(agent.train_config), agent, cell.point, false);
+      CheckAs(p.train_config, s, "agents[" + std::to_string(cell.agent) + "].train", "training config of " + cell.name);
+    }
+    cells.push_back(std::move(p));
+  }
+  return cells;
+}
+
+}  // namespace sd

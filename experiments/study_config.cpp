@@ -1,0 +1,251 @@
+#include "experiments/study_config.hpp"
+
+#include <filesystem>
+#include <set>
+
+#include "core/config_error.hpp"
+#include "experiments/data_dir.hpp"
+
+namespace sd {
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::set<std::string> kStudyKeys = {"name", "base", "set", "axes", "zip", "agents", "seeds", "heatmap", "plots"};
+const std::set<std::string> kAgentKeys = {"name", "agent", "observation", "train"};
+
+std::string Dir(const std::string& file) { return fs::absolute(file).parent_path().string(); }
+
+std::string Absolute(const std::string& base_dir, const std::string& path) {
+  fs::path p(path);
+  if (p.is_relative()) p = fs::path(base_dir) / p;
+  return p.lexically_normal().string();
+}
+
+// `what` as a T, or ConfigError naming `key`.
+template <class T>
+T As(const std::string& file, const std::string& key, const YAML::Node& node, const char* expected) {
+  try {
+    if (node.IsScalar()) return node.as<T>();
+  } catch (const YAML::Exception&) {
+  }
+  throw ConfigError(file, key, std::string("expected ") + expected);
+}
+
+StudyAxis ReadAxis(const std::string& file, const std::string& study_key, const std::string& key,
+                   const YAML::Node& values) {
+  if (!values.IsSequence())
+    throw ConfigError(file, study_key, "expected a list of values", "e.g. " + key + ": [1.0, 0.5]");
+  if (values.size() == 0) throw ConfigError(file, study_key, "the axis has no values", "give at least one value");
+  StudyAxis axis{key, {}, study_key};
+  std::set<std::string> seen;
+  for (const YAML::Node& v : values) {
+    const std::string text = YAML::Dump(v);
+    if (!seen.insert(text).second) throw ConfigError(file, study_key, "value '" + text + "' is given twice");
+    axis.values.push_back(YAML::Clone(v));
+  }
+  return axis;
+}
+
+void ReadSet(const YAML::Node& root, StudyConfig& s) {
+  const YAML::Node set = root["set"];
+  if (set && !set.IsMap()) throw ConfigError(s.file, "set", "expected a map of config key paths to values");
+  for (const auto& kv : set) s.set.emplace_back(kv.first.as<std::string>(), YAML::Clone(kv.second));
+}
+
+void ReadAxes(const YAML::Node& root, StudyConfig& s) {
+  const YAML::Node axes = root["axes"];
+  if (axes && !axes.IsMap()) throw ConfigError(s.file, "axes", "expected a map of config key paths to value lists");
+  for (const auto& kv : axes) {
+    const std::string key = kv.first.as<std::string>();
+    s.groups.push_back({{ReadAxis(s.file, "axes." + key, key, kv.second)}, false});
+  }
+  const YAML::Node zip = root["zip"];
+  if (zip && !zip.IsSequence()) throw ConfigError(s.file, "zip", "expected a list of groups (maps of key: values)");
+  for (std::size_t g = 0; zip && g < zip.size(); ++g) {
+    const std::string gkey = "zip[" + std::to_string(g) + "]";
+    if (!zip[g].IsMap() || zip[g].size() == 0) throw ConfigError(s.file, gkey, "expected a map of key: [values]");
+    StudyAxisGroup group{{}, true};
+    for (const auto& kv : zip[g]) {
+      const std::string key = kv.first.as<std::string>();
+      group.axes.push_back(ReadAxis(s.file, gkey + "." + key, key, kv.second));
+      if (group.axes.back().values.size() != group.axes.front().values.size())
+        throw ConfigError(s.file, gkey + "." + key,
+                          "has " + std::to_string(group.axes.back().values.size()) + " values but " +
+                              group.axes.front().key + " has " + std::to_string(group.axes.front().values.size()),
+                          "values of a zip group go together: give each key as many");
+    }
+    s.groups.push_back(group);
+  }
+  std::set<std::string> keys;
+  for (const auto& g : s.groups)
+    for (const auto& a : g.axes)
+      if (!keys.insert(a.key).second) throw ConfigError(s.file, a.study_key, "this key path is an axis twice");
+}
+
+// ppo:CKPT with CKPT relative to the study file's folder, the working folder or the data folder.
+std::string ResolveCheckpoint(const StudyConfig& s, const std::string& key, const std::string& spec) {
+  const std::string path = spec.substr(4);
+  if (path.empty())
+    throw ConfigError(s.file, key, "ppo: needs a checkpoint path", "e.g. ppo:experiments/models/agent_ppo.pt");
+  std::vector<fs::path> tried = {Absolute(Dir(s.file), path)};
+  if (fs::path(path).is_relative()) tried.push_back(fs::absolute(path).lexically_normal());
+  if (fs::path(path).is_relative()) tried.push_back(DataPath(path));
+  std::string looked;
+  for (const fs::path& p : tried) {
+    if (fs::is_regular_file(p)) return "ppo:" + fs::weakly_canonical(p).string();
+    looked += (looked.empty() ? "" : ", ") + p.string();
+  }
+  throw ConfigError(s.file, key, "checkpoint '" + path + "' does not exist (looked for " + looked + ")",
+                    "name an existing .pt, e.g. ppo:experiments/models/agent_ppo.pt");
+}
+
+StudyAgent ReadAgent(const StudyConfig& s, const YAML::Node& node, const std::string& key) {
+  StudyAgent a;
+  if (node.IsScalar()) {
+    a.spec = node.as<std::string>();
+  } else if (node.IsMap()) {
+    for (const auto& kv : node)
+      if (!kAgentKeys.count(kv.first.as<std::string>()))
+        throw ConfigError(s.file, key + "." + kv.first.as<std::string>(), "unknown agent key",
+                          "use name, agent, observation, train");
+    if (node["agent"]) a.spec = As<std::string>(s.file, key + ".agent", node["agent"], "autopilot or ppo:CKPT");
+    if (node["name"]) a.name = As<std::string>(s.file, key + ".name", node["name"], "a name");
+    if (node["train"])
+      a.train_config = Absolute(Dir(s.file), As<std::string>(s.file, key + ".train", node["train"], "a config path"));
+    if (node["observation"]) {
+      if (!node["observation"].IsMap())
+        throw ConfigError(s.file, key + ".observation", "expected a map of channel: source",
+                          "e.g. {stop_zone: gt_binary}");
+      a.observation = YAML::Clone(node["observation"]);
+    }
+  } else {
+    throw ConfigError(s.file, key, "expected autopilot, ppo:CKPT or {name, agent, observation, train}");
+  }
+  if (!a.train_config.empty()) {
+    if (!fs::is_regular_file(a.train_config))
+      throw ConfigError(s.file, key + ".train", "training config '" + a.train_config + "' does not exist");
+    if (!a.spec.empty())
+      throw ConfigError(s.file, key, "give either agent or train, not both", "train: makes the agent");
+    if (a.name.empty()) a.name = "trained";
+  } else if (a.spec == "autopilot") {
+    if (a.name.empty()) a.name = "autopilot";
+  } else if (a.spec.rfind("ppo:", 0) == 0) {
+    a.spec = ResolveCheckpoint(s, key + ".agent", a.spec);
+    if (a.name.empty()) a.name = fs::path(a.spec.substr(4)).stem().string();
+  } else {
+    throw ConfigError(s.file, key + ".agent", "unknown agent '" + a.spec + "'",
+                      "use autopilot, ppo:CKPT or train: CONFIG");
+  }
+  return a;
+}
+
+void ReadAgents(const YAML::Node& root, StudyConfig& s) {
+  const YAML::Node agents = root["agents"];
+  if (!agents) {
+    s.agents.push_back({"autopilot", "autopilot", YAML::Node(), ""});
+    return;
+  }
+  if (!agents.IsSequence() || agents.size() == 0)
+    throw ConfigError(s.file, "agents", "expected a non-empty list", "e.g. agents: [autopilot]");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    const std::string key = "agents[" + std::to_string(i) + "]";
+    s.agents.push_back(ReadAgent(s, agents[i], key));
+    if (!names.insert(s.agents.back().name).second)
+      throw ConfigError(s.file, key + ".name", "agent name '" + s.agents.back().name + "' is used twice",
+                        "give each agent its own name:");
+  }
+}
+
+// An axis key path named by `key` whose values are all numbers.
+void CheckNumericAxis(const StudyConfig& s, const std::string& key, const std::string& value) {
+  const StudyAxis* axis = s.FindAxis(value);
+  if (!axis) throw ConfigError(s.file, key, "'" + value + "' is not an axis of the study", "name one of axes: or zip:");
+  for (const YAML::Node& v : axis->values) {
+    try {
+      v.as<double>();
+    } catch (const YAML::Exception&) {
+      throw ConfigError(s.file, key, "axis '" + value + "' has a value that is not a number: " + YAML::Dump(v),
+                        "plots need numeric axes");
+    }
+  }
+}
+
+void ReadPlots(const YAML::Node& root, StudyConfig& s) {
+  if (const YAML::Node h = root["heatmap"]) {
+    if (!h.IsMap() || !h["x"] || !h["y"] || !h["metric"] || h.size() != 3)
+      throw ConfigError(s.file, "heatmap", "expected {x: AXIS, y: AXIS, metric: KEY}");
+    s.has_heatmap = true;
+    s.heatmap = {As<std::string>(s.file, "heatmap.x", h["x"], "an axis key path"),
+                 As<std::string>(s.file, "heatmap.y", h["y"], "an axis key path"),
+                 As<std::string>(s.file, "heatmap.metric", h["metric"], "a metric name")};
+    CheckNumericAxis(s, "heatmap.x", s.heatmap.x);
+    CheckNumericAxis(s, "heatmap.y", s.heatmap.y);
+  }
+  const YAML::Node plots = root["plots"];
+  if (plots && !plots.IsSequence()) throw ConfigError(s.file, "plots", "expected a list of {x: AXIS, metric: KEY}");
+  for (std::size_t i = 0; plots && i < plots.size(); ++i) {
+    const std::string key = "plots[" + std::to_string(i) + "]";
+    const YAML::Node p = plots[i];
+    if (!p.IsMap() || !p["x"] || !p["metric"] || p.size() != 2)
+      throw ConfigError(s.file, key, "expected {x: AXIS, metric: KEY}");
+    s.plots.push_back({As<std::string>(s.file, key + ".x", p["x"], "an axis key path"),
+                       As<std::string>(s.file, key + ".metric", p["metric"], "a metric name")});
+    CheckNumericAxis(s, key + ".x", s.plots.back().x);
+  }
+}
+
+YAML::Node LoadRoot(const std::string& file) {
+  if (!fs::is_regular_file(file))
+    throw ConfigError(file, "", "study file not found", "check the path given to --config");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(file, "line " + std::to_string(e.mark.line + 1), "not valid YAML: " + e.msg);
+  }
+  if (!root.IsMap()) throw ConfigError(file, "", "a study file must be a YAML mapping", "see experiments/studies/");
+  for (const auto& kv : root)
+    if (!kStudyKeys.count(kv.first.as<std::string>()))
+      throw ConfigError(file, kv.first.as<std::string>(), "unknown study key",
+                        "use name, base, set, axes, zip, agents, seeds, heatmap, plots");
+  return root;
+}
+
+}  // namespace
+
+const StudyAxis* StudyConfig::FindAxis(const std::string& key) const {
+  for (const auto& g : groups)
+    for (const auto& a : g.axes)
+      if (a.key == key) return &a;
+  return nullptr;
+}
+
+StudyConfig LoadStudyConfig(const std::string& file) {
+  const YAML::Node root = LoadRoot(file);
+  StudyConfig s;
+  s.file = file;
+  s.name = root["name"] ? As<std::string>(file, "name", root["name"], "a name") : fs::path(file).stem().string();
+  if (!root["base"])
+    throw ConfigError(file, "base", "missing", "name the experiment config, e.g. base: ../configs/smoke.yaml");
+  s.base_config = Absolute(Dir(file), As<std::string>(file, "base", root["base"], "a config path"));
+  if (!fs::is_regular_file(s.base_config))
+    throw ConfigError(file, "base", "experiment config '" + s.base_config + "' does not exist",
+                      "paths are relative to the study file's folder");
+  ReadSet(root, s);
+  ReadAxes(root, s);
+  ReadAgents(root, s);
+  if (root["seeds"]) {
+    try {
+      s.seeds = root["seeds"].as<std::vector<int>>();
+    } catch (const YAML::Exception&) {
+      throw ConfigError(file, "seeds", "expected a list of integers", "e.g. seeds: [0, 1, 2]");
+    }
+    if (s.seeds.empty()) throw ConfigError(file, "seeds", "expected at least one seed");
+  }
+  ReadPlots(root, s);
+  return s;
+}
+
+}  // namespace sd

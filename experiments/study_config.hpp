@@ -1,0 +1,66 @@
+// StudyConfig: a `sumodrive study` file as read: the base experiment config, fixed overrides
+// (`set:`), the axes (config key
+// paths with lists of values; crossed, or zipped in `zip:` groups), the agents (autopilot, ppo:CKPT
+// or a training config, each with optional observation overrides), the episode seeds and the
+// plots of study.md. Every path is resolved when read; LoadStudyConfig throws ConfigError naming
+// the study file and the key on anything it cannot use.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace sd {
+
+// One key path of the experiment config (e.g. traffic.yellow_scale) and the values it takes.
+struct StudyAxis {
+  std::string key;                 // dotted key path of the experiment config
+  std::vector<YAML::Node> values;  // as written in the study file
+  std::string study_key;           // where the study file gives it: axes.<key> or zip[i].<key>
+};
+
+// Axes crossed with all others (one axis) or zipped (values go together, equal lengths).
+struct StudyAxisGroup {
+  std::vector<StudyAxis> axes;
+  bool zip = false;
+  std::size_t size() const { return axes.empty() ? 0 : axes.front().values.size(); }
+};
+
+struct StudyAgent {
+  std::string name;          // as in cell names and study.md
+  std::string spec;          // autopilot | ppo:<absolute checkpoint> ("" for a training row)
+  YAML::Node observation;    // overrides merged into the config's observation: section (or null)
+  std::string train_config;  // absolute path of a `sumodrive train` config ("" = none)
+};
+
+struct StudyHeatmap {
+  std::string x, y, metric;  // axis key paths and a metric of the cells' summaries
+};
+
+struct StudyPlot {
+  std::string x, metric;  // a numeric axis key path and a metric
+};
+
+struct StudyConfig {
+  std::string file;         // the study file
+  std::string name;         // `name:` or the file stem
+  std::string base_config;  // absolute path of the experiment config every cell derives from
+  std::vector<std::pair<std::string, YAML::Node>> set;  // `set:` key path -> value, in every cell
+  std::vector<StudyAxisGroup> groups;
+  std::vector<StudyAgent> agents;
+  std::vector<int> seeds;  // empty: the base config's seeds
+  bool has_heatmap = false;
+  StudyHeatmap heatmap;
+  std::vector<StudyPlot> plots;
+
+  // The axis with key path `key`, or nullptr.
+  const StudyAxis* FindAxis(const std::string& key) const;
+};
+
+// Reads and checks `file` (keys, types, empty axes, zip lengths, checkpoints, plot axes). The
+// values themselves are checked against the experiment config reader by PrepareStudyCells.
+StudyConfig LoadStudyConfig(const std::string& file);
+
+}  // namespace sd
