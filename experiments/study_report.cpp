@@ -144,7 +144,7 @@ std::vector<std::string> MetricColumns(const json& study, const std::string& age
 std::string MetricCell(const json& cell, const std::string& m) {
   if (!cell["metrics"].contains(m)) return "-";
   std::string s = Number(cell["metrics"][m]);
-  if (cell["metrics_std"].contains(m)) s += " ± " + Number(cell["metrics_std"][m]);
+  if (cell["metrics_std"].contains(m)) s += " ± " + Number(cell["metrics_std"][m].get<double>());
   return s;
 }
 

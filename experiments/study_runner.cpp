@@ -80,6 +80,7 @@ class StudyRunner {
 
  private:
   fs::path CellDir(std::size_t i) const { return fs::path(opt_.out_dir) / "cells" / cells_[i].cell.name; }
+  void CheckOnly() const;
   void OpenFolder();
   std::deque<std::size_t> CellsToRun();
   bool LoadFinished(std::size_t i);
@@ -106,6 +107,14 @@ class StudyRunner {
   Clock::time_point t0_ = Clock::now();
   double wall_before_ = 0;  // s, of earlier invocations
 };
+
+void StudyRunner::CheckOnly() const {
+  if (opt_.only.empty()) return;
+  for (const PreparedCell& c : cells_)
+    if (c.cell.name == opt_.only) return;
+  throw ConfigError("", "--only", "the study has no cell named '" + opt_.only + "'",
+                    "cell names are the folders of OUT/cells/, e.g. " + cells_.front().cell.name);
+}
 
 void StudyRunner::OpenFolder() {
   const fs::path out(opt_.out_dir);
@@ -151,18 +160,10 @@ bool StudyRunner::LoadFinished(std::size_t i) {
 
 std::deque<std::size_t> StudyRunner::CellsToRun() {
   std::deque<std::size_t> queue;
-  bool found = opt_.only.empty();
   for (std::size_t i = 0; i < cells_.size(); ++i) {
     const bool finished = LoadFinished(i);
-    if (!opt_.only.empty()) {
-      if (cells_[i].cell.name == opt_.only) queue.push_back(i), found = true;
-    } else if (!finished) {
-      queue.push_back(i);
-    }
+    if (opt_.only.empty() ? !finished : cells_[i].cell.name == opt_.only) queue.push_back(i);
   }
-  if (!found)
-    throw ConfigError("", "--only", "the study has no cell named '" + opt_.only + "'",
-                      "cell names are the folders of OUT/cells/, e.g. " + cells_.front().cell.name);
   return queue;
 }
 
@@ -257,6 +258,7 @@ int StudyRunner::ExitStatus() const {
 
 int StudyRunner::Run() {
   fingerprint_ = StudyFingerprint(s_, cells_);
+  CheckOnly();
   OpenFolder();
   FolderLock lock(opt_.out_dir);
   std::deque<std::size_t> queue = CellsToRun();
@@ -268,10 +270,12 @@ int StudyRunner::Run() {
   signals_ = std::make_unique<StudySignals>();
   Report();
   while (!queue.empty() || !running_.empty()) {
-    while (launch_ && running_.size() < jobs && !queue.empty()) {
+    bool started = false;
+    for (; launch_ && running_.size() < jobs && !queue.empty(); started = true) {
       StartCell(queue.front());
       queue.pop_front();
     }
+    if (started) Report();  // study.json names the running cells
     if (const int sig = signals_->Wait(1.0); sig && !signal_) {
       signal_ = sig;
       launch_ = false;

@@ -1,0 +1,150 @@
+// Bad study files: LoadStudyConfig / PrepareStudyCells throw ConfigError naming the study file
+// and the key, and `sumodrive study` exits 2 with that message before any cell runs.
+#include "experiments/study_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "cli_run.hpp"
+#include "core/config_error.hpp"
+#include "experiments/study_cell_config.hpp"
+#include "study_test_dir.hpp"
+
+namespace {
+namespace fs = std::filesystem;
+
+const std::string kSmoke = std::string(SD_SOURCE_DIR) + "/experiments/configs/smoke.yaml";
+
+class StudyConfigTest : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = sd_test::StudyTempDir("config"); }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // A study file with `body` after a base line; its path.
+  std::string Study(const std::string& body) {
+    const fs::path f = dir_ / "study.yaml";
+    std::ofstream(f) << "base: " << kSmoke << "\n" << body;
+    return f.string();
+  }
+  // The ConfigError of loading and preparing `file` ("" when none).
+  static sd::ConfigError ErrorOf(const std::string& file) {
+    try {
+      sd::PrepareStudyCells(sd::LoadStudyConfig(file));
+    } catch (const sd::ConfigError& e) {
+      return e;
+    }
+    return sd::ConfigError("", "", "no error");
+  }
+  fs::path dir_;
+};
+
+TEST_F(StudyConfigTest, AGoodStudyPreparesEveryCell) {
+  const auto cells = sd::PrepareStudyCells(
+      sd::LoadStudyConfig(Study("axes:\n  traffic.yellow_scale: [1.0, 0.5]\n  traffic.signal_mode: [sumo, actuated]\n"
+                                "agents: [autopilot]\nseeds: [3, 4]\n")));
+  ASSERT_EQ(cells.size(), 4u);
+  EXPECT_EQ(cells[1].config["traffic"]["signal_mode"].as<std::string>(), "actuated");
+  EXPECT_EQ(cells[1].config["seeds"].as<std::vector<int>>(), (std::vector<int>{3, 4}));
+}
+
+TEST_F(StudyConfigTest, UnknownAxisKeyPathNamesTheFileAndTheAxis) {
+  const std::string file = Study("axes:\n  traffic.yelow_scale: [1.0, 0.5]\n");
+  const sd::ConfigError e = ErrorOf(file);
+  EXPECT_EQ(e.file(), file);
+  EXPECT_EQ(e.key(), "axes.traffic.yelow_scale");
+  EXPECT_NE(e.problem().find("traffic.yelow_scale"), std::string::npos) << e.what();
+}
+
+TEST_F(StudyConfigTest, AValueOfTheWrongTypeNamesTheAxis) {
+  const sd::ConfigError e = ErrorOf(Study("axes:\n  traffic.yellow_scale: [1.0, fast]\n"));
+  EXPECT_EQ(e.key(), "axes.traffic.yellow_scale");
+  EXPECT_NE(e.problem().find("'fast'"), std::string::npos) << e.what();
+}
+
+TEST_F(StudyConfigTest, AValueTheReaderRejectsNamesTheAxis) {
+  const sd::ConfigError e = ErrorOf(Study("axes:\n  traffic.signal_mode: [sumo, blinking]\n"));
+  EXPECT_EQ(e.key(), "axes.traffic.signal_mode");
+  EXPECT_NE(e.problem().find("blinking"), std::string::npos) << e.what();
+}
+
+TEST_F(StudyConfigTest, AMissingCheckpointNamesTheAgent) {
+  const sd::ConfigError e = ErrorOf(Study("agents:\n  - autopilot\n  - {name: x, agent: ppo:no/such.pt}\n"));
+  EXPECT_EQ(e.key(), "agents[1].agent");
+  EXPECT_NE(e.problem().find("no/such.pt"), std::string::npos) << e.what();
+}
+
+TEST_F(StudyConfigTest, AnEmptyAxisIsRefused) {
+  const sd::ConfigError e = ErrorOf(Study("axes:\n  traffic.yellow_scale: []\n"));
+  EXPECT_EQ(e.key(), "axes.traffic.yellow_scale");
+  EXPECT_NE(e.problem().find("no values"), std::string::npos) << e.what();
+}
+
+TEST_F(StudyConfigTest, ZipGroupsOfUnequalLengthsAreRefused) {
+  const sd::ConfigError e =
+      ErrorOf(Study("zip:\n  - {traffic.cycle_scale: [1.0, 2.0], traffic.yellow_scale: [1.0, 2.0, 3.0]}\n"));
+  EXPECT_EQ(e.key(), "zip[0].traffic.yellow_scale");
+  EXPECT_NE(e.problem().find("3 values"), std::string::npos) << e.what();
+}
+
+TEST_F(StudyConfigTest, AnUnknownStudyKeyIsRefused) {
+  const sd::ConfigError e = ErrorOf(Study("axis:\n  traffic.yellow_scale: [1.0]\n"));
+  EXPECT_EQ(e.key(), "axis");
+  EXPECT_NE(e.problem().find("unknown study key"), std::string::npos) << e.what();
+}
+
+TEST_F(StudyConfigTest, ABadObservationOverrideNamesTheAgent) {
+  const sd::ConfigError e =
+      ErrorOf(Study("agents:\n  - {name: a, agent: autopilot, observation: {stop_zone: psychic}}\n"));
+  EXPECT_EQ(e.key(), "agents[0].observation");
+}
+
+TEST_F(StudyConfigTest, AHeatmapNeedsTwoNumericAxes) {
+  const sd::ConfigError e =
+      ErrorOf(Study("axes:\n  traffic.signal_mode: [sumo]\n  traffic.yellow_scale: [1.0]\n"
+                    "heatmap: {x: traffic.yellow_scale, y: traffic.signal_mode, metric: x}\n"));
+  EXPECT_EQ(e.key(), "heatmap.y");
+}
+
+TEST_F(StudyConfigTest, CommandExitsTwoNamingFileAndKeyBeforeAnythingRuns) {
+  const std::string file = Study("axes:\n  traffic.yelow_scale: [1.0, 0.5]\n");
+  const fs::path out = dir_ / "out";
+  const sd_test::RunResult r = sd_test::Sumodrive("study --config " + file + " --out " + out.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find(file), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("axes.traffic.yelow_scale"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out)) << "nothing may run or be written for a bad study";
+}
+
+TEST_F(StudyConfigTest, CommandExitsTwoOnAMissingCheckpoint) {
+  const std::string file = Study("agents: [ppo:no/such.pt]\n");
+  const sd_test::RunResult r = sd_test::Sumodrive("study --config " + file + " --out " + (dir_ / "o").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("agents[0].agent"), std::string::npos) << r.output;
+}
+
+TEST_F(StudyConfigTest, ResumeIntoAFolderOfAnotherStudyExitsTwo) {
+  const std::string file = Study("axes:\n  traffic.yellow_scale: [1.0]\n");
+  const fs::path out = dir_ / "out";
+  fs::create_directories(out);
+  std::ofstream(out / "study.json") << R"({"fingerprint": "0123456789abcdef", "cells": []})";
+  const sd_test::RunResult r = sd_test::Sumodrive("study --resume --config " + file + " --out " + out.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("made from another study"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out / "cells")) << r.output;
+  // Without --resume an existing study folder is refused too, not overwritten.
+  const sd_test::RunResult again = sd_test::Sumodrive("study --config " + file + " --out " + out.string());
+  EXPECT_EQ(again.status, 2) << again.output;
+  EXPECT_NE(again.output.find("--resume"), std::string::npos) << again.output;
+}
+
+TEST_F(StudyConfigTest, OnlyAnUnknownCellExitsTwo) {
+  const std::string file = Study("axes:\n  traffic.yellow_scale: [1.0]\n");
+  const sd_test::RunResult r =
+      sd_test::Sumodrive("study --only nope --config " + file + " --out " + (dir_ / "o").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("autopilot__yellow_scale=1.0"), std::string::npos) << r.output;
+}
+
+}  // namespace

@@ -1,0 +1,141 @@
+// `sumodrive study` end to end on the real stack: the smoke study (2 x 2 cells of town01 with
+// the autopilot), and a study killed with kill -9 mid-cell that --resume finishes with the
+// same study.json as an uninterrupted run, no cell lost or run twice.
+#include "experiments/study_runner.hpp"
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "cli_run.hpp"
+#include "study_test_dir.hpp"
+
+namespace {
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+json ReadJson(const fs::path& f) {
+  std::ifstream in(f);
+  return json::parse(in, nullptr, false);
+}
+
+// study.json without its timing fields.
+json WithoutTiming(json s) {
+  s.erase("run");
+  for (json& c : s["cells"]) c.erase("wall_seconds");
+  return s;
+}
+
+std::string StudyCommand(const fs::path& out, const std::string& extra) {
+  return "study --config " + sd_test::SmokeStudy() + " --out " + out.string() + " " + extra;
+}
+
+class StudyRunnerTest : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = sd_test::StudyTempDir("runner"); }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(StudyRunnerTest, SmokeStudyRunsEveryCellAndWritesTablesAndPlots) {
+  const fs::path out = dir_ / "smoke";
+  const sd_test::RunResult r = sd_test::Sumodrive(StudyCommand(out, "--jobs 2"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const json s = ReadJson(out / "study.json");
+  ASSERT_EQ(s["cells"].size(), 4u);
+  for (const json& c : s["cells"]) {
+    EXPECT_EQ(c["status"], "done") << c.dump();
+    EXPECT_GE(c["metrics"]["driving_score"].get<double>(), 0.5) << c.dump();
+    EXPECT_EQ(c["metrics"]["episodes"].get<int>(), 2) << c.dump();
+    const fs::path cell = out / "cells" / c["name"].get<std::string>();
+    const json summary = ReadJson(cell / "batch" / "summary.json");
+    EXPECT_DOUBLE_EQ(summary["aggregate"]["driving_score"]["mean"].get<double>(),
+                     c["metrics"]["driving_score"].get<double>());
+    EXPECT_TRUE(fs::exists(cell / "config.yaml"));
+  }
+  EXPECT_TRUE(fs::exists(out / "cells" / "autopilot__cycle_scale=0.5__yellow_scale=1.0" / "batch" / "summary.json"));
+  std::ifstream md(out / "study.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), {});
+  EXPECT_NE(text.find("## autopilot"), std::string::npos) << text;
+  EXPECT_NE(text.find("| 0.5 | 1.0 |"), std::string::npos) << text;
+  EXPECT_GT(fs::file_size(out / "heatmap_autopilot.png"), 1000u);
+  EXPECT_GT(fs::file_size(out / "plot_route_completion_vs_yellow_scale.png"), 1000u);
+  EXPECT_NE(r.output.find("[4/4]"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("ETA"), std::string::npos) << r.output;
+  // Resuming a finished study runs nothing.
+  const sd_test::RunResult again = sd_test::Sumodrive(StudyCommand(out, "--resume"));
+  ASSERT_EQ(again.status, 0) << again.output;
+  EXPECT_NE(again.output.find("4 cells, 0 to run"), std::string::npos) << again.output;
+}
+
+// Starts the smoke study (one cell at a time) and kills it with SIGKILL once a cell is done
+// and the next one has run a while; the pid is reaped.
+void RunAndKillMidCell(const fs::path& out) {
+  const std::string bin = std::string(SD_BINARY_DIR) + "/sumodrive";
+  const std::string study = sd_test::SmokeStudy();
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    freopen("/dev/null", "w", stderr);
+    execl(bin.c_str(), bin.c_str(), "study", "--config", study.c_str(), "--out", out.c_str(), "--jobs", "1", nullptr);
+    _exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  bool mid_cell = false;
+  while (!mid_cell && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    const json s = ReadJson(out / "study.json");
+    if (!s.is_object() || s["progress"]["done"].get<int>() < 1) continue;
+    for (const json& c : s["cells"])
+      if (c["status"] == "running" && fs::exists(out / "cells" / c["name"].get<std::string>() / "batch.log"))
+        mid_cell = true;
+  }
+  if (mid_cell) std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(mid_cell) << "the study never reached a second cell";
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the study ended before it was killed";
+}
+
+TEST_F(StudyRunnerTest, KillNineMidCellThenResumeEqualsAnUninterruptedRun) {
+  const fs::path ref = dir_ / "ref", out = dir_ / "killed";
+  const sd_test::RunResult full = sd_test::Sumodrive(StudyCommand(ref, "--jobs 2"));
+  ASSERT_EQ(full.status, 0) << full.output;
+  RunAndKillMidCell(out);
+  // The cells finished before the kill, with their exit.json as written then.
+  std::map<std::string, std::string> finished;
+  const json killed = ReadJson(out / "study.json");
+  for (const json& c : killed["cells"]) {
+    if (c["status"] != "done") continue;
+    std::ifstream in(out / "cells" / c["name"].get<std::string>() / "exit.json");
+    finished[c["name"]] = std::string((std::istreambuf_iterator<char>(in)), {});
+  }
+  ASSERT_GE(finished.size(), 1u);
+  ASSERT_LT(finished.size(), 4u);
+  const sd_test::RunResult resumed = sd_test::Sumodrive(StudyCommand(out, "--resume --jobs 2"));
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  const std::string to_run = std::to_string(4 - finished.size()) + " to run";
+  EXPECT_NE(resumed.output.find(to_run), std::string::npos) << resumed.output;
+  for (const auto& [name, exit_json] : finished) {  // not run twice
+    std::ifstream in(out / "cells" / name / "exit.json");
+    EXPECT_EQ(std::string((std::istreambuf_iterator<char>(in)), {}), exit_json) << name;
+    EXPECT_EQ(resumed.output.find(name), std::string::npos) << name << " ran again:\n" << resumed.output;
+  }
+  const json a = WithoutTiming(ReadJson(ref / "study.json")), b = WithoutTiming(ReadJson(out / "study.json"));
+  EXPECT_EQ(a, b) << "uninterrupted:\n" << a.dump(1) << "\nresumed:\n" << b.dump(1);
+  for (const json& c : b["cells"]) {  // none lost, each episode once
+    EXPECT_EQ(c["status"], "done") << c.dump();
+    EXPECT_EQ(ReadJson(out / "cells" / c["name"].get<std::string>() / "batch" / "summary.json")["episodes"].size(), 2u);
+  }
+}
+
+}  // namespace
