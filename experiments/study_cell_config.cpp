@@ -88,7 +88,8 @@ void CheckEachValue(const StudyConfig& s, const YAML::Node& base) {
   const StudyAgent plain{"", "autopilot", YAML::Node(), ""};
   for (const auto& item : s.set) {
     StudyConfig one = s;  // this value alone
-    one.set = {item};
+    one.set.clear();      // (not `one.set = {item}`: assigning a YAML::Node rewrites the node it shares)
+    one.set.push_back(item);
     CheckAs(Derive(one, base, plain, {}, true), s, "set." + item.first, "value '" + AxisValueText(item.second) + "'");
   }
   for (const auto& g : s.groups)

@@ -79,3 +79,20 @@ TEST_F(StudyCellConfigFiles, AgentOverridesSetAndSeedsReachEveryCell) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(StudyCellConfigFiles, SeveralSetKeysEachKeepTheirOwnValue) {
+  std::ofstream(dir_ / "base.yaml") << "scenario: {network: town01, routes: [town01_test_00]}\nppo: {n_envs: 2}\n";
+  std::ofstream(dir_ / "study.yaml")
+      << "base: base.yaml\nset:\n  ppo.total_steps: 32\n  scenario.routes: [town01_test_01]\n"
+         "  traffic.yellow_scale: 0.5\n";
+  const auto cells = sd::PrepareStudyCells(sd::LoadStudyConfig((dir_ / "study.yaml").string()));
+  ASSERT_EQ(cells.size(), 1u);
+  const YAML::Node& c = cells[0].config;
+  EXPECT_EQ(c["ppo"]["total_steps"].as<int>(), 32) << c;
+  EXPECT_EQ(c["scenario"]["routes"].as<std::vector<std::string>>(), std::vector<std::string>{"town01_test_01"}) << c;
+  EXPECT_DOUBLE_EQ(c["traffic"]["yellow_scale"].as<double>(), 0.5) << c;
+}
+
+}  // namespace

@@ -139,3 +139,54 @@ TEST_F(StudyRunnerTest, KillNineMidCellThenResumeEqualsAnUninterruptedRun) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(StudyRunnerTest, SigtermStopsTheRunningCellsWritesStudyJsonAndExits143) {
+  const fs::path out = dir_ / "term";
+  const std::string log = (dir_ / "term.log").string();
+  const sd_test::RunResult started = sd_test::Shell(std::string(SD_BINARY_DIR) + "/sumodrive " +
+                                                    StudyCommand(out, "--jobs 2") + " > " + log + " 2>&1 & echo $!");
+  const pid_t pid = std::stoi(started.output);
+  bool running = false;
+  for (int i = 0; i < 6000 && !running; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    const json s = ReadJson(out / "study.json");
+    if (s.is_object())
+      for (const json& c : s["cells"]) running = running || c["status"] == "running";
+  }
+  ASSERT_TRUE(running);
+  kill(pid, SIGTERM);
+  for (int i = 0; i < 3000 && kill(pid, 0) == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(text.find("SIGTERM: stopping"), std::string::npos) << text;
+  const json s = ReadJson(out / "study.json");
+  int interrupted = 0;
+  for (const json& c : s["cells"]) {
+    EXPECT_NE(c["status"], "running") << c.dump();
+    interrupted += c["status"] == "interrupted";
+  }
+  EXPECT_GE(interrupted, 1) << s.dump(1);
+  const sd_test::RunResult resumed = sd_test::Sumodrive(StudyCommand(out, "--resume --jobs 2"));
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_EQ(ReadJson(out / "study.json")["progress"]["done"], 4);
+}
+
+TEST_F(StudyRunnerTest, ATrainingRowTrainsThenScoresItsCheckpoint) {
+  const std::string tiny = std::string(SD_SOURCE_DIR) + "/tests/rl/data/ppo_tiny.yaml";
+  const fs::path study = dir_ / "train_study.yaml";
+  std::ofstream(study) << "base: " << tiny << "\nset:\n  ppo.total_steps: 32\n  scenario.routes: [town01_train_00]\n"
+                       << "agents:\n  - {name: tiny, train: " << tiny << "}\n";
+  const fs::path out = dir_ / "trained";
+  const sd_test::RunResult r = sd_test::Sumodrive("study --config " + study.string() + " --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const fs::path cell = out / "cells" / "tiny";
+  EXPECT_TRUE(fs::exists(cell / "train" / "last.pt"));
+  const json summary = ReadJson(cell / "batch" / "summary.json");
+  EXPECT_EQ(summary["agent"].get<std::string>().rfind("ppo:" + (cell / "train").string(), 0), 0u) << summary["agent"];
+  EXPECT_EQ(summary["episodes"].size(), 1u);
+  EXPECT_EQ(ReadJson(out / "study.json")["cells"][0]["status"], "done");
+}
+
+}  // namespace
