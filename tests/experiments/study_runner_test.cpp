@@ -76,28 +76,40 @@ TEST_F(StudyRunnerTest, SmokeStudyRunsEveryCellAndWritesTablesAndPlots) {
   EXPECT_NE(again.output.find("4 cells, 0 to run"), std::string::npos) << again.output;
 }
 
-// Starts the smoke study (one cell at a time) and kills it with SIGKILL once a cell is done
-// and the next one has run a while; the pid is reaped.
-void RunAndKillMidCell(const fs::path& out) {
+// Starts the smoke study with `jobs` cells at a time in the background (stderr to `log`).
+pid_t StartSmokeStudy(const fs::path& out, const char* jobs, const fs::path& log) {
   const std::string bin = std::string(SD_BINARY_DIR) + "/sumodrive";
   const std::string study = sd_test::SmokeStudy();
   const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
   if (pid == 0) {
-    freopen("/dev/null", "w", stderr);
-    execl(bin.c_str(), bin.c_str(), "study", "--config", study.c_str(), "--out", out.c_str(), "--jobs", "1", nullptr);
+    if (!freopen(log.c_str(), "w", stderr)) _exit(126);
+    execl(bin.c_str(), bin.c_str(), "study", "--config", study.c_str(), "--out", out.c_str(), "--jobs", jobs, nullptr);
     _exit(127);
   }
+  return pid;
+}
+
+// Polls OUT/study.json until at least `done` cells are done and one is running (with its
+// batch started); false after 120 s.
+bool WaitForRunningCell(const fs::path& out, int done) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  bool mid_cell = false;
-  while (!mid_cell && std::chrono::steady_clock::now() < deadline) {
+  while (std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     const json s = ReadJson(out / "study.json");
-    if (!s.is_object() || s["progress"]["done"].get<int>() < 1) continue;
+    if (!s.is_object() || s["progress"]["done"].get<int>() < done) continue;
     for (const json& c : s["cells"])
       if (c["status"] == "running" && fs::exists(out / "cells" / c["name"].get<std::string>() / "batch.log"))
-        mid_cell = true;
+        return true;
   }
+  return false;
+}
+
+// Starts the smoke study (one cell at a time) and kills it with SIGKILL once a cell is done
+// and the next one has run a while; the pid is reaped.
+void RunAndKillMidCell(const fs::path& out) {
+  const pid_t pid = StartSmokeStudy(out, "1", out.parent_path() / "killed.log");
+  ASSERT_GT(pid, 0);
+  const bool mid_cell = WaitForRunningCell(out, 1);
   if (mid_cell) std::this_thread::sleep_for(std::chrono::milliseconds(300));
   kill(pid, SIGKILL);
   int status = 0;
@@ -143,21 +155,16 @@ TEST_F(StudyRunnerTest, KillNineMidCellThenResumeEqualsAnUninterruptedRun) {
 namespace {
 
 TEST_F(StudyRunnerTest, SigtermStopsTheRunningCellsWritesStudyJsonAndExits143) {
-  const fs::path out = dir_ / "term";
-  const std::string log = (dir_ / "term.log").string();
-  const sd_test::RunResult started = sd_test::Shell(std::string(SD_BINARY_DIR) + "/sumodrive " +
-                                                    StudyCommand(out, "--jobs 2") + " > " + log + " 2>&1 & echo $!");
-  const pid_t pid = std::stoi(started.output);
-  bool running = false;
-  for (int i = 0; i < 6000 && !running; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    const json s = ReadJson(out / "study.json");
-    if (s.is_object())
-      for (const json& c : s["cells"]) running = running || c["status"] == "running";
-  }
-  ASSERT_TRUE(running);
+  const fs::path out = dir_ / "term", log = dir_ / "term.log";
+  const pid_t pid = StartSmokeStudy(out, "2", log);
+  ASSERT_GT(pid, 0);
+  const bool running = WaitForRunningCell(out, 0);
   kill(pid, SIGTERM);
-  for (int i = 0; i < 3000 && kill(pid, 0) == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(running);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 143);
   std::ifstream in(log);
   const std::string text((std::istreambuf_iterator<char>(in)), {});
   EXPECT_NE(text.find("SIGTERM: stopping"), std::string::npos) << text;
