@@ -49,6 +49,18 @@ TEST_F(StudyConfigTest, AGoodStudyPreparesEveryCell) {
   EXPECT_EQ(cells[1].config["seeds"].as<std::vector<int>>(), (std::vector<int>{3, 4}));
 }
 
+TEST_F(StudyConfigTest, ZipGroupsCrossWithTheOtherAxes) {
+  const auto cells = sd::PrepareStudyCells(sd::LoadStudyConfig(
+      Study("axes:\n  traffic.signal_mode: [scaled, actuated]\n"
+            "zip:\n  - {traffic.cycle_scale: [1.0, 2.0, 4.0], traffic.yellow_scale: [0.5, 1.0, 2.0]}\n")));
+  ASSERT_EQ(cells.size(), 6u);
+  for (const auto& c : cells)
+    EXPECT_DOUBLE_EQ(c.config["traffic"]["cycle_scale"].as<double>(),
+                     2 * c.config["traffic"]["yellow_scale"].as<double>())
+        << c.cell.name;
+  EXPECT_EQ(cells[5].cell.name, "autopilot__signal_mode=actuated__cycle_scale=4.0__yellow_scale=2.0");
+}
+
 TEST_F(StudyConfigTest, UnknownAxisKeyPathNamesTheFileAndTheAxis) {
   const std::string file = Study("axes:\n  traffic.yelow_scale: [1.0, 0.5]\n");
   const sd::ConfigError e = ErrorOf(file);
