@@ -16,5 +16,5 @@ include(GNUInstallDirs)
 install(TARGETS sumodrive RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${SD_ROOT}/networks/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sumodrive/networks
         PATTERN "*.py" EXCLUDE PATTERN "__pycache__" EXCLUDE)
-install(DIRECTORY ${SD_ROOT}/experiments/configs ${SD_ROOT}/experiments/models
+install(DIRECTORY ${SD_ROOT}/experiments/configs ${SD_ROOT}/experiments/models ${SD_ROOT}/experiments/studies
         DESTINATION ${CMAKE_INSTALL_DATADIR}/sumodrive/experiments)
