@@ -45,7 +45,10 @@ pid_t SpawnLogged(const std::vector<std::string>& argv, const std::string& log_f
   const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) throw RuntimeFailure(std::string("study: fork failed: ") + std::strerror(errno));
-  if (pid > 0) return pid;
+  if (pid > 0) {
+    setpgid(pid, pid);  // as the child does: a signal forwarded to the group right away reaches it
+    return pid;
+  }
   // The child: only async-signal-safe calls until exec.
   prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (getppid() != parent) _exit(137);  // the study died before prctl
