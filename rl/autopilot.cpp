@@ -7,6 +7,10 @@
 namespace sd {
 namespace {
 
+// m the front may already be past an internal junction (see Tick::wait_point) for the ego to
+// still wait there: it then holds where it stands.
+constexpr double kWaitOvershoot = 2.0;
+
 // Speed from which the car can stop within `d` metres at `decel`.
 double StopSpeed(double d, double decel) { return d <= 0 ? 0.0 : std::sqrt(2.0 * decel * d); }
 
@@ -110,6 +114,11 @@ struct Autopilot::Tick {
   // The next junction along the route (route s, m): its entry line and its exit; -1 none
   // (junction_in is -1 too once the front is inside it).
   double junction_in = -1, junction_out = -1;
+  // Route s where the junction's first internal lane meets a second one: SUMO's internal
+  // junction, where its own left-turners wait for oncoming traffic. Set only while the front
+  // is inside that junction and before the point (or past it by less than kWaitOvershoot);
+  // else -1.
+  double wait_point = -1;
   bool clearing_signal = false;  // front over a signal's line that is no longer green
   // The nearest vehicle in the path ahead: route s of its rear (m) and its speed along us.
   double leader_rear_s = std::numeric_limits<double>::infinity();
@@ -150,6 +159,17 @@ struct Autopilot::Tick {
       }
     }
     if (in_junction) junction_in = -1;  // already inside: no waiting at its entry
+    FindWaitPoint();
+  }
+  void FindWaitPoint() {
+    for (int k = std::max(1, front_k - 5); k < n && wps[k].s - front_s < 30.0; ++k) {
+      const bool inside = map.lanes[wps[k].lane].internal, before = map.lanes[wps[k - 1].lane].internal;
+      if (!inside && wps[k].s > front_s) return;  // out of the junction
+      if (inside && before && wps[k].lane != wps[k - 1].lane && wps[k].s > front_s - kWaitOvershoot) {
+        wait_point = wps[k - 1].s + 0.5 * (wps[k].s - wps[k - 1].s);
+        return;
+      }
+    }
   }
   // Route s of the line where the junction whose first internal waypoint is k begins: the
   // stop line there if the route has one, else the last waypoint before it (never past it).
@@ -209,6 +229,10 @@ struct Autopilot::Tick {
   // into the path, room behind a queue) is given up when the only stop left is on a
   // crossing: the ego clears the crossing instead.
   void YieldBefore(double conflict_route_s, double margin, const char* why, bool soft = false) {
+    if (junction_in < 0 && !soft && wait_point >= 0 && conflict_route_s > wait_point) {
+      StopAt(wait_point - front_s, why);  // front the stop margin before SUMO's own waiting place
+      return;
+    }
     if (junction_in >= 0 && conflict_route_s >= junction_in - 1.0 && conflict_route_s <= junction_out + 3.0) {
       StopAt(junction_in - front_s, why);  // the stop margin before its line
       return;

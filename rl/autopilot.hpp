@@ -4,6 +4,8 @@
 // crossing traffic it would meet and to pedestrians stepping into its path; never stops
 // inside a junction once it has entered it, nor on a pedestrian crossing: it waits before a
 // junction or a crossing it cannot clear (a slow leader beyond it leaves too little room).
+// Inside a junction it waits for crossing traffic where SUMO's own cars wait (the internal
+// junction of a left turn), not wherever it noticed the conflict.
 // Optional triangular perturbation of its actions (TriangularPerturbation, seeded by Reset).
 // Each tick is a list of parts (Steer, then the speed limits of the road, the signals, the
 // crossings, the actors and the keep-clear zones, then the speed controller).
