@@ -9,6 +9,7 @@
 
 #include "core/config_error.hpp"
 #include "experiments/batch_runner.hpp"
+#include "experiments/batch_worker.hpp"
 #include "experiments/experiment_config.hpp"
 
 namespace sd {
@@ -53,9 +54,20 @@ void AddBatchCommand(CLI::App& app, int* exit_status) {
   b->add_option("--out", batch.out_dir, "output folder (default runs/<config name>)");
   b->add_option("--seeds", flags->seeds, "comma-separated seeds (default: the config's)");
   b->add_option("--agent", batch.agent, "autopilot | ppo:CHECKPOINT")->default_val("autopilot");
-  b->add_flag("--resume", batch.resume, "skip episodes already in OUT/summary.json");
+  b->add_flag("--resume", batch.resume, "skip the episodes already recorded in OUT (episodes.jsonl)");
   b->add_flag("--quiet", batch.quiet, "no per-episode progress");
+  b->add_option("--max-episodes", batch.max_episodes, "refuse runs of more routes x seeds than this")
+      ->default_val(10000)
+      ->check(CLI::Range(1, 100000000));
   b->callback([flags, exit_status] { *exit_status = RunBatchCommand(*flags); });
+
+  auto worker = std::make_shared<BatchWorkerOptions>();
+  auto* w = app.add_subcommand("batch-worker", "");  // internal: batch's episode process (empty help hides it)
+  w->add_option("--config", worker->config_file)->required();
+  w->add_option("--agent", worker->agent)->required();
+  w->add_option("--fingerprint", worker->fingerprint)->required();
+  w->add_option("--result-fd", worker->result_fd)->required();
+  w->callback([worker, exit_status] { *exit_status = RunBatchWorker(*worker); });
 }
 
 }  // namespace sd

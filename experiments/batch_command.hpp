@@ -1,5 +1,7 @@
 // The `batch` subcommand of the sumodrive program: its flags (--config, --out, --seeds,
-// --agent, --resume, --quiet), and RunBatch (experiments/batch_runner.hpp) once they are parsed.
+// --agent, --resume, --quiet, --max-episodes), and RunBatch (experiments/batch_runner.hpp) once
+// they are parsed; and the internal `batch-worker` that runs batch's episodes
+// (experiments/batch_worker.hpp).
 #pragma once
 
 namespace CLI {
@@ -8,9 +10,9 @@ class App;
 
 namespace sd {
 
-// Adds `batch` to `app`. When the command line names it, it runs after parsing and stores its
-// exit status (0, or 1 for a missed `expect:` bound) in *exit_status; a bad --seeds list throws
-// ConfigError.
+// Adds `batch` and the hidden `batch-worker` to `app`. When the command line names it, it runs after parsing and stores
+// its exit status (0, 1 for a missed `expect:` bound, 130 / 143 when stopped by SIGINT / SIGTERM) in *exit_status; a
+// bad --seeds list throws ConfigError.
 void AddBatchCommand(CLI::App& app, int* exit_status);
 
 }  // namespace sd

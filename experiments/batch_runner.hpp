@@ -1,8 +1,12 @@
 // `sumodrive batch`: every route x seed of a config, evaluated with the leaderboard's
-// terminations. Each episode's result is recorded as soon as it ends (summary.json and
-// summary.md rewritten atomically); --resume skips the episodes already recorded, so a
-// crash loses at most the running episode. Returns the exit status (0, or 1 when an
-// `expect:` bound is missed).
+// terminations. Bad input (config, agent, network, routes, --out, too many episodes) exits 2
+// before the --out folder is made or any episode runs. The folder is locked for the run
+// (RunLock). Each episode runs in a worker process (EpisodeProcess), so SUMO dying by a signal
+// costs that episode only: it is recorded `crashed` (DS 0, IS 0) and the batch goes on. Each
+// result is appended to OUT/episodes.jsonl as soon as it ends and the summaries are rebuilt
+// from it (BatchSummary); --resume skips what the folder holds. SIGINT / SIGTERM abandon the
+// running episode, write the summaries and return 130 / 143; --resume runs that episode again.
+// Returns the exit status (0, or 1 when an `expect:` bound is missed).
 #pragma once
 
 #include <string>
@@ -19,6 +23,7 @@ struct BatchOptions {
   std::string agent = "autopilot";
   bool resume = false;
   bool quiet = false;
+  int max_episodes = 10000;  // routes x seeds above this exit 2
 };
 
 int RunBatch(const BatchOptions& options);

@@ -1,5 +1,6 @@
 #include "experiments/batch_summary.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -75,7 +76,26 @@ json AggregateEpisodes(const std::vector<EpisodeResult>& eps, json* per_seed) {
     for (const auto& [k, n] : e.score.infractions) infractions[k] += n;
   agg["infractions"] = infractions;
   agg["episodes"] = eps.size();
+  const auto crashed =
+      std::count_if(eps.begin(), eps.end(), [](const EpisodeResult& e) { return e.crash_signal != 0; });
+  if (crashed > 0) agg["crashed"] = crashed;  // scored 0 in every mean above
   return agg;
+}
+
+// The crashed episodes, each with its signal and the last stderr lines of its process ("" when none).
+std::string CrashedMarkdown(const json& episodes) {
+  std::ostringstream md;
+  for (const json& e : episodes) {
+    if (!e.contains("crash")) continue;
+    if (md.tellp() == 0)
+      md << "\n## Crashed episodes\n\nThe process running them died by a signal (e.g. SUMO aborted); "
+            "each scores DS 0, RC 0, IS 0 in the means above.\n";
+    md << "\n### " << e["route"].get<std::string>() << " seed " << e["seed"].get<int>() << ": "
+       << e["crash"]["signal"].get<std::string>() << "\n\n```\n";
+    for (const json& l : e["crash"]["last_stderr"]) md << l.get<std::string>() << "\n";
+    md << "```\n";
+  }
+  return md.str();
 }
 
 std::string Markdown(const json& summary) {
@@ -94,6 +114,7 @@ std::string Markdown(const json& summary) {
   }
   md << "\n| route | seed | DS | RC | IS | end | infractions | sim s |\n|---|---|---|---|---|---|---|---|\n";
   for (const json& e : summary["episodes"]) {
+    if (e.contains("crash")) continue;  // listed apart below
     std::string inf;
     for (const auto& [k, n] : e["infractions"].items())
       if (n.get<int>() > 0) inf += (inf.empty() ? "" : ", ") + k + " " + std::to_string(n.get<int>());
@@ -103,6 +124,7 @@ std::string Markdown(const json& summary) {
                   e["end"].get<std::string>().c_str(), inf.empty() ? "-" : inf.c_str(), e["sim_seconds"].get<double>());
     md << buf;
   }
+  md << CrashedMarkdown(summary["episodes"]);
   return md.str();
 }
 
@@ -113,28 +135,52 @@ BatchSummary::BatchSummary(const ExperimentConfig& config, std::string agent, co
       agent_(std::move(agent)),
       out_(out_dir),
       summary_path_((fs::path(out_dir) / "summary.json").string()),
-      running_path_((fs::path(out_dir) / "running.json").string()),
       planned_(planned),
       run_({{"git", GitRevision()}, {"started", NowIso()}}),
-      fingerprint_(RunFingerprint(config, agent_)) {}
+      fingerprint_(RunFingerprint(config, agent_)),
+      log_((fs::path(out_dir) / "episodes.jsonl").string()) {}
 
-void BatchSummary::Resume() {
-  if (fs::exists(summary_path_)) ReadSummary();
-  // An episode that was running when the process died (SUMO can abort) is recorded as
-  // crashed, so --resume moves past it instead of crashing on it again.
-  if (fs::exists(running_path_)) RecordCrashedEpisode();
+void BatchSummary::Start(bool resume) {
+  if (resume) Resume();
+  fs::remove(fs::path(out_) / "running.json");  // the crash marker of earlier versions
+  std::vector<json> lines;
+  lines.reserve(done_.size());
+  for (const auto& e : done_) lines.push_back(EpisodeToJson(e));
+  log_.Start({{"fingerprint", fingerprint_}, {"run", run_}}, lines);
+  Write();
 }
 
-void BatchSummary::ReadSummary() {
-  std::ifstream in(summary_path_);
+void BatchSummary::Resume() {
   json old;
+  if (fs::exists(summary_path_)) {
+    std::ifstream in(summary_path_);
+    try {
+      in >> old;
+    } catch (const std::exception& ex) {
+      throw ConfigError(summary_path_, "episodes", std::string("cannot resume: ") + ex.what(),
+                        "delete the file or run without --resume");
+    }
+    RefuseAnotherRun(old.value("fingerprint", json()), old, summary_path_);
+  }
+  if (!fs::exists(log_.path())) return ReadLegacySummary(old);
+  const EpisodeLogContents c = EpisodeLog::Read(log_.path());
+  RefuseAnotherRun(c.header.value("fingerprint", json()), json::object(), log_.path());
+  if (c.header.contains("run")) run_ = c.header["run"];
   try {
-    in >> old;
-    RefuseAnotherRun(old);
-    for (const json& e : old.at("episodes")) done_.push_back(EpisodeFromJson(e));
+    for (const json& e : c.episodes) Remember(EpisodeFromJson(e));
+  } catch (const std::exception& ex) {
+    throw ConfigError(log_.path(), "episodes", std::string("cannot resume: ") + ex.what(),
+                      "delete the folder or run without --resume");
+  }
+  if (c.torn_tail) std::fprintf(stderr, "resume: ignored a torn last line of %s\n", log_.path().c_str());
+}
+
+// A folder written before episodes.jsonl existed: the episodes of its summary.json.
+void BatchSummary::ReadLegacySummary(const json& old) {
+  if (old.is_null()) return;
+  try {
+    for (const json& e : old.at("episodes")) Remember(EpisodeFromJson(e));
     if (old.contains("run")) run_ = old["run"];
-  } catch (const ConfigError&) {
-    throw;
   } catch (const std::exception& ex) {
     throw ConfigError(summary_path_, "episodes", std::string("cannot resume: ") + ex.what(),
                       "delete the file or run without --resume");
@@ -143,52 +189,33 @@ void BatchSummary::ReadSummary() {
 
 // The folder's episodes must come from this run's config, agent and version (summaries
 // written before the fingerprint existed are checked by config name and agent).
-void BatchSummary::RefuseAnotherRun(const json& old) const {
+void BatchSummary::RefuseAnotherRun(const json& fingerprint, const json& old, const std::string& file) const {
   std::string diff;
-  if (old.contains("fingerprint")) {
-    diff = FingerprintDifference(old["fingerprint"], fingerprint_);
+  if (!fingerprint.is_null()) {
+    diff = FingerprintDifference(fingerprint, fingerprint_);
   } else if (old.value("config", "") != config_.name || old.value("agent", "") != agent_) {
     diff = "config or agent ('" + old.value("config", "") + "', '" + old.value("agent", "") + "' in the folder)";
   }
   if (!diff.empty())
-    throw ConfigError(summary_path_, "fingerprint", "cannot resume: the folder holds a run made with another " + diff,
+    throw ConfigError(file, "fingerprint", "cannot resume: the folder holds a run made with another " + diff,
                       "resume with the same config and agent, or give another --out");
 }
 
-void BatchSummary::RecordCrashedEpisode() {
-  std::ifstream in(running_path_);
-  json r;
-  try {
-    in >> r;
-    EpisodeResult crashed;
-    crashed.route = r.at("route").get<std::string>();
-    crashed.seed = r.at("seed").get<int>();
-    crashed.end = "crashed";
-    crashed.score = ScoreRoute({}, 0.0, 0.0);
-    crashed.raw_events = json::array();
-    bool known = false;
-    for (const auto& e : done_) known = known || (e.route == crashed.route && e.seed == crashed.seed);
-    if (!known) {
-      done_.push_back(crashed);
-      std::fprintf(stderr, "resume: %s seed %d was running when the last batch died; recorded as crashed\n",
-                   crashed.route.c_str(), crashed.seed);
-    }
-  } catch (const std::exception&) {
-    // An unreadable marker only means no episode was recorded as crashed.
-  }
+void BatchSummary::Remember(const EpisodeResult& e) {
+  if (!keys_.insert({e.route, e.seed}).second) return;  // recorded twice: keep the first
+  done_.push_back(e);
 }
 
-bool BatchSummary::Finished(const std::string& route, int seed) const {
-  for (const auto& e : done_)
-    if (e.route == route && e.seed == seed) return true;
-  return false;
+void BatchSummary::Add(const EpisodeResult& episode) {
+  Remember(episode);
+  log_.Append(EpisodeToJson(episode));
 }
 
-void BatchSummary::MarkRunning(const std::string& route, int seed) const {
-  WriteFileAtomic(running_path_, json{{"route", route}, {"seed", seed}}.dump() + "\n");
+void BatchSummary::WriteIfDue(std::chrono::seconds every) {
+  if (std::chrono::steady_clock::now() - written_ >= every) Write();
 }
 
-void BatchSummary::Write() const {
+void BatchSummary::Write() {
   json per_seed;
   json summary = {{"config", config_.name},
                   {"config_file", fs::absolute(config_.file).string()},
@@ -203,9 +230,8 @@ void BatchSummary::Write() const {
   summary["per_seed"] = per_seed;
   WriteFileAtomic(summary_path_, summary.dump(2) + "\n");
   WriteFileAtomic((fs::path(out_) / "summary.md").string(), Markdown(summary));
+  written_ = std::chrono::steady_clock::now();
 }
-
-void BatchSummary::ClearRunning() const { fs::remove(running_path_); }
 
 json BatchSummary::Aggregate() const {
   json per_seed;

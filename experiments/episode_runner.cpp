@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "experiments/stop_signal.hpp"
+
 namespace sd {
 
 EpisodeResult RunAutopilotEpisode(DrivingEnv& env, const AutopilotConfig& autopilot_config, const Route& route,
@@ -49,18 +51,37 @@ nlohmann::json EpisodeToJson(const EpisodeResult& r) {
                         {"ego_speed", e.ego_speed},
                         {"on_crossing", e.on_crossing}});
     }
-  return {{"route", r.route},
-          {"seed", r.seed},
-          {"driving_score", r.score.driving_score},
-          {"route_completion", r.score.route_completion},
-          {"infraction_score", r.score.infraction_score},
-          {"infractions", r.score.infractions},
-          {"events", events},
-          {"end", r.end},
-          {"sim_seconds", r.sim_seconds},
-          {"sumo_seconds", r.sumo_seconds},
-          {"steps", r.steps},
-          {"wall_seconds", r.wall_seconds}};
+  nlohmann::json j = {{"route", r.route},
+                      {"seed", r.seed},
+                      {"driving_score", r.score.driving_score},
+                      {"route_completion", r.score.route_completion},
+                      {"infraction_score", r.score.infraction_score},
+                      {"infractions", r.score.infractions},
+                      {"events", events},
+                      {"end", r.end},
+                      {"sim_seconds", r.sim_seconds},
+                      {"sumo_seconds", r.sumo_seconds},
+                      {"steps", r.steps},
+                      {"wall_seconds", r.wall_seconds}};
+  if (r.crash_signal != 0)
+    j["crash"] = {
+        {"signal", SignalName(r.crash_signal)}, {"signal_number", r.crash_signal}, {"last_stderr", r.crash_stderr}};
+  return j;
+}
+
+EpisodeResult CrashedEpisode(const std::string& route, int seed, int signal, std::vector<std::string> last_stderr) {
+  EpisodeResult r;
+  r.route = route;
+  r.seed = seed;
+  r.end = "crashed";
+  r.score = ScoreRoute({}, 0.0, 0.0);  // for the infraction keys
+  r.score.driving_score = 0;
+  r.score.route_completion = 0;
+  r.score.infraction_score = 0;
+  r.raw_events = nlohmann::json::array();
+  r.crash_signal = signal;
+  r.crash_stderr = std::move(last_stderr);
+  return r;
 }
 
 EpisodeResult EpisodeFromJson(const nlohmann::json& j) {
@@ -77,6 +98,10 @@ EpisodeResult EpisodeFromJson(const nlohmann::json& j) {
   r.steps = j.at("steps").get<long>();
   r.wall_seconds = j.value("wall_seconds", 0.0);
   r.raw_events = j.at("events");
+  if (j.contains("crash")) {
+    r.crash_signal = j["crash"].at("signal_number").get<int>();
+    r.crash_stderr = j["crash"].at("last_stderr").get<std::vector<std::string>>();
+  }
   return r;
 }
 

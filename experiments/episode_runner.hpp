@@ -5,6 +5,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "core/metrics.hpp"
 #include "rl/agent.hpp"
@@ -24,6 +25,10 @@ struct EpisodeResult {
   long steps = 0;
   double wall_seconds = 0;
   nlohmann::json raw_events;  // events as read back from a summary (resume), else null
+  // A crashed episode (end "crashed", scored 0): the signal that killed the process running
+  // it (0 for any other episode) and that process's last stderr lines.
+  int crash_signal = 0;
+  std::vector<std::string> crash_stderr;
 };
 
 // `on_tick` (optional) is called after reset and after every step (e.g. to record video).
@@ -33,6 +38,11 @@ EpisodeResult RunEpisode(DrivingEnv& env, Agent& agent, const Route& route, int 
 EpisodeResult RunAutopilotEpisode(DrivingEnv& env, const AutopilotConfig& autopilot, const Route& route, int seed,
                                   const std::function<void(const DrivingEnv&, const Autopilot&)>& on_tick = {});
 
+// A crashed episode: DS 0, RC 0, IS 0 (a crash is no evidence of safe driving), end "crashed".
+EpisodeResult CrashedEpisode(const std::string& route, int seed, int signal, std::vector<std::string> last_stderr);
+
+// A crashed episode also carries "crash": {"signal": "SIGSEGV", "signal_number": 11,
+// "last_stderr": [...]}; other episodes have no "crash" key.
 nlohmann::json EpisodeToJson(const EpisodeResult& r);
 EpisodeResult EpisodeFromJson(const nlohmann::json& j);
 

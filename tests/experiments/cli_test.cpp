@@ -1,6 +1,7 @@
 // End-to-end tests of the sumodrive program: the real stack (libsumo, BEV, autopilot) on
 // the bundled town01, and the exit statuses and messages of bad input.
 #include <gtest/gtest.h>
+#include <stdlib.h>
 #include <sys/wait.h>
 
 #include <array>
@@ -8,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -245,23 +247,164 @@ TEST(Cli, RealNetworkWithRandomRoutes) {
 
 namespace {
 
-// A batch that died inside an episode (e.g. SUMO aborted) leaves running.json behind;
-// --resume records that episode as crashed and goes on with the rest.
-TEST(Cli, ResumeRecordsTheEpisodeThatDiedAsCrashed) {
-  const fs::path out = TempDir("crashed");
-  Write(out / "running.json", "{\"route\": \"town01_test_00\", \"seed\": 0}\n");
+// A fresh folder unique to this test run (two runs of the suite never share one).
+fs::path UniqueTempDir(const std::string& name) {
+  std::string tmpl = (fs::temp_directory_path() / ("sumodrive_cli_" + name + "_XXXXXX")).string();
+  if (!mkdtemp(tmpl.data())) ADD_FAILURE() << "mkdtemp " << tmpl;
+  return tmpl;
+}
+
+nlohmann::json ReadJson(const fs::path& file) {
+  std::ifstream in(file);
+  return nlohmann::json::parse(in);
+}
+
+// summary.json without what differs between two runs of the same episodes: start time, wall time.
+nlohmann::json Comparable(nlohmann::json s) {
+  s.erase("run");
+  for (auto& e : s["episodes"]) e.erase("wall_seconds");
+  return s;
+}
+
+const std::string kSmoke = kSource + "/experiments/configs/smoke.yaml";
+
+// A segfault in the process running an episode (as when SUMO crashes inside libsumo) costs
+// that episode only: recorded crashed with the signal and the process's last stderr lines,
+// scored DS 0 and IS 0, listed apart in summary.md; the batch runs the rest by itself, and
+// --resume has nothing left to run.
+TEST(Cli, CrashedEpisodeIsRecordedAndTheBatchGoesOn) {
+  const fs::path out = UniqueTempDir("crash");
   const RunResult r =
-      Sumodrive("batch --resume --config " + kSource + "/experiments/configs/smoke.yaml --out " + out.string());
-  ASSERT_EQ(r.status, 1) << r.output;  // the crashed episode scores 0, missing smoke's DS >= 0.9
-  EXPECT_NE(r.output.find("recorded as crashed"), std::string::npos) << r.output;
-  std::ifstream in(out / "summary.json");
-  const auto s = nlohmann::json::parse(in);
+      sd_test::Shell("SUMODRIVE_TEST_CRASH_EPISODE=town01_test_00:0:SEGV " + std::string(SD_BINARY_DIR) +
+                     "/sumodrive batch --config " + kSmoke + " --out " + out.string());
+  ASSERT_EQ(r.status, 1) << r.output;  // the crashed episode scores 0: smoke's DS >= 0.9 is missed
+  EXPECT_NE(r.output.find("crashed (SIGSEGV)"), std::string::npos) << r.output;
+  const nlohmann::json s = ReadJson(out / "summary.json");
   ASSERT_EQ(s["episodes"].size(), 2u);
-  EXPECT_EQ(s["episodes"][0]["route"], "town01_test_00");
-  EXPECT_EQ(s["episodes"][0]["end"], "crashed");
-  EXPECT_EQ(s["episodes"][0]["driving_score"].get<double>(), 0.0);
+  const auto& crashed = s["episodes"][0];
+  EXPECT_EQ(crashed["route"], "town01_test_00");
+  EXPECT_EQ(crashed["end"], "crashed");
+  EXPECT_EQ(crashed["driving_score"].get<double>(), 0.0);
+  EXPECT_EQ(crashed["infraction_score"].get<double>(), 0.0);
+  EXPECT_EQ(crashed["crash"]["signal"], "SIGSEGV");
+  ASSERT_FALSE(crashed["crash"]["last_stderr"].empty());
+  EXPECT_NE(crashed["crash"]["last_stderr"].back().get<std::string>().find("test hook"), std::string::npos);
   EXPECT_EQ(s["episodes"][1]["end"], "completed");
-  EXPECT_FALSE(fs::exists(out / "running.json"));
+  EXPECT_EQ(s["aggregate"]["crashed"].get<int>(), 1);
+  EXPECT_NEAR(s["aggregate"]["infraction_score"]["mean"].get<double>(), 0.5, 1e-12);
+  std::ifstream md(out / "summary.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), {});
+  EXPECT_NE(text.find("## Crashed episodes"), std::string::npos) << text;
+  EXPECT_NE(text.find("town01_test_00 seed 0: SIGSEGV"), std::string::npos) << text;
+
+  const RunResult again = Sumodrive("batch --resume --config " + kSmoke + " --out " + out.string());
+  EXPECT_EQ(again.status, 1) << again.output;
+  EXPECT_EQ(again.output.find("[1/2]"), std::string::npos) << again.output;  // nothing reran
+  EXPECT_EQ(again.output.find("[2/2]"), std::string::npos) << again.output;
+  EXPECT_EQ(ReadJson(out / "summary.json")["episodes"], s["episodes"]);
+}
+
+// The shell lines that start a batch into OUT in the background, wait until episodes.jsonl
+// holds `lines` lines (header included) and send it `signal`; they print "status=N" (all
+// output, the batch's stderr included, is captured).
+std::string InterruptedBatch(const fs::path& out, int lines, const std::string& signal) {
+  const std::string log = (out / "episodes.jsonl").string();
+  return "(" + std::string(SD_BINARY_DIR) + "/sumodrive batch --config " + kSmoke + " --out " + out.string() +
+         " & p=$!; n=0; while [ \"$(cat " + log + " 2>/dev/null | wc -l)\" -lt " + std::to_string(lines) +
+         " ] && [ $n -lt 600 ]; do sleep 0.05; n=$((n+1)); done; kill -" + signal + " $p; wait $p; echo status=$?)";
+}
+
+// SIGINT is not a crash: the batch abandons the running episode, keeps the finished one and
+// exits 130; --resume runs the abandoned episode and ends with the summary of a run that was
+// never interrupted. SIGTERM exits 143 the same way.
+TEST(Cli, InterruptedBatchExits130AndResumesToTheUninterruptedSummary) {
+  const fs::path d = UniqueTempDir("interrupt");
+  ASSERT_EQ(Sumodrive("batch --quiet --config " + kSmoke + " --out " + (d / "whole").string()).status, 0);
+  const RunResult r = sd_test::Shell(InterruptedBatch(d / "cut", 2, "INT"));
+  EXPECT_NE(r.output.find("status=130"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("stopped by SIGINT"), std::string::npos) << r.output;
+  const nlohmann::json cut = ReadJson(d / "cut" / "summary.json");
+  ASSERT_EQ(cut["episodes"].size(), 1u) << cut.dump();
+  EXPECT_EQ(cut["episodes"][0]["end"], "completed");
+  const RunResult resumed = Sumodrive("batch --resume --config " + kSmoke + " --out " + (d / "cut").string());
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("[2/2]"), std::string::npos) << resumed.output;
+  EXPECT_EQ(Comparable(ReadJson(d / "cut" / "summary.json")), Comparable(ReadJson(d / "whole" / "summary.json")));
+
+  const RunResult term = sd_test::Shell(InterruptedBatch(d / "term", 1, "TERM"));
+  EXPECT_NE(term.output.find("status=143"), std::string::npos) << term.output;
+  EXPECT_EQ(ReadJson(d / "term" / "summary.json")["episodes"].size(), 0u);
+}
+
+// A batch that died while appending an episode leaves a torn last line in episodes.jsonl:
+// --resume ignores it and runs that episode again.
+TEST(Cli, ResumeIgnoresATornLastLine) {
+  const fs::path d = UniqueTempDir("torn");
+  ASSERT_EQ(Sumodrive("batch --quiet --config " + kSmoke + " --out " + (d / "out").string()).status, 0);
+  const nlohmann::json whole = ReadJson(d / "out" / "summary.json");
+  const fs::path log = d / "out" / "episodes.jsonl";
+  std::ifstream in(log);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  in.close();
+  text.resize(text.rfind('\n', text.size() - 2) + 40);  // the last line cut after 39 characters
+  sd_test::Write(log, text);
+  const RunResult r = Sumodrive("batch --resume --config " + kSmoke + " --out " + (d / "out").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("torn last line"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("[2/2]"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("[1/2]"), std::string::npos) << r.output;
+  EXPECT_EQ(Comparable(ReadJson(d / "out" / "summary.json")), Comparable(whole));
+}
+
+// While a batch runs, its --out folder is locked: a second batch into it exits 2 naming the
+// first one's pid, and writes nothing there.
+TEST(Cli, SecondBatchIntoARunningOnesFolderExitsTwoNamingItsPid) {
+  const fs::path d = UniqueTempDir("lock");
+  const std::string out = (d / "out").string();
+  const RunResult r = sd_test::Shell("(" + std::string(SD_BINARY_DIR) + "/sumodrive batch --quiet --config " + kSmoke +
+                                     " --out " + out + " & p=$!; echo first=$p; n=0; while [ ! -s " + out +
+                                     "/episodes.jsonl ] && [ $n -lt 600 ]; do sleep 0.05; " + "n=$((n+1)); done; " +
+                                     SD_BINARY_DIR + "/sumodrive batch --resume --config " + kSmoke + " --out " + out +
+                                     "; echo second=$?; wait $p; echo first_status=$?)");
+  EXPECT_NE(r.output.find("second=2"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("first_status=0"), std::string::npos) << r.output;
+  const std::size_t at = r.output.find("first=");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  const std::string pid = r.output.substr(at + 6, r.output.find('\n', at) - at - 6);
+  EXPECT_NE(r.output.find("in use by another sumodrive run (pid " + pid + ")"), std::string::npos) << r.output;
+  EXPECT_EQ(ReadJson(d / "out" / "summary.json")["episodes"].size(), 2u);
+}
+
+// Bad input found while setting up (here an unknown observation source, raised building the
+// env) exits 2 before anything is written: no --out folder is left behind.
+TEST(Cli, SetupErrorLeavesNoOutFolder) {
+  const fs::path d = UniqueTempDir("setup");
+  const fs::path cfg = Write(d / "c.yaml", "network: town01\nobservation: {road: psychic}\n");
+  const RunResult r = Sumodrive("batch --config " + cfg.string() + " --out " + (d / "out").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("observation.road"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(d / "out"));
+}
+
+// --out that is a file or under /proc, and more episodes than --max-episodes, exit 2 naming
+// the flag and the value.
+TEST(Cli, BadOutFolderOrTooManyEpisodesExitsTwo) {
+  const fs::path d = UniqueTempDir("badout");
+  const fs::path file = Write(d / "a_file", "x");
+  RunResult r = Sumodrive("batch --config " + kSmoke + " --out " + file.string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("'--out': '" + file.string() + "' is an existing file"), std::string::npos) << r.output;
+  r = Sumodrive("batch --config " + kSmoke + " --out /proc/self/sumodrive_out");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("/proc/self/sumodrive_out' is under /proc"), std::string::npos) << r.output;
+  r = Sumodrive("batch --config " + kSmoke + " --max-episodes 1 --out " + (d / "out").string());
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("'--max-episodes': 2 routes x 1 seeds = 2 episodes, more than 1"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(d / "out"));
+  r = Sumodrive("batch --config " + kSmoke + " --max-episodes 0");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--max-episodes"), std::string::npos) << r.output;
 }
 
 }  // namespace
