@@ -29,6 +29,22 @@ std::string ReadText(const std::string& file) {
   return ss.str();
 }
 
+// --hours as frames at the config's tick; ConfigError naming --hours when that is under one
+// frame or over kMaxHours.
+std::int64_t FramesOfHours(double hours, double dt) {
+  constexpr double kMaxHours = 1e5;
+  if (!(hours <= kMaxHours))
+    throw ConfigError("", "--hours", "expected at most 1e5 h of driving, got " + std::to_string(hours));
+  const auto frames = static_cast<std::int64_t>(std::llround(hours * 3600.0 / dt));
+  if (frames < 1) {
+    char need[64];
+    std::snprintf(need, sizeof(need), "%.3g", dt / 3600.0);
+    throw ConfigError("", "--hours", "less than one frame of driving (one frame is " + std::to_string(dt) + " s)",
+                      std::string("give at least ") + need + " h, or --frames N");
+  }
+  return frames;
+}
+
 }  // namespace
 
 CollectConfig LoadCollectConfig(const std::string& file, std::int64_t* default_frames) {
@@ -109,7 +125,7 @@ int RunCollect(const CollectCommandOptions& opt) {
   if (opt.frames > 0)
     co.frames = opt.frames;
   else if (opt.hours > 0)
-    co.frames = static_cast<std::int64_t>(std::llround(opt.hours * 3600.0 / dt));
+    co.frames = FramesOfHours(opt.hours, dt);
   else
     co.frames = config_frames;
   if (co.frames <= 0)

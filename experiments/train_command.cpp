@@ -57,6 +57,19 @@ class LivePolicyAgent final : public Agent {
   RoachPolicy& policy_;
 };
 
+// A duration in s, > 0 and at most a year (CLI11's own range check would print the bound as a
+// 300-digit number).
+CLI::Validator PositiveSeconds() {
+  return CLI::Validator(
+      [](std::string& v) -> std::string {
+        double s = 0;
+        if (!CLI::detail::lexical_cast(v, s) || !(s > 0) || s > 3.2e7)
+          return "expected a duration in s, > 0 and at most 3.2e7 (a year); got " + v;
+        return "";
+      },
+      "");
+}
+
 std::string SelfExe() {
   std::error_code ec;
   const fs::path p = fs::read_symlink("/proc/self/exe", ec);
@@ -159,9 +172,11 @@ void AddTrainCommand(CLI::App& app, int* exit_status) {
       ->check(CLI::ExistingFile);
   tr->add_option("--out", train->out_dir, "run folder (last.pt, best.pt, train_log.csv, eval_log.csv)")->required();
   tr->add_flag("--resume", train->resume, "continue the run in --out from its last.pt");
-  tr->add_option("--updates", train->updates, "stop after this many updates in total (default: ppo.total_steps)");
+  tr->add_option("--updates", train->updates, "stop after this many updates in total (default: ppo.total_steps)")
+      ->check(CLI::Range(1L, 1000000000L));
   tr->add_option("--time-budget", train->time_budget,
-                 "seconds of training in this invocation (default: ppo.time_budget)");
+                 "seconds of training in this invocation (default: ppo.time_budget)")
+      ->check(PositiveSeconds());
   tr->add_flag("--quiet", train->quiet, "no progress lines");
   tr->callback([train, exit_status] { *exit_status = RunTrain(*train); });
 }

@@ -26,10 +26,10 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-// Set by SIGINT / SIGTERM: the run finishes its update, saves last.pt and stops. The one
-// piece of process-wide state here; a signal handler can reach nothing else.
+// Set by SIGINT / SIGTERM to the signal's number: the run finishes its update, saves last.pt
+// and stops. The one piece of process-wide state here; a signal handler can reach nothing else.
 volatile std::sig_atomic_t g_stop_requested = 0;
-extern "C" void RequestStop(int) { g_stop_requested = 1; }
+extern "C" void RequestStop(int signal) { g_stop_requested = signal; }
 
 double Seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
@@ -142,7 +142,8 @@ long TargetUpdates(const TrainerSetup& s) {
 class PpoRun {
  public:
   explicit PpoRun(const TrainerSetup& setup);
-  // The whole run; returns TrainPpo's status (0 target reached, 3 stopped early).
+  // The whole run; returns TrainPpo's status (0 target reached or time budget spent, 128 +
+  // the signal when SIGINT / SIGTERM stopped it).
   int Run();
 
  private:
@@ -217,6 +218,7 @@ class PpoRun {
   double seconds_before_ = 0;  // train_seconds of the runs before a resume
   bool first_ = true;
   int status_ = 0;
+  bool stopped_early_ = false;  // by the time budget or a signal
 };
 
 PpoRun::PpoRun(const TrainerSetup& setup)
@@ -328,14 +330,15 @@ void PpoRun::Save(const std::string& path) {
 
 // ---- the loop's steps ----
 
-// The time budget or a signal ends the run before the next update (status 3).
+// The time budget (status 0) or a signal (128 + its number) ends the run before the next update.
 bool PpoRun::StopRequested() {
   if (c_.time_budget > 0 && Seconds(started_, Clock::now()) > c_.time_budget) {
-    status_ = 3;
+    stopped_early_ = true;
     return true;
   }
   if (g_stop_requested) {
-    status_ = 3;
+    stopped_early_ = true;
+    status_ = 128 + g_stop_requested;
     if (!s_.quiet) std::fprintf(stderr, "sumodrive train: stop requested; saving update %ld\n", n_.update);
     return true;
   }
@@ -462,7 +465,7 @@ int PpoRun::Finish() {
   Save(last_path_);
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
-  if (!s_.quiet && status_ == 3)
+  if (!s_.quiet && stopped_early_)
     std::fprintf(stderr, "sumodrive train: stopped at update %ld (time budget or signal); run again with --resume\n",
                  n_.update);
   if (!fs::exists(best_path_)) Save(best_path_);  // no evaluation ran yet: the latest policy

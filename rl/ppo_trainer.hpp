@@ -45,9 +45,9 @@ struct TrainerSetup {
   bool quiet = false;
 };
 
-// Runs (or resumes) training; returns 0 when it reached its step or update target, 3 when it
-// stopped at its time budget or on SIGINT / SIGTERM (after finishing the update in progress
-// and saving last.pt; resume to continue).
+// Runs (or resumes) training; returns 0 when it reached its step or update target or spent its
+// time budget, 128 + the signal (130, 143) when it stopped on SIGINT / SIGTERM (after finishing
+// the update in progress and saving last.pt; resume to continue).
 int TrainPpo(const TrainerSetup& setup);
 
 }  // namespace sd

@@ -1,0 +1,96 @@
+// EpisodeProcess against stand-in workers (/bin/sh scripts speaking the worker's protocol:
+// requests on stdin, one result line on fd 3), so each way a worker can end is exercised in
+// milliseconds; the real worker is covered by the batch tests in cli_test.cpp.
+#include "experiments/episode_process.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <string>
+#include <vector>
+
+#include "core/config_error.hpp"
+#include "core/runtime_failure.hpp"
+#include "experiments/stop_signal.hpp"
+
+namespace sd {
+namespace {
+
+// A result line for request "$i $s": route r$i, seed $s.
+const std::string kAnswer =
+    "printf '{\"route\":\"r%s\",\"seed\":%s,\"driving_score\":0.5,\"route_completion\":1,\"infraction_score\":0.5,"
+    "\"infractions\":{},\"end\":\"completed\",\"sim_seconds\":1,\"steps\":10,\"events\":[]}\\n' \"$i\" \"$s\" >&3";
+
+std::vector<std::string> Worker(const std::string& script) { return {"/bin/sh", "-c", script}; }
+
+TEST(EpisodeProcess, OneWorkerAnswersEveryEpisode) {
+  EpisodeProcess p(Worker("while read i s; do " + kAnswer + "; done"));
+  const EpisodeOutcome a = p.Run(0, 7);
+  const pid_t pid = p.pid();
+  const EpisodeOutcome b = p.Run(3, 8);
+  ASSERT_EQ(a.kind, EpisodeOutcome::Kind::Finished);
+  ASSERT_EQ(b.kind, EpisodeOutcome::Kind::Finished);
+  EXPECT_EQ(a.result.route, "r0");
+  EXPECT_EQ(a.result.seed, 7);
+  EXPECT_EQ(b.result.route, "r3");
+  EXPECT_EQ(b.result.score.driving_score, 0.5);
+  EXPECT_EQ(p.pid(), pid);  // the same process ran both
+}
+
+// A worker killed by SIGABRT (SUMO's failed assertion) costs that episode: Crashed, with the
+// signal and its last stderr lines; the next episode runs in a fresh worker.
+TEST(EpisodeProcess, AWorkerThatDiesBySignalIsACrashAndTheNextEpisodeGetsANewOne) {
+  EpisodeProcess p(
+      Worker("while read i s; do if [ \"$i\" = 1 ]; then echo 'MSVehicle.cpp: Assertion failed' >&2; "
+             "kill -ABRT $$; fi; " +
+             kAnswer + "; done"));
+  ASSERT_EQ(p.Run(0, 0).kind, EpisodeOutcome::Kind::Finished);
+  const pid_t first = p.pid();
+  const EpisodeOutcome crash = p.Run(1, 0);
+  EXPECT_EQ(crash.kind, EpisodeOutcome::Kind::Crashed);
+  EXPECT_EQ(crash.signal, SIGABRT);
+  ASSERT_FALSE(crash.last_stderr.empty());
+  EXPECT_EQ(crash.last_stderr.back(), "MSVehicle.cpp: Assertion failed");
+  EXPECT_EQ(p.pid(), -1);
+  const EpisodeOutcome next = p.Run(2, 0);
+  ASSERT_EQ(next.kind, EpisodeOutcome::Kind::Finished);
+  EXPECT_EQ(next.result.route, "r2");
+  EXPECT_NE(p.pid(), first);
+}
+
+// Exiting with a status is no crash: the batch stops (2: bad input, else a runtime failure)
+// with the worker's last messages.
+TEST(EpisodeProcess, AWorkerThatExitsWithAStatusThrowsWithItsLastMessages) {
+  EpisodeProcess failing(Worker("read i s; echo 'sumodrive: error: disk full' >&2; exit 3"));
+  try {
+    failing.Run(0, 0);
+    FAIL() << "exit 3 was not reported";
+  } catch (const RuntimeFailure& e) {
+    EXPECT_NE(std::string(e.what()).find("exited with status 3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("disk full"), std::string::npos) << e.what();
+  }
+  EpisodeProcess refusing(Worker("read i s; echo 'c.yaml: changed' >&2; exit 2"));
+  EXPECT_THROW(refusing.Run(0, 0), ConfigError);
+}
+
+// A stop signal received while an episode runs ends the worker and returns Interrupted.
+TEST(EpisodeProcess, AStopSignalAbandonsTheRunningEpisode) {
+  StopSignal stop;
+  EpisodeProcess p(Worker("read i s; kill -TERM $PPID; sleep 30"));
+  const EpisodeOutcome o = p.Run(0, 0);
+  EXPECT_EQ(o.kind, EpisodeOutcome::Kind::Interrupted);
+  EXPECT_EQ(o.signal, SIGTERM);
+  EXPECT_EQ(p.pid(), -1);  // the worker is gone, not left sleeping
+}
+
+// A worker ended by SIGINT (Ctrl-C reaches the whole process group) is interrupted, not crashed.
+TEST(EpisodeProcess, AWorkerEndedBySigintIsInterruptedNotCrashed) {
+  EpisodeProcess p(Worker("read i s; kill -INT $$; sleep 30"));
+  const EpisodeOutcome o = p.Run(0, 0);
+  EXPECT_EQ(o.kind, EpisodeOutcome::Kind::Interrupted);
+  EXPECT_EQ(o.signal, SIGINT);
+}
+
+}  // namespace
+}  // namespace sd

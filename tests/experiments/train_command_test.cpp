@@ -1,0 +1,52 @@
+// The flags of `sumodrive train` that are checked before training starts.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "cli_run.hpp"
+#include "temp_folder.hpp"
+
+namespace {
+
+using sd_test::RunResult;
+using sd_test::Sumodrive;
+
+const std::string kTiny = std::string(SD_SOURCE_DIR) + "/tests/rl/data/ppo_tiny.yaml";
+
+// Negative or zero update counts and time budgets are refused naming the flag and the valid
+// range, in a short message.
+TEST(TrainCommand, NonPositiveUpdatesOrTimeBudgetExitTwoNamingTheRange) {
+  RunResult r = Sumodrive("train --config " + kTiny + " --out /nonexistent/run --updates -5");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--updates"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("1 to 1000000000"), std::string::npos) << r.output;
+  for (const char* v : {"-5", "0", "1e300", "nan"}) {
+    r = Sumodrive("train --config " + kTiny + " --out /nonexistent/run --time-budget " + v);
+    EXPECT_EQ(r.status, 2) << v << ": " << r.output;
+    EXPECT_NE(r.output.find("--time-budget"), std::string::npos) << v << ": " << r.output;
+    EXPECT_NE(r.output.find("> 0 and at most 3.2e7"), std::string::npos) << v << ": " << r.output;
+    EXPECT_LT(r.output.size(), 400u) << r.output;
+  }
+}
+
+// Stopping on the time budget is a normal end (exit 0) with last.pt written; SIGTERM finishes
+// the update, writes last.pt and exits 143 (not 3: neither is a failure).
+TEST(TrainCommand, TimeBudgetExitsZeroAndSigtermExits143WithTheCheckpoint) {
+  sd_test::TempFolder d("train_stop");
+  const std::string budget = (d.path() / "budget").string();
+  RunResult r =
+      Sumodrive("train --quiet --config " + kTiny + " --out " + budget + " --updates 1000 --time-budget 0.001");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(budget + "/last.pt")) << r.output;
+
+  const std::string run = (d.path() / "term").string();
+  r = sd_test::Shell("(" + std::string(SD_BINARY_DIR) + "/sumodrive train --quiet --config " + kTiny + " --out " + run +
+                     " --updates 1000 & p=$!; n=0; while [ \"$(cat " + run +
+                     "/train_log.csv 2>/dev/null | wc -l)\" -lt 2 ] && [ $n -lt 1200 ]; do sleep 0.05; n=$((n+1)); "
+                     "done; kill -TERM $p; wait $p; echo status=$?)");
+  EXPECT_NE(r.output.find("status=143"), std::string::npos) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(run + "/last.pt")) << r.output;
+}
+
+}  // namespace
