@@ -13,6 +13,7 @@
 #include "experiments/data_dir.hpp"
 #include "experiments/experiment_config.hpp"
 #include "experiments/route_set.hpp"
+#include "experiments/stop_signal.hpp"
 #include "experiments/yaml_reader.hpp"
 
 namespace sd {
@@ -134,6 +135,8 @@ int RunCollect(const CollectCommandOptions& opt) {
     std::fprintf(stderr, "collect: %s, seed %llu, %lld frames (%.2f h of driving at %.0f Hz) into %s\n", file.c_str(),
                  static_cast<unsigned long long>(config.seed), static_cast<long long>(co.frames),
                  co.frames * dt / 3600.0, 1.0 / dt, co.out_dir.c_str());
+  const StopSignal stop;  // SIGINT / SIGTERM abandon the running episode; what is finished stays
+  co.stop_requested = [] { return StopSignal::received() != 0; };
   const CollectSummary s = CollectDataset(config, co);
   std::printf(
       "{\"frames\": %lld, \"episodes\": %d, \"frames_this_run\": %lld, \"episodes_this_run\": %d, \"seconds\": %.1f, "
@@ -141,6 +144,13 @@ int RunCollect(const CollectCommandOptions& opt) {
       static_cast<long long>(s.frames), s.episodes, static_cast<long long>(s.frames_this_run), s.episodes_this_run,
       s.seconds, s.frames_per_second, static_cast<unsigned long long>(s.bytes),
       s.frames > 0 ? static_cast<double>(s.bytes) / s.frames : 0.0, s.complete ? "true" : "false");
+  if (const int signal = StopSignal::received()) {
+    std::fprintf(
+        stderr,
+        "collect: stopped by %s with %d episodes finished (the running one abandoned); continue with --resume\n",
+        SignalName(signal), s.episodes);
+    return StopSignal::ExitStatus(signal);
+  }
   return 0;
 }
 

@@ -2,7 +2,8 @@
 // `collect:` section names the towns, traffic ranges, weather presets, perturbation, split and
 // compression (keys in experiments/configs/README.md), the rest being the usual experiment
 // keys (routes, traffic, cameras, weather, autopilot, sensors). Size in frames or hours of
-// driving; --resume continues an interrupted collection. Returns the exit status.
+// driving; --resume continues an interrupted collection. SIGINT / SIGTERM abandon the running
+// episode and return 130 / 143 (the finished episodes stay indexed). Returns the exit status.
 #pragma once
 
 #include <cstdint>

@@ -341,7 +341,8 @@ class Collection {
       writer.Append(frame);
       ++total_;
       Progress(false, episode, town);
-      if (o_.abort_episode == run_episode && writer.frames() >= o_.abort_frame) {
+      if ((o_.abort_episode == run_episode && writer.frames() >= o_.abort_frame) ||
+          (o_.stop_requested && o_.stop_requested())) {
         sum_.aborted = true;
         break;
       }

@@ -53,6 +53,9 @@ struct CollectOptions {
   // episode reaches this many frames in this run's episode number `abort_episode` (-1 never).
   int abort_episode = -1;
   std::int64_t abort_frame = 0;
+  // Asked before every frame (optional): true abandons the running episode the same way (its
+  // .tmp left for --resume to clear) and ends the collection, e.g. on SIGINT / SIGTERM.
+  std::function<bool()> stop_requested;
 };
 
 struct CollectSummary {
@@ -63,7 +66,7 @@ struct CollectSummary {
   double frames_per_second = 0;  // this run
   std::uint64_t bytes = 0;       // size of the episode files now
   bool complete = false;         // the target size is reached
-  bool aborted = false;          // the test hook fired
+  bool aborted = false;          // the test hook fired or a stop was requested
 };
 
 // What episode e will be (a pure function of the config, the seed and e).

@@ -1,6 +1,10 @@
 // The flags of `sumodrive collect` that are checked before any episode runs.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "cli_run.hpp"
@@ -25,6 +29,52 @@ TEST(CollectCommand, HoursUnderOneFrameOrBeyondAnyRunExitTwoNamingTheFlag) {
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("'--hours': expected at most 1e5 h"), std::string::npos) << r.output;
   EXPECT_LT(r.output.size(), 400u) << r.output;
+}
+
+// A small collection: low-detail cameras, little traffic, 3 s episodes.
+std::string TinyCollectConfig(const std::filesystem::path& dir) {
+  const std::string file = (dir / "collect_tiny.yaml").string();
+  std::ofstream(file) << "routes: train\n"
+                         "traffic: {vehicles: 5, pedestrians: 5}\n"
+                         "cameras:\n"
+                         "  detail: low\n"
+                         "  rig:\n"
+                         "    front: {yaw_deg: 0, fov_deg: 100, width: 80, height: 40, x: 1.0, z: 1.7}\n"
+                         "collect:\n"
+                         "  towns: [town01]\n"
+                         "  vehicles: [0, 5]\n"
+                         "  pedestrians: [0, 5]\n"
+                         "  max_episode_seconds: 3\n";
+  return file;
+}
+
+nlohmann::json ReadIndex(const std::filesystem::path& out) {
+  std::ifstream in(out / "index.json");
+  return nlohmann::json::parse(in);
+}
+
+// SIGINT stops a collection cleanly: the running episode is abandoned, the finished ones stay
+// indexed, the exit status is 130; --resume then completes the dataset.
+TEST(CollectCommand, SigintExits130KeepingTheFinishedEpisodesAndResumes) {
+  sd_test::TempFolder d("collect_sigint");
+  const std::string config = TinyCollectConfig(d.path());
+  const std::filesystem::path out = d.path() / "ds";
+  const RunResult r = sd_test::Shell(
+      "(" + std::string(SD_BINARY_DIR) + "/sumodrive collect --quiet --config " + config + " --out " + out.string() +
+      " --frames 100000 & p=$!; n=0; while ! grep -q episode_ " + out.string() +
+      "/index.json 2>/dev/null && [ $n -lt 1200 ]; do sleep 0.05; n=$((n+1)); done; kill -INT $p; wait $p; "
+      "echo status=$?)");
+  EXPECT_NE(r.output.find("status=130"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("stopped by SIGINT"), std::string::npos) << r.output;
+  const nlohmann::json index = ReadIndex(out);
+  ASSERT_GE(index["episodes"].size(), 1u) << index.dump();
+  EXPECT_FALSE(index["complete"].get<bool>());
+  std::int64_t frames = 0;
+  for (const auto& e : index["episodes"]) frames += e["frames"].get<std::int64_t>();
+  const RunResult resumed = Sumodrive("collect --quiet --resume --config " + config + " --out " + out.string() +
+                                      " --frames " + std::to_string(frames + 5));
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_TRUE(ReadIndex(out)["complete"].get<bool>());
 }
 
 }  // namespace
