@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -80,9 +81,12 @@ void EpisodeProcess::Start() {
   std::vector<char*> argv;
   for (std::string& a : argv_) argv.push_back(a.data());
   argv.push_back(nullptr);
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) throw RuntimeFailure(std::string("cannot fork the episode worker: ") + std::strerror(errno));
-  if (pid == 0) {  // the child: only async-signal-safe calls until exec
+  if (pid == 0) {                      // the child: only async-signal-safe calls until exec
+    prctl(PR_SET_PDEATHSIG, SIGKILL);  // a batch killed outright takes its worker with it
+    if (getppid() != parent) _exit(1);
     Redirect(in[0], 0);
     Redirect(err[1], 2);
     Redirect(res[1], 3);  // last: in[0] or err[1] may have been fd 3

@@ -3,10 +3,13 @@
 // milliseconds; the real worker is covered by the batch tests in cli_test.cpp.
 #include "experiments/episode_process.hpp"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <csignal>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -77,7 +80,7 @@ TEST(EpisodeProcess, AWorkerThatExitsWithAStatusThrowsWithItsLastMessages) {
 // A stop signal received while an episode runs ends the worker and returns Interrupted.
 TEST(EpisodeProcess, AStopSignalAbandonsTheRunningEpisode) {
   StopSignal stop;
-  EpisodeProcess p(Worker("read i s; kill -TERM $PPID; sleep 30"));
+  EpisodeProcess p(Worker("read i s; kill -TERM $PPID; exec sleep 30"));
   const EpisodeOutcome o = p.Run(0, 0);
   EXPECT_EQ(o.kind, EpisodeOutcome::Kind::Interrupted);
   EXPECT_EQ(o.signal, SIGTERM);
@@ -86,10 +89,40 @@ TEST(EpisodeProcess, AStopSignalAbandonsTheRunningEpisode) {
 
 // A worker ended by SIGINT (Ctrl-C reaches the whole process group) is interrupted, not crashed.
 TEST(EpisodeProcess, AWorkerEndedBySigintIsInterruptedNotCrashed) {
-  EpisodeProcess p(Worker("read i s; kill -INT $$; sleep 30"));
+  EpisodeProcess p(Worker("read i s; kill -INT $$; exec sleep 30"));
   const EpisodeOutcome o = p.Run(0, 0);
   EXPECT_EQ(o.kind, EpisodeOutcome::Kind::Interrupted);
   EXPECT_EQ(o.signal, SIGINT);
+}
+
+// A batch killed outright (SIGKILL: no chance to clean up) takes its worker with it, instead of
+// leaving it to run an orphaned episode.
+TEST(EpisodeProcess, TheWorkerDiesWithTheBatch) {
+  int pid_pipe[2];
+  ASSERT_EQ(pipe(pid_pipe), 0);
+  const pid_t batch = fork();
+  ASSERT_GE(batch, 0);
+  if (batch == 0) {  // stands in for the batch: starts a worker that reports its pid, then waits
+    EpisodeProcess p(Worker("read i s; echo $$ >&" + std::to_string(pid_pipe[1]) + "; exec sleep 30"));
+    fcntl(pid_pipe[1], F_SETFD, 0);
+    p.Run(0, 0);
+    _exit(0);
+  }
+  char buf[32] = {0};
+  ASSERT_GT(read(pid_pipe[0], buf, sizeof(buf) - 1), 0);
+  const pid_t worker = std::atoi(buf);
+  ASSERT_GT(worker, 0);
+  EXPECT_EQ(kill(worker, 0), 0);  // alive while the batch is
+  kill(batch, SIGKILL);
+  waitpid(batch, nullptr, 0);
+  bool gone = false;
+  for (int k = 0; k < 200 && !gone; ++k) {
+    gone = kill(worker, 0) != 0;
+    if (!gone) usleep(10000);
+  }
+  EXPECT_TRUE(gone) << "worker " << worker << " outlived the batch";
+  close(pid_pipe[0]);
+  close(pid_pipe[1]);
 }
 
 }  // namespace
