@@ -212,10 +212,14 @@ void BatchSummary::Add(const EpisodeResult& episode) {
 }
 
 void BatchSummary::WriteIfDue(std::chrono::seconds every) {
-  if (std::chrono::steady_clock::now() - written_ >= every) Write();
+  // At least 20x the last write's own time apart, so rebuilding the summaries of a long run
+  // never takes more than 5% of it.
+  const auto due = std::max<std::chrono::steady_clock::duration>(every, 20 * write_time_);
+  if (std::chrono::steady_clock::now() - written_ >= due) Write();
 }
 
 void BatchSummary::Write() {
+  const auto t0 = std::chrono::steady_clock::now();
   json per_seed;
   json summary = {{"config", config_.name},
                   {"config_file", fs::absolute(config_.file).string()},
@@ -231,6 +235,7 @@ void BatchSummary::Write() {
   WriteFileAtomic(summary_path_, summary.dump(2) + "\n");
   WriteFileAtomic((fs::path(out_) / "summary.md").string(), Markdown(summary));
   written_ = std::chrono::steady_clock::now();
+  write_time_ = written_ - t0;
 }
 
 json BatchSummary::Aggregate() const {

@@ -40,7 +40,7 @@ class BatchSummary {
   void Add(const EpisodeResult& episode);
   // Rewrites OUT/summary.json and OUT/summary.md from the episodes so far.
   void Write();
-  // Write() when the last one is `every` old or more.
+  // Write() when the last one is `every` old or more, and at least 20x its own duration ago.
   void WriteIfDue(std::chrono::seconds every = std::chrono::seconds(5));
 
   // Mean and std over seeds of each metric, infraction counts and the episode count.
@@ -62,8 +62,9 @@ class BatchSummary {
   const nlohmann::json fingerprint_;  // RunFingerprint of this invocation
   EpisodeLog log_;
   std::vector<EpisodeResult> done_;
-  std::set<std::pair<std::string, int>> keys_;  // (route, seed) of done_
-  std::chrono::steady_clock::time_point written_{};
+  std::set<std::pair<std::string, int>> keys_;        // (route, seed) of done_
+  std::chrono::steady_clock::time_point written_{};   // when Write() last ended
+  std::chrono::steady_clock::duration write_time_{};  // how long it took
 };
 
 }  // namespace sd
