@@ -62,7 +62,8 @@ void AddBatchCommand(CLI::App& app, int* exit_status) {
   b->callback([flags, exit_status] { *exit_status = RunBatchCommand(*flags); });
 
   auto worker = std::make_shared<BatchWorkerOptions>();
-  auto* w = app.add_subcommand("batch-worker", "");  // internal: batch's episode process (empty help hides it)
+  auto* w = app.add_subcommand("batch-worker", "batch's episode process (internal)");
+  w->group("");  // hidden from --help
   w->add_option("--config", worker->config_file)->required();
   w->add_option("--agent", worker->agent)->required();
   w->add_option("--fingerprint", worker->fingerprint)->required();
