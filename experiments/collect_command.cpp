@@ -13,6 +13,7 @@
 #include "experiments/data_dir.hpp"
 #include "experiments/experiment_config.hpp"
 #include "experiments/route_set.hpp"
+#include "experiments/stop_signal.hpp"
 #include "experiments/yaml_reader.hpp"
 
 namespace sd {
@@ -27,6 +28,22 @@ std::string ReadText(const std::string& file) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// --hours as frames at the config's tick; ConfigError naming --hours when that is under one
+// frame or over kMaxHours.
+std::int64_t FramesOfHours(double hours, double dt) {
+  constexpr double kMaxHours = 1e5;
+  if (!(hours <= kMaxHours))
+    throw ConfigError("", "--hours", "expected at most 1e5 h of driving, got " + std::to_string(hours));
+  const auto frames = static_cast<std::int64_t>(std::llround(hours * 3600.0 / dt));
+  if (frames < 1) {
+    char need[64];
+    std::snprintf(need, sizeof(need), "%.3g", dt / 3600.0);
+    throw ConfigError("", "--hours", "less than one frame of driving (one frame is " + std::to_string(dt) + " s)",
+                      std::string("give at least ") + need + " h, or --frames N");
+  }
+  return frames;
 }
 
 }  // namespace
@@ -109,7 +126,7 @@ int RunCollect(const CollectCommandOptions& opt) {
   if (opt.frames > 0)
     co.frames = opt.frames;
   else if (opt.hours > 0)
-    co.frames = static_cast<std::int64_t>(std::llround(opt.hours * 3600.0 / dt));
+    co.frames = FramesOfHours(opt.hours, dt);
   else
     co.frames = config_frames;
   if (co.frames <= 0)
@@ -118,6 +135,8 @@ int RunCollect(const CollectCommandOptions& opt) {
     std::fprintf(stderr, "collect: %s, seed %llu, %lld frames (%.2f h of driving at %.0f Hz) into %s\n", file.c_str(),
                  static_cast<unsigned long long>(config.seed), static_cast<long long>(co.frames),
                  co.frames * dt / 3600.0, 1.0 / dt, co.out_dir.c_str());
+  const StopSignal stop;  // SIGINT / SIGTERM abandon the running episode; what is finished stays
+  co.stop_requested = [] { return StopSignal::received() != 0; };
   const CollectSummary s = CollectDataset(config, co);
   std::printf(
       "{\"frames\": %lld, \"episodes\": %d, \"frames_this_run\": %lld, \"episodes_this_run\": %d, \"seconds\": %.1f, "
@@ -125,6 +144,13 @@ int RunCollect(const CollectCommandOptions& opt) {
       static_cast<long long>(s.frames), s.episodes, static_cast<long long>(s.frames_this_run), s.episodes_this_run,
       s.seconds, s.frames_per_second, static_cast<unsigned long long>(s.bytes),
       s.frames > 0 ? static_cast<double>(s.bytes) / s.frames : 0.0, s.complete ? "true" : "false");
+  if (const int signal = StopSignal::received()) {
+    std::fprintf(
+        stderr,
+        "collect: stopped by %s with %d episodes finished (the running one abandoned); continue with --resume\n",
+        SignalName(signal), s.episodes);
+    return StopSignal::ExitStatus(signal);
+  }
   return 0;
 }
 
