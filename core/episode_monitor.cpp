@@ -84,12 +84,15 @@ void EpisodeMonitor::ReportNumericalError(const WorldState& world) {
 void EpisodeMonitor::CheckCollisions(const WorldState& world) {
   const OrientedBox ego_box = world.ego.Box();
   collisions_.Forget(ego_box.center, world.time());
-  for (const Actor& a : world.actors) {
-    if ((a.center - ego_box.center).squaredNorm() > 100.0) continue;
-    if (!BoxesOverlap(ego_box, a.Box())) continue;
-    if (!collisions_.Register(a.uid, ego_box.center, world.time())) continue;
-    Emit(a.kind == ActorKind::Vehicle ? EventType::CollisionVehicle : EventType::CollisionPedestrian, world, a.uid);
-    if (config_.end_on_collision) end_ = EpisodeEnd::Collision;
+  // Sensed actors first, then those only near enough to touch: a small sensing radius hides nothing.
+  for (const std::vector<Actor>* actors : {&world.actors, &world.contact_actors}) {
+    for (const Actor& a : *actors) {
+      if ((a.center - ego_box.center).squaredNorm() > kContactCentreDistance * kContactCentreDistance) continue;
+      if (!BoxesOverlap(ego_box, a.Box())) continue;
+      if (!collisions_.Register(a.uid, ego_box.center, world.time())) continue;
+      Emit(a.kind == ActorKind::Vehicle ? EventType::CollisionVehicle : EventType::CollisionPedestrian, world, a.uid);
+      if (config_.end_on_collision) end_ = EpisodeEnd::Collision;
+    }
   }
 }
 

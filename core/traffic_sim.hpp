@@ -18,7 +18,8 @@ namespace sd {
 struct TrafficConfig {
   int vehicles = 50;                 // background vehicles kept alive (re-spawned to hold density)
   int pedestrians = 50;              // walking pedestrians kept alive
-  double sense_radius = 60.0;        // m, actors within this distance of the ego are read
+  double sense_radius = 60.0;        // m, actors within this distance are sensed (observation, agents);
+                                     // the monitors also see every actor near enough to touch the ego
   double vehicle_min_trip = 200.0;   // m, shortest background trip
   std::string signal_mode = "sumo";  // sumo | scaled | actuated | off
   double cycle_scale = 1.0;          // green/red phase durations x this (signal_mode scaled)

@@ -1,6 +1,6 @@
 // WorldState: everything that changes per tick (MuJoCo's "data" side), filled in a fixed
 // order by the co-simulation tick: `ego` by the ego dynamics, `actors` and `stop_lines`
-// by TrafficSim::Read, `weather` by the scenario. Positions are map frame (m, double),
+// (and `contact_actors`) by TrafficSim::Read, `weather` by the scenario. Positions are map frame (m, double),
 // headings rad CCW from +x.
 #pragma once
 
@@ -10,6 +10,10 @@
 #include "core/geometry.hpp"
 
 namespace sd {
+
+// m: an actor whose box centre is farther than this from the ego's is never checked for
+// contact (EpisodeMonitor's collision test); TrafficSim reads at least this far for the monitors.
+inline constexpr double kContactCentreDistance = 10.0;
 
 enum class ActorKind : std::uint8_t { Vehicle, Pedestrian };
 
@@ -61,7 +65,10 @@ struct WorldState {
   double time() const { return static_cast<double>(tick) * dt; }
 
   EgoState ego;
-  std::vector<Actor> actors;            // background vehicles and pedestrians near the ego
+  std::vector<Actor> actors;  // background vehicles and pedestrians near the ego
+  // Actors beyond the sensing radius (TrafficConfig::sense_radius) but close enough to touch
+  // the ego: seen only by the monitors (collisions), never by the observation or the agents.
+  std::vector<Actor> contact_actors;
   std::vector<SignalState> stop_lines;  // per RoadMap::stop_lines; None for stop signs
   Weather weather;
 };

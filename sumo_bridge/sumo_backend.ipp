@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/config_error.hpp"
+#include "sumo_bridge/population_limit.hpp"
 #include "sumo_bridge/sumo_args.hpp"
 #include "sumo_bridge/town_loader.hpp"
 
@@ -28,6 +29,7 @@ class SumoBackend final : public TrafficSim {
  public:
   SumoBackend(const std::string& net_file, const TrafficConfig& config)
       : net_file_(net_file), config_(config), town_(LoadTown(net_file)), map_(town_->map) {
+    CheckPopulation(map_, net_file_, config_.vehicles, config_.pedestrians);
     for (std::size_t e = 0; e < map_.edges.size(); ++e) {
       const Edge& edge = map_.edges[e];
       if (edge.kind != EdgeKind::Normal) continue;
@@ -56,7 +58,28 @@ class SumoBackend final : public TrafficSim {
   std::shared_ptr<const TownModel> town() const override { return town_; }
   const char* backend_name() const override { return Api::kName; }
 
+  // Each call runs through Guarded: with libtraci a server that died becomes a RuntimeFailure
+  // saying how (TraciApi::Guard); libsumo runs it as is.
   void Reset(std::uint64_t seed, const Route& route, const EgoState& ego) override {
+    Guarded([&] { DoReset(seed, route, ego); });
+  }
+  void SetEgo(const EgoState& ego, double route_s) override {
+    Guarded([&] { DoSetEgo(ego, route_s); });
+  }
+  void Step() override {
+    Guarded([&] { DoStep(); });
+  }
+  void Read(WorldState& world) override {
+    Guarded([&] { DoRead(world); });
+  }
+  double SimSeconds() override {
+    return Guarded([&] {
+      Api::Activate(conn_);
+      return Api::Simulation::getTime() - reset_time_;
+    });
+  }
+
+  void DoReset(std::uint64_t seed, const Route& route, const EgoState& ego) {
     rng_.seed(seed);
     uid_.clear();
     sizes_.clear();
@@ -93,7 +116,7 @@ class SumoBackend final : public TrafficSim {
       const double d = (w.position - ego.pose.position()).squaredNorm();
       if (d < best) best = d, s0 = w.s - 0.5 * ego.length;
     }
-    SetEgo(ego, std::max(0.0, s0));
+    DoSetEgo(ego, std::max(0.0, s0));
     Api::Simulation::step();
 
     const std::vector<int> veh_vars = {libsumo::VAR_POSITION, libsumo::VAR_ANGLE,       libsumo::VAR_LENGTH,
@@ -101,8 +124,9 @@ class SumoBackend final : public TrafficSim {
                                        libsumo::VAR_LANE_ID,  libsumo::VAR_LANEPOSITION};
     const std::vector<int> ped_vars = {libsumo::VAR_POSITION, libsumo::VAR_ANGLE, libsumo::VAR_LENGTH,
                                        libsumo::VAR_WIDTH, libsumo::VAR_SPEED};
-    Api::Vehicle::subscribeContext(kEgo, libsumo::CMD_GET_VEHICLE_VARIABLE, config_.sense_radius, veh_vars);
-    Api::Vehicle::subscribeContext(kEgo, libsumo::CMD_GET_PERSON_VARIABLE, config_.sense_radius, ped_vars);
+    read_radius_ = std::max(config_.sense_radius, ContactReach(ego));
+    Api::Vehicle::subscribeContext(kEgo, libsumo::CMD_GET_VEHICLE_VARIABLE, read_radius_, veh_vars);
+    Api::Vehicle::subscribeContext(kEgo, libsumo::CMD_GET_PERSON_VARIABLE, read_radius_, ped_vars);
     for (const TrafficLight& tl : map_.traffic_lights)
       Api::TrafficLight::subscribe(tl.id, {libsumo::TL_RED_YELLOW_GREEN_STATE});
     tick_ = 0;
@@ -110,9 +134,10 @@ class SumoBackend final : public TrafficSim {
     reset_time_ = Api::Simulation::getTime();
   }
 
-  void SetEgo(const EgoState& ego, double route_s) override {
+  void DoSetEgo(const EgoState& ego, double route_s) {
     Api::Activate(conn_);
     const Vec2 front = ego.pose.position() + ego.pose.forward() * (0.5 * ego.length);
+    ego_front_ = front;
     std::string edge;
     int lane = -1;
     if (route_ && !route_->waypoints.empty()) {
@@ -130,7 +155,7 @@ class SumoBackend final : public TrafficSim {
     }
   }
 
-  void Step() override {
+  void DoStep() {
     Api::Activate(conn_);
     Api::Simulation::step();
     ++tick_;
@@ -142,9 +167,10 @@ class SumoBackend final : public TrafficSim {
     }
   }
 
-  void Read(WorldState& world) override {
+  void DoRead(WorldState& world) {
     Api::Activate(conn_);
     world.actors.clear();
+    world.contact_actors.clear();
     ReadContext(Api::Vehicle::getContextSubscriptionResults(kEgo), world);
     world.stop_lines.assign(map_.stop_lines.size(), SignalState::None);
     const libsumo::SubscriptionResults tls = Api::TrafficLight::getAllSubscriptionResults();
@@ -164,33 +190,41 @@ class SumoBackend final : public TrafficSim {
     }
   }
 
-  double SimSeconds() override {
-    Api::Activate(conn_);
-    return Api::Simulation::getTime() - reset_time_;
-  }
-
   void SetPopulation(int vehicles, int pedestrians) override {
+    CheckPopulation(map_, net_file_, vehicles, pedestrians);
     config_.vehicles = vehicles;
     config_.pedestrians = pedestrians;
   }
 
   void Population(int* vehicles, int* pedestrians) override {
-    Api::Activate(conn_);
-    *vehicles = Api::Vehicle::getIDCount() - 1;  // without the ego
-    *pedestrians = Api::Person::getIDCount();
+    Guarded([&] {
+      Api::Activate(conn_);
+      *vehicles = Api::Vehicle::getIDCount() - 1;  // without the ego
+      *pedestrians = Api::Person::getIDCount();
+    });
   }
 
   std::vector<std::string> FindRoute(const std::string& from, const std::string& to) override {
-    EnsureRunning();
-    try {
-      return Api::Simulation::findRoute(from, to, "DEFAULT_VEHTYPE").edges;
-    } catch (const libsumo::TraCIException&) {
-      return {};
-    }
+    return Guarded([&]() -> std::vector<std::string> {
+      EnsureRunning();
+      try {
+        return Api::Simulation::findRoute(from, to, "DEFAULT_VEHTYPE").edges;
+      } catch (const libsumo::TraCIException&) {
+        return {};
+      }
+    });
   }
 
  private:
   static constexpr const char* kEgo = "ego";
+
+  template <class Fn>
+  auto Guarded(Fn&& fn) -> decltype(fn()) {
+    if constexpr (requires { Api::Guard(conn_, fn); })
+      return Api::Guard(conn_, std::forward<Fn>(fn));
+    else
+      return fn();
+  }
   static constexpr int kBrakeLightBit = 1 << 3;  // SUMO VEH_SIGNAL_BRAKELIGHT
 
   void EnsureRunning() {
@@ -199,6 +233,14 @@ class SumoBackend final : public TrafficSim {
       return;
     }
     Api::Start(SumoArgs(net_file_, config_, 0, additional_), conn_);
+  }
+
+  // m between SUMO positions (front bumpers) within which an actor may have its centre within
+  // kContactCentreDistance of the ego's: the monitors read this far whatever sense_radius is.
+  double ContactReach(const EgoState& ego) {
+    const double longest =
+        std::max(Api::VehicleType::getLength("DEFAULT_VEHTYPE"), Api::VehicleType::getLength("DEFAULT_PEDTYPE"));
+    return kContactCentreDistance + 0.5 * ego.length + 0.5 * longest + 1.0;  // + 1 m margin
   }
 
   // The last route waypoint at or before arc length `s` (m), the first one before the route.
@@ -252,7 +294,9 @@ class SumoBackend final : public TrafficSim {
       const Vec2 front(pos->x, pos->y);
       // SUMO positions are the front bumper's (vehicles and persons alike).
       a.center = front - Vec2(std::cos(a.yaw), std::sin(a.yaw)) * (0.5 * a.length);
-      world.actors.push_back(a);
+      // Read beyond sense_radius only for the monitors (SUMO measures between positions).
+      const bool sensed = read_radius_ <= config_.sense_radius || (front - ego_front_).norm() <= config_.sense_radius;
+      (sensed ? world.actors : world.contact_actors).push_back(a);
     }
   }
 
@@ -330,6 +374,8 @@ class SumoBackend final : public TrafficSim {
   std::int64_t tick_ = 0;
   std::int64_t respawn_every_ = 10;  // ticks per second
   double reset_time_ = 0;            // s, SUMO's clock at the end of Reset
+  double read_radius_ = 0;           // m, context subscription: max(sense_radius, ContactReach)
+  Vec2 ego_front_{0, 0};             // m, map frame: the ego's SUMO position, as last set
   typename Api::Connection conn_;    // this backend's simulation (and server, for libtraci)
   const Route* route_ = nullptr;
   std::vector<std::string> tls_state_;

@@ -437,3 +437,24 @@ TEST(EpisodeMonitor, OnTheLaneNothingIsOutside) {
 
 }  // namespace
 }  // namespace sd
+
+namespace sd {
+namespace {
+
+// Actors beyond the sensing radius that still touch the ego (WorldState::contact_actors) are
+// collisions as much as sensed ones: the sensing radius never hides one.
+TEST(EpisodeMonitor, ContactActorsCollideLikeSensedOnes) {
+  Episode ep(DefaultTrainingMonitors());
+  ep.Reset(50);
+  Actor car;
+  car.uid = 9;
+  car.center = {53, 0};  // overlapping the ego's front
+  ep.world.contact_actors = {car};
+  const EventList& ev = ep.Step(50, 0, 0, 2);
+  ASSERT_EQ(Count(ev, EventType::CollisionVehicle), 1);
+  EXPECT_EQ(ev.front().actor, 9);
+  EXPECT_EQ(ep.monitor->end(), EpisodeEnd::Collision);
+}
+
+}  // namespace
+}  // namespace sd

@@ -214,3 +214,56 @@ TEST(SumoBackend, TwoLibtraciSimulationsInOneProcessStayIndependent) {
 
 }  // namespace
 }  // namespace sd
+
+namespace sd {
+namespace {
+
+// The ego's contacts (tick, actor centre rounded to cm) over a kinematic replay that drives
+// through the traffic, from every list the monitors see; `sensed` counts world.actors.
+std::vector<std::string> Contacts(double sense_radius, int* sensed) {
+  TrafficConfig c = Busy("libsumo");
+  c.vehicles = 80;
+  c.pedestrians = 20;
+  c.sense_radius = sense_radius;
+  auto sim = MakeTrafficSim(kTown01, c);
+  const Route route = BuildRoute(sim->map(), kRouteEdges, "c");
+  EgoState ego;
+  auto place = [&](double s) {
+    const auto& w = route.waypoints[std::min<std::size_t>(route.waypoints.size() - 1, static_cast<std::size_t>(s))];
+    ego.pose = {w.position.x(), w.position.y(), w.yaw};
+    ego.vx = 6;
+  };
+  place(5);
+  sim->Reset(11, route, ego);
+  WorldState world;
+  std::vector<std::string> contacts;
+  *sensed = 0;
+  for (int t = 0; t < 900; ++t) {
+    const double s = std::fmod(5 + 0.6 * t, route.length - 10);
+    place(s);
+    sim->SetEgo(ego, s);
+    sim->Step();
+    sim->Read(world);
+    *sensed += static_cast<int>(world.actors.size());
+    for (const std::vector<Actor>* list : {&world.actors, &world.contact_actors})
+      for (const Actor& a : *list)
+        if (BoxesOverlap(ego.Box(), a.Box()))
+          contacts.push_back(std::to_string(t) + " " + std::to_string(std::lround(a.center.x() * 100)) + " " +
+                             std::to_string(std::lround(a.center.y() * 100)));
+  }
+  return contacts;
+}
+
+// A 1 m sensing radius hides the traffic from the observation, not from the collision check:
+// the monitors see the same contacts as with the default 60 m.
+TEST(SumoBackend, SmallSenseRadiusStillSeesEveryContact) {
+  int sensed_wide = 0, sensed_narrow = 0;
+  const std::vector<std::string> wide = Contacts(60, &sensed_wide);
+  const std::vector<std::string> narrow = Contacts(1, &sensed_narrow);
+  ASSERT_FALSE(wide.empty()) << "the replay never touched an actor: the test scene is wrong";
+  EXPECT_EQ(narrow, wide);
+  EXPECT_LT(sensed_narrow * 20, sensed_wide) << "a 1 m radius should sense almost nothing";
+}
+
+}  // namespace
+}  // namespace sd
