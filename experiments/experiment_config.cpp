@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <initializer_list>
+#include <limits>
 #include <optional>
 
 #include "core/channel_key.hpp"
@@ -35,17 +37,54 @@ std::string ResolveNetwork(const std::string& value, const std::string& base_dir
   if (!fs::exists(p))
     throw ConfigError(config_file, "network", "network '" + value + "' not found (looked for " + p.string() + ")",
                       "name a bundled town (town01, town02, town03) or a path to a .net.xml");
+  if (!fs::is_regular_file(p))
+    throw ConfigError(config_file, "network", "'" + value + "' is " + (fs::is_directory(p) ? "a folder" : "not a file"),
+                      "give the .net.xml inside it, or a bundled town's name");
   return fs::weakly_canonical(p).string();
 }
 
 namespace {
 
-// Reads `section.key` into each number that the config gives.
-void ReadNumbers(YamlReader& y, const std::string& section,
-                 std::initializer_list<std::pair<const char*, double*>> keys) {
-  for (const auto& [key, value] : keys)
-    if (y.Read(section + "." + key, *value) && !std::isfinite(*value))
-      throw ConfigError(y.file(), section + "." + key, "expected a finite number", "not .nan or .inf");
+constexpr int kMaxPopulation = 100000;  // background vehicles or pedestrians, whatever the net
+constexpr int kMaxRoutes = 100000;      // routes of one config
+constexpr int kMaxCount = 1000000;      // generic upper bound of counts (steps per update, epochs, ...)
+
+// A number key with its documented range: [lo, hi], or (lo, hi] when `open_lo`; `unit` SI.
+struct Bounded {
+  const char* key;
+  double* value;
+  double lo, hi;
+  const char* unit;
+  bool open_lo = false;
+};
+
+std::string Num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+// ConfigError naming `file` and `key` unless `v` is finite and in the range.
+void CheckRange(const std::string& file, const std::string& key, double v, double lo, double hi, const char* unit,
+                bool open_lo) {
+  const bool in = std::isfinite(v) && (open_lo ? v > lo : v >= lo) && v <= hi;
+  if (in) return;
+  const std::string range = (open_lo ? "(" : "[") + Num(lo) + ", " + Num(hi) + "]" + (*unit ? " " : "") + unit;
+  throw ConfigError(file, key, "expected a number in " + range + ", got " + Num(v),
+                    "see the key table in experiments/configs/README.md");
+}
+
+// Reads `section.key` into each number that the config gives; each finite and in its range.
+void ReadNumbers(YamlReader& y, const std::string& section, std::initializer_list<Bounded> keys) {
+  for (const Bounded& b : keys) {
+    const std::string key = section + "." + b.key;
+    if (y.Read(key, *b.value)) CheckRange(y.file(), key, *b.value, b.lo, b.hi, b.unit, b.open_lo);
+  }
+}
+
+// An integer key in [lo, hi] (left as is when absent).
+void ReadInt(YamlReader& y, const std::string& key, int& value, int lo, int hi, const char* unit = "") {
+  if (y.Read(key, value)) CheckRange(y.file(), key, value, lo, hi, unit, false);
 }
 
 // expect.<metric>: {min, max}: fractions in [0, 1], min <= max, at least one of them.
@@ -66,64 +105,68 @@ ExpectBound ReadExpectBound(YamlReader& y, const std::string& metric) {
 
 void ReadVehicle(YamlReader& y, VehicleParams& v) {
   ReadNumbers(y, "ego",
-              {{"mass", &v.mass},
-               {"yaw_inertia", &v.yaw_inertia},
-               {"wheelbase", &v.wheelbase},
-               {"cg_to_front", &v.cg_to_front},
-               {"length", &v.length},
-               {"width", &v.width},
-               {"cornering_stiffness_front", &v.cornering_stiffness_front},
-               {"cornering_stiffness_rear", &v.cornering_stiffness_rear},
-               {"friction", &v.friction},
-               {"max_engine_force", &v.max_engine_force},
-               {"max_power", &v.max_power},
-               {"max_brake_force", &v.max_brake_force},
-               {"drag_area", &v.drag_area},
-               {"rolling_resistance", &v.rolling_resistance},
-               {"max_steer", &v.max_steer},
-               {"max_steer_rate", &v.max_steer_rate},
-               {"blend_speed_low", &v.blend_speed_low},
-               {"blend_speed_high", &v.blend_speed_high}});
+              {{"mass", &v.mass, 50, 1e5, "kg"},
+               {"yaw_inertia", &v.yaw_inertia, 10, 1e7, "kg m^2"},
+               {"wheelbase", &v.wheelbase, 0.5, 20, "m"},
+               {"cg_to_front", &v.cg_to_front, 0, 20, "m"},
+               {"length", &v.length, 0.5, 30, "m"},
+               {"width", &v.width, 0.3, 5, "m"},
+               {"cornering_stiffness_front", &v.cornering_stiffness_front, 0, 1e7, "N/rad", true},
+               {"cornering_stiffness_rear", &v.cornering_stiffness_rear, 0, 1e7, "N/rad", true},
+               {"friction", &v.friction, 0, 3, "", true},
+               {"max_engine_force", &v.max_engine_force, 0, 1e6, "N"},
+               {"max_power", &v.max_power, 0, 1e7, "W"},
+               {"max_brake_force", &v.max_brake_force, 0, 1e6, "N"},
+               {"drag_area", &v.drag_area, 0, 20, "m^2"},
+               {"rolling_resistance", &v.rolling_resistance, 0, 1, ""},
+               {"max_steer", &v.max_steer, 0, 1.5, "rad", true},
+               {"max_steer_rate", &v.max_steer_rate, 0, 20, "rad/s", true},
+               {"blend_speed_low", &v.blend_speed_low, 0, 50, "m/s"},
+               {"blend_speed_high", &v.blend_speed_high, 0, 50, "m/s"}});
   double deg = 0;
-  if (y.Read("ego.max_steer_deg", deg)) v.max_steer = DegToRad(deg);
-  y.Read("ego.substeps", v.substeps);
-  if (v.mass <= 0 || v.wheelbase <= 0 || v.substeps < 1)
-    throw ConfigError(y.file(), "ego", "mass, wheelbase and substeps must be positive");
+  if (y.Read("ego.max_steer_deg", deg)) {
+    CheckRange(y.file(), "ego.max_steer_deg", deg, 0, 85, "deg", true);
+    v.max_steer = DegToRad(deg);
+  }
+  ReadInt(y, "ego.substeps", v.substeps, 1, 100, "RK4 sub-steps per tick");
+  if (v.cg_to_front >= v.wheelbase)
+    throw ConfigError(y.file(), "ego.cg_to_front", "the centre of gravity must lie between the axles",
+                      "expected cg_to_front < wheelbase (m)");
+  if (v.blend_speed_low > v.blend_speed_high)
+    throw ConfigError(y.file(), "ego.blend_speed_low", "expected blend_speed_low <= blend_speed_high (m/s)");
 }
 
 void ReadTraffic(YamlReader& y, TrafficConfig& t) {
-  y.Read("traffic.vehicles", t.vehicles);
-  y.Read("traffic.pedestrians", t.pedestrians);
+  // Upper bounds here are absolute; the network's own (from its lane lengths) is checked
+  // where the network is read (sumo_bridge/town_loader.hpp, CheckPopulation).
+  ReadInt(y, "traffic.vehicles", t.vehicles, 0, kMaxPopulation, "vehicles");
+  ReadInt(y, "traffic.pedestrians", t.pedestrians, 0, kMaxPopulation, "pedestrians");
   y.Read("traffic.backend", t.backend);
   y.Read("traffic.signal_mode", t.signal_mode);
   ReadNumbers(y, "traffic",
-              {{"cycle_scale", &t.cycle_scale}, {"yellow_scale", &t.yellow_scale}, {"sense_radius", &t.sense_radius}});
+              {{"cycle_scale", &t.cycle_scale, 0, 100, "", true},
+               {"yellow_scale", &t.yellow_scale, 0, 100, "", true},
+               {"sense_radius", &t.sense_radius, 0, 1000, "m", true}});
   y.Read("traffic.sumo_warnings", t.sumo_warnings);
-  if (t.vehicles < 0 || t.pedestrians < 0)
-    throw ConfigError(y.file(), "traffic", "vehicles and pedestrians must be >= 0");
   if (t.backend != "libsumo" && t.backend != "libtraci")
     throw ConfigError(y.file(), "traffic.backend", "unknown backend '" + t.backend + "'", "use libsumo or libtraci");
   if (t.signal_mode != "sumo" && t.signal_mode != "scaled" && t.signal_mode != "actuated" && t.signal_mode != "off")
     throw ConfigError(y.file(), "traffic.signal_mode", "unknown value '" + t.signal_mode + "'",
                       "use sumo, scaled, actuated or off");
-  if (!(t.cycle_scale > 0) || !(t.yellow_scale > 0))
-    throw ConfigError(y.file(), "traffic.cycle_scale", "scales must be positive");
-  if (!(t.sense_radius > 0))
-    throw ConfigError(y.file(), "traffic.sense_radius", "expected a positive radius (m)",
-                      "actors beyond it are not read, so collisions with them would not be scored; e.g. 60");
 }
 
 void ReadSensors(YamlReader& y, SensorNoise& n) {
   ReadNumbers(y, "sensors",
-              {{"gnss_position_std", &n.gnss_position_std},
-               {"gnss_altitude_std", &n.gnss_altitude_std},
-               {"accel_std", &n.accel_std},
-               {"gyro_std", &n.gyro_std},
-               {"compass_std", &n.compass_std},
-               {"speed_std", &n.speed_std}});
+              {{"gnss_position_std", &n.gnss_position_std, 0, 100, "m"},
+               {"gnss_altitude_std", &n.gnss_altitude_std, 0, 100, "m"},
+               {"accel_std", &n.accel_std, 0, 100, "m/s^2"},
+               {"gyro_std", &n.gyro_std, 0, 10, "rad/s"},
+               {"compass_std", &n.compass_std, 0, kPi, "rad"},
+               {"speed_std", &n.speed_std, 0, 50, "m/s"}});
 }
 
-void ReadRange(YamlReader& y, const std::string& key, double& lo, double& hi) {
+// `key: [min, max]` of numbers with 0 <= min <= max <= `limit` (`unit`).
+void ReadRange(YamlReader& y, const std::string& key, double& lo, double& hi, double limit, const char* unit) {
   std::vector<std::string> v;
   if (!y.Read(key, v)) return;
   try {
@@ -133,32 +176,36 @@ void ReadRange(YamlReader& y, const std::string& key, double& lo, double& hi) {
   } catch (const std::exception&) {
     throw ConfigError(y.file(), key, "expected [min, max] (two numbers)", "e.g. " + key + ": [0.1, 0.4]");
   }
-  if (!(lo >= 0) || !(hi >= lo)) throw ConfigError(y.file(), key, "expected 0 <= min <= max");
+  CheckRange(y.file(), key, lo, 0, limit, unit, false);
+  CheckRange(y.file(), key, hi, 0, limit, unit, false);
+  if (!(hi >= lo)) throw ConfigError(y.file(), key, "expected min <= max");
 }
 
 void ReadAutopilot(YamlReader& y, AutopilotConfig& a) {
   ReadNumbers(y, "autopilot",
-              {{"time_gap", &a.time_gap},
-               {"min_gap", &a.min_gap},
-               {"comfort_decel", &a.comfort_decel},
-               {"max_lateral_accel", &a.max_lateral_accel},
-               {"speed_factor", &a.speed_factor},
-               {"max_speed", &a.max_speed},
-               {"queue_speed", &a.queue_speed},
-               {"hard_decel", &a.hard_decel},
-               {"kerb_watch", &a.kerb_watch},
-               {"pass_margin", &a.pass_margin},
-               {"max_nudge", &a.max_nudge},
-               {"vehicle_margin", &a.vehicle_margin}});
+              {{"time_gap", &a.time_gap, 0, 10, "s"},
+               {"min_gap", &a.min_gap, 0, 50, "m"},
+               {"comfort_decel", &a.comfort_decel, 0, 15, "m/s^2", true},
+               {"max_lateral_accel", &a.max_lateral_accel, 0, 15, "m/s^2", true},
+               {"speed_factor", &a.speed_factor, 0, 5, "x the lane's limit", true},
+               {"max_speed", &a.max_speed, 0, 70, "m/s", true},
+               {"queue_speed", &a.queue_speed, 0, 30, "m/s"},
+               {"hard_decel", &a.hard_decel, 0, 20, "m/s^2", true},
+               {"kerb_watch", &a.kerb_watch, 0, 50, "m"},
+               {"pass_margin", &a.pass_margin, 0, 5, "m"},
+               {"max_nudge", &a.max_nudge, 0, 5, "m"},
+               {"vehicle_margin", &a.vehicle_margin, 0, 5, "m"}});
   a.perturbation.enabled = y.Has("autopilot.perturbation");  // on when the section is given
   ReadPerturbation(y, "autopilot.perturbation", a.perturbation);
 }
 
 void ReadRoutes(YamlReader& y, RouteSource& r, const std::string& section) {
   const std::string base = section.empty() ? "routes" : section + ".routes";
-  if (y.Has(base)) {
-    std::vector<std::string> v;
-    y.Read(base, v);
+  std::vector<std::string> v;
+  if (y.Read(base, v)) {
+    if (v.empty())
+      throw ConfigError(y.file(), base, "expected train, test, all or a list of route ids, got an empty list",
+                        "remove the key for the test split");
     if (v.size() == 1 && (v[0] == "train" || v[0] == "test" || v[0] == "all"))
       r.split = v[0];
     else
@@ -167,72 +214,64 @@ void ReadRoutes(YamlReader& y, RouteSource& r, const std::string& section) {
   const std::string pre = section.empty() ? "" : section + ".";
   if (y.Read(pre + "routes_file", r.file) && fs::path(r.file).is_relative())
     r.file = (fs::path(y.dir()) / r.file).string();
-  y.Read(pre + "route_limit", r.limit);
-  y.Read(pre + "random_routes.count", r.random_count);
-  y.Read(pre + "random_routes.min_length", r.random_min_length);
-  y.Read(pre + "random_routes.max_length", r.random_max_length);
+  ReadInt(y, pre + "route_limit", r.limit, 1, kMaxRoutes, "routes (remove the key for all)");
+  ReadInt(y, pre + "random_routes.count", r.random_count, 0, kMaxRoutes, "routes");
+  ReadNumbers(y, pre + "random_routes",
+              {{"min_length", &r.random_min_length, 0, 1e6, "m", true},
+               {"max_length", &r.random_max_length, 0, 1e6, "m", true}});
   y.Read(pre + "random_routes.seed", r.random_seed);
-  if (r.random_count < 0 || r.random_min_length <= 0 || r.random_max_length < r.random_min_length)
-    throw ConfigError(y.file(), pre + "random_routes", "need count >= 0 and 0 < min_length <= max_length");
+  if (r.random_max_length < r.random_min_length)
+    throw ConfigError(y.file(), pre + "random_routes.max_length", "expected min_length <= max_length (m)");
 }
 
 void ReadPpo(YamlReader& y, ExperimentConfig& c) {
   PpoConfig& p = c.ppo;
   ReadNumbers(y, "ppo",
-              {{"learning_rate", &p.learning_rate},
-               {"adam_eps", &p.adam_eps},
-               {"gamma", &p.gamma},
-               {"gae_lambda", &p.gae_lambda},
-               {"clip_range", &p.clip_range},
-               {"value_coef", &p.value_coef},
-               {"entropy_coef", &p.entropy_coef},
-               {"exploration_coef", &p.exploration_coef},
-               {"max_grad_norm", &p.max_grad_norm},
-               {"target_kl", &p.target_kl},
-               {"init_concentration", &p.init_concentration},
-               {"worker_timeout", &p.worker_timeout},
-               {"time_budget", &p.time_budget},
-               {"imitation_coef", &p.imitation_coef}});
+              {{"learning_rate", &p.learning_rate, 0, 1, "", true},
+               {"adam_eps", &p.adam_eps, 0, 1, "", true},
+               {"gamma", &p.gamma, 0, 1, "(a discount)", true},
+               {"gae_lambda", &p.gae_lambda, 0, 1, ""},
+               {"clip_range", &p.clip_range, 0, 1, "", true},
+               {"value_coef", &p.value_coef, 0, 100, ""},
+               {"entropy_coef", &p.entropy_coef, 0, 100, ""},
+               {"exploration_coef", &p.exploration_coef, 0, 100, ""},
+               {"max_grad_norm", &p.max_grad_norm, 0, 1e6, "", true},
+               {"target_kl", &p.target_kl, 0, 100, "", true},
+               {"init_concentration", &p.init_concentration, 0, 1000, "", true},
+               {"worker_timeout", &p.worker_timeout, 0, 86400, "s", true},
+               {"time_budget", &p.time_budget, 0, 1e8, "s (0 = none)"},
+               {"imitation_coef", &p.imitation_coef, 0, 100, "(0 = off, as ROACH)"}});
   // Step counts may be written as 1.2e6.
-  auto read_steps = [&](const char* key, std::int64_t& v) {
+  auto read_steps = [&](const char* key, std::int64_t& v, double lo) {
     double d = static_cast<double>(v);
-    if (y.Read(key, d)) v = static_cast<std::int64_t>(d);
+    if (!y.Read(key, d)) return;
+    CheckRange(y.file(), key, d, lo, 1e12, "env steps", false);
+    v = static_cast<std::int64_t>(d);
   };
-  read_steps("ppo.imitation_decay_steps", p.imitation_decay_steps);
-  read_steps("ppo.total_steps", p.total_steps);
-  y.Read("ppo.n_steps", p.n_steps);
-  y.Read("ppo.batch_size", p.batch_size);
-  y.Read("ppo.epochs", p.epochs);
-  y.Read("ppo.kl_stops_per_halving", p.kl_stops_per_halving);
-  y.Read("ppo.exploration_horizon", p.exploration_horizon);
+  read_steps("ppo.imitation_decay_steps", p.imitation_decay_steps, 0);
+  read_steps("ppo.total_steps", p.total_steps, 1);
+  ReadInt(y, "ppo.n_steps", p.n_steps, 1, kMaxCount, "steps per env per update");
+  ReadInt(y, "ppo.batch_size", p.batch_size, 1, kMaxCount, "samples");
+  ReadInt(y, "ppo.epochs", p.epochs, 1, 10000, "epochs");
+  ReadInt(y, "ppo.kl_stops_per_halving", p.kl_stops_per_halving, 0, kMaxCount, "(0 = constant lr)");
+  ReadInt(y, "ppo.exploration_horizon", p.exploration_horizon, 0, kMaxCount, "steps");
   y.Read("ppo.normalize_advantage", p.normalize_advantage);
-  y.Read("ppo.n_envs", p.n_envs);
-  y.Read("ppo.checkpoint_every", p.checkpoint_every);
-  y.Read("ppo.eval_every", p.eval_every);
-  y.Read("ppo.threads", p.threads);
+  ReadInt(y, "ppo.n_envs", p.n_envs, 1, 256, "worker processes");
+  ReadInt(y, "ppo.checkpoint_every", p.checkpoint_every, 1, kMaxCount, "updates");
+  ReadInt(y, "ppo.eval_every", p.eval_every, 0, kMaxCount, "updates (0 = never)");
+  ReadInt(y, "ppo.threads", p.threads, 1, 1024, "threads");
   int seed = static_cast<int>(p.seed);
-  if (y.Read("ppo.seed", seed)) p.seed = static_cast<std::uint64_t>(seed);
+  ReadInt(y, "ppo.seed", seed, 0, std::numeric_limits<int>::max());
+  p.seed = static_cast<std::uint64_t>(seed);
   ReadRange(y, "ppo.vehicles", p.vehicles);
   ReadRange(y, "ppo.pedestrians", p.pedestrians);
   ReadRange(y, "ppo.start_offset", p.start_offset);
   y.Read("ppo.device", c.device);
   y.Read("ppo.eval.routes", c.train_eval.split);
-  y.Read("ppo.eval.limit", c.train_eval.limit);
-  y.Read("ppo.eval.seeds", c.train_eval.seeds);
-  auto positive = [&](const char* key, double v) {
-    if (!(v > 0)) throw ConfigError(y.file(), std::string("ppo.") + key, "expected a positive number");
-  };
-  positive("learning_rate", p.learning_rate);
-  positive("n_steps", p.n_steps);
-  positive("batch_size", p.batch_size);
-  positive("epochs", p.epochs);
-  positive("n_envs", p.n_envs);
-  positive("checkpoint_every", p.checkpoint_every);
-  positive("threads", p.threads);
-  if (p.gamma <= 0 || p.gamma > 1) throw ConfigError(y.file(), "ppo.gamma", "expected a discount in (0, 1]");
-  if (p.imitation_coef < 0 || p.imitation_decay_steps < 0)
-    throw ConfigError(y.file(), p.imitation_coef < 0 ? "ppo.imitation_coef" : "ppo.imitation_decay_steps",
-                      "expected a number >= 0", "0 turns the imitation loss off (ROACH)");
+  ReadInt(y, "ppo.eval.limit", c.train_eval.limit, 1, kMaxRoutes, "routes");
+  if (y.Read("ppo.eval.seeds", c.train_eval.seeds)) CheckSeeds(y.file(), "ppo.eval.seeds", c.train_eval.seeds);
+  if (c.train_eval.split != "train" && c.train_eval.split != "test" && c.train_eval.split != "all")
+    throw ConfigError(y.file(), "ppo.eval.routes", "expected train, test or all, got '" + c.train_eval.split + "'");
   if (c.device != "cpu" && c.device != "cuda")
     throw ConfigError(y.file(), "ppo.device", "expected cpu or cuda, got '" + c.device + "'");
 }
@@ -276,9 +315,7 @@ void ReadPerception(YamlReader& y, PerceptionConfig& p) {
     if (f.is_relative()) f = fs::path(y.dir()) / f;
     *path = f.lexically_normal().string();
   }
-  y.Read("observation.heatmap_sigma_m", p.heatmap_sigma_m);
-  if (!(p.heatmap_sigma_m > 0))
-    throw ConfigError(y.file(), "observation.heatmap_sigma_m", "expected a positive std (m)", "e.g. 2.0");
+  ReadNumbers(y, "observation", {{"heatmap_sigma_m", &p.heatmap_sigma_m, 0, 100, "m", true}});
   // The localiser reads its own keys (LocalizerConfig::Read); each scalar keeps its YAML type.
   nlohmann::json loc = nlohmann::json::object();
   for (const std::string& key : y.Keys("observation.localization")) {
@@ -305,9 +342,17 @@ void ReadBev(YamlReader& y, EnvConfig& env) {
   const bool has_size = y.Read("bev.size", size), has_ppm = y.Read("bev.pixels_per_meter", ppm);
   if (!has_size && !has_ppm) return;
   if (size < 16 || size > 1024) throw ConfigError(y.file(), "bev.size", "expected 16..1024 px", "e.g. 192 or 96");
-  if (!(ppm > 0)) throw ConfigError(y.file(), "bev.pixels_per_meter", "expected a positive resolution (px/m)");
+  CheckRange(y.file(), "bev.pixels_per_meter", ppm, 0.1, 100, "px/m", false);
   env.bev = ScaledBevSpec(size, ppm);
   env.observation.width = env.observation.height = size;
+}
+
+// `name:` names the run's folder under runs/: one plain path component.
+void CheckRunName(const std::string& file, const std::string& name) {
+  if (name.empty() || name == "." || name == ".." || name.find_first_of("/\\") != std::string::npos ||
+      name.find('\0') != std::string::npos)
+    throw ConfigError(file, "name", "'" + name + "' is not a plain name (it names the folder runs/<name>/)",
+                      "use letters, digits, '-', '_' or '.', without '/' and not '..'");
 }
 
 }  // namespace
@@ -317,7 +362,7 @@ ExperimentConfig ReadExperimentConfig(YamlReader& y) {
   ExperimentConfig c;
   c.file = file;
   c.name = fs::path(file).stem().string();
-  y.Read("name", c.name);
+  if (y.Read("name", c.name)) CheckRunName(file, c.name);
   std::string network = "town01";
   std::string section;
   if (!y.Read("network", network) && y.Read("scenario.network", network)) section = "scenario";
@@ -340,8 +385,9 @@ ExperimentConfig ReadExperimentConfig(YamlReader& y) {
   ReadObservationSources(y, c.observation_given);
   for (const auto& [key, source] : c.observation_given) c.env.observation.sources[key] = source;
   ReadPerception(y, c.env.observation.perception);
-  y.Read("monitors.stop_zone_length", c.env.monitors.stop_zone_length);
-  y.Read("monitors.light_distance", c.env.monitors.light_distance);
+  ReadNumbers(y, "monitors",
+              {{"stop_zone_length", &c.env.monitors.stop_zone_length, 0, 100, "m", true},
+               {"light_distance", &c.env.monitors.light_distance, 0, 500, "m", true}});
   ReadBev(y, c.env);
   ReadPpo(y, c);
   y.Read("seeds", c.seeds);
@@ -374,23 +420,23 @@ ExperimentConfig LoadExperimentConfig(const std::string& file) {
 void ReadRange(YamlReader& y, const std::string& key, std::array<int, 2>& range) {
   std::vector<int> v;
   if (!y.Read(key, v)) return;
-  if (v.size() != 2 || v[0] < 0 || v[1] < v[0])
-    throw ConfigError(y.file(), key, "expected [min, max] with 0 <= min <= max", "e.g. " + key + ": [20, 80]");
+  if (v.size() != 2 || v[0] < 0 || v[1] < v[0] || v[1] > kMaxPopulation)
+    throw ConfigError(y.file(), key, "expected [min, max] with 0 <= min <= max <= " + std::to_string(kMaxPopulation),
+                      "e.g. " + key + ": [20, 80]");
   range = {v[0], v[1]};
 }
 
 void ReadPerturbation(YamlReader& y, const std::string& section, PerturbationConfig& p) {
   y.Read(section + ".enabled", p.enabled);
-  y.Read(section + ".probability", p.probability);
-  y.Read(section + ".steer_share", p.steer_share);
-  y.Read(section + ".cooldown", p.cooldown);
-  ReadRange(y, section + ".steer", p.steer_min, p.steer_max);
-  ReadRange(y, section + ".acc", p.acc_min, p.acc_max);
-  ReadRange(y, section + ".duration", p.duration_min, p.duration_max);
-  if (p.probability < 0 || p.probability > 1 || p.steer_share < 0 || p.steer_share > 1)
-    throw ConfigError(y.file(), section, "probability and steer_share must be in [0, 1]");
-  if (p.duration_max <= 0 || p.cooldown < 0)
-    throw ConfigError(y.file(), section + ".duration", "expected a positive duration and cooldown >= 0 (s)");
+  ReadNumbers(y, section,
+              {{"probability", &p.probability, 0, 1, "per tick"},
+               {"steer_share", &p.steer_share, 0, 1, ""},
+               {"cooldown", &p.cooldown, 0, 3600, "s"}});
+  ReadRange(y, section + ".steer", p.steer_min, p.steer_max, 1, "(steer action)");
+  ReadRange(y, section + ".acc", p.acc_min, p.acc_max, 2, "(acc action)");
+  ReadRange(y, section + ".duration", p.duration_min, p.duration_max, 60, "s");
+  if (p.duration_max <= 0)
+    throw ConfigError(y.file(), section + ".duration", "expected a positive maximum duration (s)");
 }
 
 }  // namespace sd

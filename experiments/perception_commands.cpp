@@ -213,7 +213,9 @@ void AddEvalPerceptionCommand(CLI::App& app, int* exit_status) {
       ->check(CLI::ExistingFile);
   epc->add_option("--data", ep->data_dir, "dataset folder")->required();
   epc->add_option("--split", ep->split, "val | train | all")->default_val("val");
-  epc->add_option("--max-frames", ep->max_frames, "evaluate this many frames, evenly spread (0 = all)")->default_val(0);
+  epc->add_option("--max-frames", ep->max_frames, "evaluate this many frames, evenly spread (0 = all)")
+      ->default_val(0)
+      ->check(CLI::Range(0, 100'000'000));
   epc->add_option("--batch-size", ep->batch_size, "frames per batch")->default_val(16)->check(CLI::PositiveNumber);
   epc->add_option("--threads", ep->threads, "LibTorch threads")->default_val(2)->check(CLI::PositiveNumber);
   epc->add_flag("--json", ep->json, "print one JSON object");

@@ -11,10 +11,21 @@
 
 namespace sd {
 namespace fs = std::filesystem;
+namespace {
+// A scalar of a routes file as text (an id, a split, an edge); ConfigError naming `key` otherwise.
+std::string RouteText(const YAML::Node& n, const std::string& file, const std::string& key) {
+  if (!n.IsScalar() || n.Scalar().empty())
+    throw ConfigError(file, key,
+                      std::string("expected a name, got ") + (n.IsSequence() ? "a list"
+                                                              : n.IsMap()    ? "a mapping"
+                                                                             : "nothing"));
+  return n.Scalar();
+}
+}  // namespace
 
 std::vector<RouteSpec> ReadRouteFile(const std::string& file) {
-  if (!fs::exists(file))
-    throw ConfigError(file, "routes", "route file not found",
+  if (!fs::is_regular_file(file))
+    throw ConfigError(file, "routes", fs::exists(file) ? "route file is not a file" : "route file not found",
                       "give routes_file, or random_routes: {count, min_length, max_length, seed}");
   YAML::Node root;
   try {
@@ -22,18 +33,23 @@ std::vector<RouteSpec> ReadRouteFile(const std::string& file) {
   } catch (const YAML::Exception& e) {
     throw ConfigError(file, "line " + std::to_string(e.mark.line + 1), "not valid YAML: " + e.msg);
   }
-  if (!root["routes"] || !root["routes"].IsSequence())
-    throw ConfigError(file, "routes", "expected a list 'routes:' of {id, split, edges}");
+  if (!root.IsMap() || !root["routes"] || !root["routes"].IsSequence())
+    throw ConfigError(file, "routes", "expected a mapping with a list 'routes:' of {id, split, edges}",
+                      "see networks/town01/routes.yaml");
   std::vector<RouteSpec> out;
   int k = 0;
   for (const auto& r : root["routes"]) {
-    RouteSpec s;
     const std::string where = "routes[" + std::to_string(k++) + "]";
-    if (!r["id"] || !r["edges"] || !r["edges"].IsSequence())
+    if (!r.IsMap() || !r["id"] || !r["edges"] || !r["edges"].IsSequence())
       throw ConfigError(file, where, "each route needs 'id' and a list 'edges'");
-    s.id = r["id"].as<std::string>();
-    s.split = r["split"] ? r["split"].as<std::string>() : "test";
-    for (const auto& e : r["edges"]) s.edges.push_back(e.as<std::string>());
+    RouteSpec s;
+    s.id = RouteText(r["id"], file, where + ".id");
+    s.split = r["split"] ? RouteText(r["split"], file, where + ".split") : "test";
+    if (s.split != "train" && s.split != "test")
+      throw ConfigError(file, where + ".split", "expected train or test, got '" + s.split + "'");
+    for (const auto& e : r["edges"]) s.edges.push_back(RouteText(e, file, where + ".edges"));
+    for (const RouteSpec& other : out)
+      if (other.id == s.id) throw ConfigError(file, where + ".id", "route id '" + s.id + "' is given twice");
     out.push_back(std::move(s));
   }
   return out;

@@ -14,11 +14,41 @@ std::vector<std::string> Split(const std::string& path) {
   while (std::getline(ss, p, '.')) parts.push_back(p);
   return parts;
 }
+
+std::string KindOf(const YAML::Node& n) {
+  if (n.IsNull()) return "~ (null)";
+  if (n.IsSequence()) return "a list";
+  if (n.IsMap()) return "a mapping";
+  return "'" + n.Scalar() + "'";
+}
+
+// yaml-cpp keeps every pair of a mapping but finds the first: a key given twice would
+// silently lose its second value.
+void RejectDuplicateKeys(const YAML::Node& node, const std::string& prefix, const std::string& file) {
+  if (node.IsSequence())
+    for (const auto& item : node) RejectDuplicateKeys(item, prefix, file);
+  if (!node.IsMap()) return;
+  std::vector<std::pair<std::string, int>> seen;  // key, line (1-based)
+  for (const auto& kv : node) {
+    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "?";
+    const std::string path = prefix.empty() ? key : prefix + "." + key;
+    const int line = kv.first.Mark().line + 1;
+    for (const auto& [k, first_line] : seen)
+      if (k == key)
+        throw ConfigError(file, path,
+                          "given twice (lines " + std::to_string(first_line) + " and " + std::to_string(line) + ")",
+                          "keep one of them");
+    seen.emplace_back(key, line);
+    RejectDuplicateKeys(kv.second, path, file);
+  }
+}
 }  // namespace
 
 YamlReader::YamlReader(const std::string& file) : file_(file) {
   if (!std::filesystem::exists(file))
     throw ConfigError(file, "", "config file not found", "check the path given to --config");
+  if (std::filesystem::is_directory(file))
+    throw ConfigError(file, "", "is a folder, not a YAML config file", "give the path of a .yaml file");
   try {
     root_ = YAML::LoadFile(file);
   } catch (const YAML::Exception& e) {
@@ -26,13 +56,17 @@ YamlReader::YamlReader(const std::string& file) : file_(file) {
   }
   if (!root_.IsMap() && !root_.IsNull())
     throw ConfigError(file, "", "the config must be a YAML mapping of keys to values");
+  RejectDuplicateKeys(root_, "", file);
 }
 
-YamlReader::YamlReader(const YAML::Node& root, std::string file) : file_(std::move(file)), root_(root) {}
+YamlReader::YamlReader(const YAML::Node& root, std::string file) : file_(std::move(file)), root_(root) {
+  RejectDuplicateKeys(root_, "", file_);
+}
 
 std::string YamlReader::dir() const { return std::filesystem::absolute(file_).parent_path().string(); }
 
 YAML::Node YamlReader::Find(const std::string& path) const {
+  asked_.insert(path);
   YAML::Node node = YAML::Clone(root_);
   for (const std::string& part : Split(path)) {
     if (!node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
@@ -51,10 +85,11 @@ bool YamlReader::Has(const std::string& path) const {
 template <class T>
 bool YamlReader::ReadScalar(const std::string& path, T& value, const char* expected) {
   const YAML::Node n = Find(path);
-  if (!n.IsDefined() || n.IsNull()) return false;
+  if (!n.IsDefined()) return false;
   used_.insert(path);
   if (!n.IsScalar())
-    throw ConfigError(file_, path, std::string("expected ") + expected + ", got a " + (n.IsMap() ? "mapping" : "list"));
+    throw ConfigError(file_, path, std::string("expected ") + expected + ", got " + KindOf(n),
+                      "give a value or remove the key for its default");
   try {
     value = n.as<T>();
   } catch (const YAML::Exception&) {
@@ -70,8 +105,9 @@ bool YamlReader::Read(const std::string& path, std::string& v) { return ReadScal
 
 bool YamlReader::Read(const std::string& path, std::vector<std::string>& v) {
   const YAML::Node n = Find(path);
-  if (!n.IsDefined() || n.IsNull()) return false;
+  if (!n.IsDefined()) return false;
   used_.insert(path);
+  if (n.IsNull()) throw ConfigError(file_, path, "expected a value or a list, got ~ (null)", "remove the key");
   if (n.IsScalar()) {
     v = {n.Scalar()};
     return true;
@@ -87,8 +123,9 @@ bool YamlReader::Read(const std::string& path, std::vector<std::string>& v) {
 
 bool YamlReader::Read(const std::string& path, std::vector<int>& v) {
   const YAML::Node n = Find(path);
-  if (!n.IsDefined() || n.IsNull()) return false;
+  if (!n.IsDefined()) return false;
   used_.insert(path);
+  if (n.IsNull()) throw ConfigError(file_, path, "expected a list of integers, got ~ (null)", "remove the key");
   try {
     if (n.IsScalar()) {
       v = {n.as<int>()};
@@ -128,9 +165,16 @@ void YamlReader::CollectLeaves(const YAML::Node& node, const std::string& prefix
 void YamlReader::RejectUnused() const {
   std::vector<std::string> leaves;
   CollectLeaves(root_, "", leaves);
-  if (!leaves.empty())
-    throw ConfigError(file_, leaves.front(), "unknown config key",
-                      "remove it or check its spelling against experiments/configs/README.md");
+  if (!leaves.empty()) RejectLeaf(leaves.front());
+}
+
+void YamlReader::RejectLeaf(const std::string& leaf) const {
+  const auto under = asked_.lower_bound(leaf + ".");
+  if (under != asked_.end() && under->rfind(leaf + ".", 0) == 0)  // a section, given no mapping
+    throw ConfigError(file_, leaf, "expected a mapping of keys to values (a section), got " + KindOf(Find(leaf)),
+                      "e.g. " + *under + ": ...");
+  throw ConfigError(file_, leaf, "unknown config key",
+                    "remove it or check its spelling against experiments/configs/README.md");
 }
 
 }  // namespace sd

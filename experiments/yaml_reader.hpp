@@ -1,6 +1,8 @@
 // YamlReader: typed, path-addressed reads from one YAML config file that remember which
 // keys were read, so the assembled config can reject every key that no part used
-// (naming it). Errors are ConfigError with the file, the key and what was expected.
+// (naming it). Errors are ConfigError with the file, the key and what was expected: a key
+// given twice in one mapping, `~` or a list where a value goes, a value or a list where a
+// section goes, are refused by name.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -13,7 +15,7 @@ namespace sd {
 
 class YamlReader {
  public:
-  // Parses `file`; ConfigError when missing or not YAML.
+  // Parses `file`; ConfigError when missing, a folder, not YAML or with a key given twice.
   explicit YamlReader(const std::string& file);
   YamlReader(const YAML::Node& root, std::string file);
 
@@ -41,10 +43,13 @@ class YamlReader {
   template <class T>
   bool ReadScalar(const std::string& path, T& value, const char* expected);
   void CollectLeaves(const YAML::Node& node, const std::string& prefix, std::vector<std::string>& out) const;
+  // What an unread leaf is: "unknown config key", or a section given a value (asked_ under it).
+  void RejectLeaf(const std::string& leaf) const;
 
   std::string file_;
   YAML::Node root_;
   std::set<std::string> used_;
+  mutable std::set<std::string> asked_;  // every path looked up (sections: their keys' prefix)
 };
 
 }  // namespace sd

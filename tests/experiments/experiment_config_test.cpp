@@ -3,18 +3,21 @@
 #include "experiments/experiment_config.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <array>
 #include <filesystem>
 #include <fstream>
 
 #include "core/config_error.hpp"
+#include "experiments/yaml_reader.hpp"
 
 namespace sd {
 namespace {
 namespace fs = std::filesystem;
 
 fs::path WriteConfig(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "sumodrive_config_test";
+  static const fs::path dir = fs::temp_directory_path() / ("sumodrive_config_test_" + std::to_string(getpid()));
   fs::create_directories(dir);
   const fs::path f = dir / name;
   std::ofstream(f) << text;
@@ -86,7 +89,7 @@ TEST(ExperimentConfig, BadValuesAreNamed) {
   };
   EXPECT_EQ(error_of("network: town01\ntraffic: {backend: carla}\n"), "traffic.backend");
   EXPECT_EQ(error_of("network: town01\ntraffic: {signal_mode: disco}\n"), "traffic.signal_mode");
-  EXPECT_EQ(error_of("network: town01\nego: {mass: -3}\n"), "ego");
+  EXPECT_EQ(error_of("network: town01\nego: {mass: -3}\n"), "ego.mass");
   EXPECT_EQ(error_of("network: town01\nexpect: {happiness: {min: 1}}\n"), "expect.happiness");
   EXPECT_EQ(error_of("network: town01\nseeds: []\n"), "seeds");
   EXPECT_EQ(error_of("network: town01\nautopilot: {time_gapp: 1}\n"), "autopilot.time_gapp");
@@ -126,6 +129,125 @@ TEST(ExperimentConfig, ObservationSourcesAreCheckedWhereTheyAreRead) {
   EXPECT_EQ(c.env.observation.source(ChannelKey::StopZone), SourceKind::MeasurementBinary);
   EXPECT_EQ(c.env.observation.source(ChannelKey::Route), SourceKind::Heatmap);
   EXPECT_EQ(c.env.observation.source(ChannelKey::Road), SourceKind::Gt);
+}
+
+}  // namespace
+}  // namespace sd
+
+namespace sd {
+namespace {
+
+// The key and the whole message of the error a config gets ("accepted" when none).
+std::pair<std::string, std::string> Refusal(const std::string& text) {
+  try {
+    LoadExperimentConfig(WriteConfig("refused.yaml", text).string());
+  } catch (const ConfigError& e) {
+    return {e.key(), std::string(e.what())};
+  }
+  return {"accepted", ""};
+}
+
+// Every number is finite and in its documented range; the message gives the range with its unit.
+TEST(ExperimentConfig, EveryNumberIsBoundedWithItsUnit) {
+  const std::vector<std::array<std::string, 3>> cases = {
+      {"bev: {pixels_per_meter: 1e9}", "bev.pixels_per_meter", "px/m"},
+      {"ego: {mass: 1e9}", "ego.mass", "kg"},
+      {"ego: {max_steer_deg: 90}", "ego.max_steer_deg", "deg"},
+      {"ego: {substeps: 0}", "ego.substeps", "sub-steps"},
+      {"ego: {cg_to_front: 3, wheelbase: 2.7}", "ego.cg_to_front", "wheelbase"},
+      {"traffic: {cycle_scale: 1e6}", "traffic.cycle_scale", "(0, 100]"},
+      {"traffic: {vehicles: 2000000000}", "traffic.vehicles", "vehicles"},
+      {"traffic: {pedestrians: -1}", "traffic.pedestrians", "pedestrians"},
+      {"traffic: {sense_radius: 1e7}", "traffic.sense_radius", "m"},
+      {"sensors: {gyro_std: -1}", "sensors.gyro_std", "rad/s"},
+      {"autopilot: {max_speed: 1000}", "autopilot.max_speed", "m/s"},
+      {"autopilot: {perturbation: {probability: 2}}", "autopilot.perturbation.probability", "[0, 1]"},
+      {"autopilot: {perturbation: {duration: [0.5, 1e4]}}", "autopilot.perturbation.duration", "s"},
+      {"monitors: {light_distance: -1}", "monitors.light_distance", "m"},
+      {"observation: {heatmap_sigma_m: 0}", "observation.heatmap_sigma_m", "m"},
+      {"random_routes: {count: 2, min_length: .nan}", "random_routes.min_length", "m"},
+      {"ppo: {gae_lambda: 2}", "ppo.gae_lambda", "[0, 1]"},
+      {"ppo: {n_envs: 100000}", "ppo.n_envs", "worker processes"},
+      {"ppo: {total_steps: 1e30}", "ppo.total_steps", "env steps"},
+      {"ppo: {seed: -1}", "ppo.seed", "[0,"},
+      {"ppo: {vehicles: [0, 2000000]}", "ppo.vehicles", "<= 100000"},
+      {"ppo: {eval: {limit: 0}}", "ppo.eval.limit", "routes"},
+  };
+  for (const auto& [yaml, key, unit] : cases) {
+    const auto [got_key, message] = Refusal("network: town01\n" + yaml + "\n");
+    EXPECT_EQ(got_key, key) << yaml;
+    EXPECT_NE(message.find(unit), std::string::npos) << yaml << " -> " << message;
+  }
+  // The documented ranges include the defaults and the shipped values.
+  EXPECT_EQ(Refusal("network: town01\nbev: {size: 96, pixels_per_meter: 2.5}\nego: {mass: 1500}\n").first, "accepted");
+}
+
+// A list or ~ where a value or a section goes says what was expected, not "unknown key".
+TEST(ExperimentConfig, WrongShapesSayWhatWasExpected) {
+  const std::vector<std::array<std::string, 3>> cases = {
+      {"traffic: [1, 2]", "traffic", "expected a mapping"},
+      {"traffic: ~", "traffic", "expected a mapping"},
+      {"traffic: 5", "traffic", "expected a mapping"},
+      {"traffic: {vehicles: ~}", "traffic.vehicles", "expected an integer, got ~"},
+      {"ego: {mass: [1, 2]}", "ego.mass", "expected a number, got a list"},
+      {"seeds: ~", "seeds", "expected a list of integers"},
+  };
+  for (const auto& [yaml, key, expected] : cases) {
+    const auto [got_key, message] = Refusal("network: town01\n" + yaml + "\n");
+    EXPECT_EQ(got_key, key) << yaml;
+    EXPECT_NE(message.find(expected), std::string::npos) << yaml << " -> " << message;
+  }
+}
+
+// yaml-cpp would keep the first of two equal keys: refused, naming both lines.
+TEST(ExperimentConfig, KeyGivenTwiceIsRefusedNamingBothLines) {
+  const auto [key, message] = Refusal("network: town01\ntraffic:\n  vehicles: 3\n  vehicles: 5\n");
+  EXPECT_EQ(key, "traffic.vehicles");
+  EXPECT_NE(message.find("lines 3 and 4"), std::string::npos) << message;
+  EXPECT_EQ(Refusal("network: town01\nname: a\nname: b\n").first, "name");
+}
+
+TEST(ExperimentConfig, EmptyRouteListAndZeroLimitAreRefused) {
+  EXPECT_EQ(Refusal("network: town01\nroutes: []\n").first, "routes");
+  EXPECT_EQ(Refusal("network: town01\nroute_limit: 0\n").first, "route_limit");
+  EXPECT_EQ(Refusal("network: town01\nscenario: {routes: [], network: town01}\n").first, "scenario.routes");
+  EXPECT_EQ(Refusal("network: town01\nroute_limit: 1\n").first, "accepted");
+}
+
+TEST(ExperimentConfig, NetworkThatIsAFolderIsRefused) {
+  const auto [key, message] = Refusal(std::string("network: ") + SD_SOURCE_DIR + "/networks/town01\n");
+  EXPECT_EQ(key, "network");
+  EXPECT_NE(message.find("folder"), std::string::npos) << message;
+}
+
+// `name:` names runs/<name>/: a path that would leave runs/ is refused.
+TEST(ExperimentConfig, RunNameCannotLeaveTheRunsFolder) {
+  EXPECT_EQ(Refusal("network: town01\nname: ../../x\n").first, "name");
+  EXPECT_EQ(Refusal("network: town01\nname: a/b\n").first, "name");
+  EXPECT_EQ(Refusal("network: town01\nname: '..'\n").first, "name");
+  EXPECT_EQ(Refusal("network: town01\nname: smoke-v2.1_x\n").first, "accepted");
+}
+
+}  // namespace
+}  // namespace sd
+
+namespace sd {
+namespace {
+
+// The ranges admit every shipped study (collect.yaml has a section of its own, read by collect).
+TEST(ExperimentConfig, ShippedConfigsAreInRange) {
+  int read = 0;
+  for (const auto& f : fs::directory_iterator(fs::path(SD_SOURCE_DIR) / "experiments/configs")) {
+    const std::string name = f.path().filename().string();
+    if (f.path().extension() != ".yaml" || name.rfind("perception_", 0) == 0) continue;
+    YamlReader y(f.path().string());
+    EXPECT_NO_THROW(ReadExperimentConfig(y)) << name;
+    if (name != "collect.yaml") {
+      EXPECT_NO_THROW(y.RejectUnused()) << name;
+    }
+    ++read;
+  }
+  EXPECT_GE(read, 10);
 }
 
 }  // namespace
