@@ -114,6 +114,43 @@ bool AwaitListening(SumoServer& s, int* status) {
   return true;
 }
 
+// Socket inodes of the listeners on `port` (/proc/net/tcp and tcp6).
+std::vector<unsigned long> ListenerInodes(int port) {
+  std::vector<unsigned long> out;
+  for (const char* path : {"/proc/net/tcp", "/proc/net/tcp6"}) {
+    std::ifstream in(path);
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      unsigned local_port = 0, state = 0;
+      unsigned long inode = 0;
+      if (std::sscanf(line.c_str(), "%*d: %*[0-9A-Fa-f]:%x %*s %x %*s %*s %*s %*d %*d %lu", &local_port, &state,
+                      &inode) == 3 &&
+          static_cast<int>(local_port) == port && state == 0x0A)
+        out.push_back(inode);
+    }
+  }
+  return out;
+}
+
+// True when every listener on `port` is a socket of process `pid` (not another process that
+// took the port between FreePort and SUMO's bind).
+bool ListenersBelongTo(int port, pid_t pid) {
+  const std::vector<unsigned long> inodes = ListenerInodes(port);
+  if (inodes.empty()) return false;
+  std::error_code ec;
+  for (unsigned long inode : inodes) {
+    const std::string want = "socket:[" + std::to_string(inode) + "]";
+    bool found = false;
+    for (const auto& fd : fs::directory_iterator("/proc/" + std::to_string(pid) + "/fd", ec)) {
+      std::error_code ec2;
+      found = found || fs::read_symlink(fd.path(), ec2).string() == want;
+    }
+    if (!found) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::vector<std::string> ListeningAddresses(int port) {
@@ -164,6 +201,13 @@ SumoServer StartSumoServer(const std::vector<std::string>& args) {
       std::remove(s.log_file.c_str());
       if (attempt < 2 && log.find("Unable to create listening socket") != std::string::npos) continue;  // port taken
       throw RuntimeFailure("libtraci backend: the sumo server exited before listening (is 'sumo' on PATH?)" + log);
+    }
+    if (!ListenersBelongTo(s.port, s.pid)) {
+      Kill(s);
+      std::remove(s.log_file.c_str());
+      if (attempt < 2) continue;  // another process took the port first
+      throw RuntimeFailure("libtraci backend: another process listens on the sumo server's port " +
+                           std::to_string(s.port) + " (three times)");
     }
     const std::vector<std::string> where = ListeningAddresses(s.port);
     for (const std::string& a : where) {
