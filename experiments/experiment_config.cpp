@@ -64,16 +64,6 @@ std::string Num(double v) {
   return buf;
 }
 
-// ConfigError naming `file` and `key` unless `v` is finite and in the range.
-void CheckRange(const std::string& file, const std::string& key, double v, double lo, double hi, const char* unit,
-                bool open_lo) {
-  const bool in = std::isfinite(v) && (open_lo ? v > lo : v >= lo) && v <= hi;
-  if (in) return;
-  const std::string range = (open_lo ? "(" : "[") + Num(lo) + ", " + Num(hi) + "]" + (*unit ? " " : "") + unit;
-  throw ConfigError(file, key, "expected a number in " + range + ", got " + Num(v),
-                    "see the key table in experiments/configs/README.md");
-}
-
 // Reads `section.key` into each number that the config gives; each finite and in its range.
 void ReadNumbers(YamlReader& y, const std::string& section, std::initializer_list<Bounded> keys) {
   for (const Bounded& b : keys) {
@@ -408,6 +398,15 @@ void CheckSeeds(const std::string& file, const std::string& key, const std::vect
   const auto twice = std::adjacent_find(sorted.begin(), sorted.end());
   if (twice != sorted.end())
     throw ConfigError(file, key, "seed " + std::to_string(*twice) + " is given twice", "list each seed once");
+}
+
+void CheckRange(const std::string& file, const std::string& key, double v, double lo, double hi, const char* unit,
+                bool open_lo) {
+  const bool in = std::isfinite(v) && (open_lo ? v > lo : v >= lo) && v <= hi;
+  if (in) return;
+  const std::string range = (open_lo ? "(" : "[") + Num(lo) + ", " + Num(hi) + "]" + (*unit ? " " : "") + unit;
+  throw ConfigError(file, key, "expected a number in " + range + ", got " + Num(v),
+                    "see the key table in experiments/configs/README.md");
 }
 
 ExperimentConfig LoadExperimentConfig(const std::string& file) {

@@ -66,6 +66,10 @@ std::string NetworksDir();
 std::string ResolveNetwork(const std::string& value, const std::string& base_dir, const std::string& config_file);
 
 ExperimentConfig LoadExperimentConfig(const std::string& file);
+// ConfigError naming `file` and `key` unless `v` is finite and in [lo, hi] ((lo, hi] when
+// `open_lo`); the message gives the range with its `unit` (SI).
+void CheckRange(const std::string& file, const std::string& key, double v, double lo, double hi, const char* unit,
+                bool open_lo = false);
 // ConfigError naming `file` (or a flag) and `key` unless `seeds` has at least one seed and
 // none twice (a repeated seed would silently run once).
 void CheckSeeds(const std::string& file, const std::string& key, const std::vector<int>& seeds);

@@ -7,11 +7,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <sstream>
 
 #include "core/config_error.hpp"
 #include "experiments/data_dir.hpp"
+#include "experiments/experiment_config.hpp"
 #include "experiments/yaml_json.hpp"
 #include "experiments/yaml_reader.hpp"
 #include "perception/camera_rig_json.hpp"
@@ -49,36 +51,46 @@ std::string ReadText(const std::string& file) {
   return ss.str();
 }
 
+// train.*: each number finite and in its documented range (experiments/configs/README.md).
+void ReadTrainNumbers(YamlReader& y, PerceptionTrainConfig& c) {
+  auto number = [&](const char* key, double& v, double lo, double hi, const char* unit, bool open_lo = false) {
+    if (y.Read(std::string("train.") + key, v))
+      CheckRange(y.file(), std::string("train.") + key, v, lo, hi, unit, open_lo);
+  };
+  auto integer = [&](const char* key, int& v, double lo, double hi, const char* unit) {
+    if (y.Read(std::string("train.") + key, v)) CheckRange(y.file(), std::string("train.") + key, v, lo, hi, unit);
+  };
+  integer("epochs", c.epochs, 0, 1e6, "epochs");
+  integer("batch_size", c.batch_size, 1, 4096, "frames");
+  number("lr", c.lr, 0, 1, "", true);
+  number("pct_start", c.pct_start, 0, 1, "", true);
+  number("div_factor", c.div_factor, 1, 1e6, "");
+  number("final_div_factor", c.final_div_factor, 1, 1e9, "");
+  number("weight_decay", c.weight_decay, 0, 1, "");
+  number("grad_clip", c.grad_clip, 0, 1e6, "(0 = off)");
+  int max_steps = 0, seed = static_cast<int>(c.seed);
+  integer("max_steps", max_steps, 0, 1e9, "steps (0 = epochs x batches)");
+  c.max_steps = max_steps;
+  number("time_budget_s", c.time_budget_s, 0, 1e8, "s (0 = none)");
+  integer("threads", c.threads, 1, 1024, "threads");
+  integer("seed", seed, 0, std::numeric_limits<int>::max(), "");
+  c.seed = static_cast<std::uint64_t>(seed);
+  integer("frame_stride", c.frame_stride, 1, 1e6, "frames");
+  integer("eval_every_steps", c.eval_every_steps, 0, 1e9, "steps (0 = only at the end)");
+  integer("eval_frames", c.eval_frames, 0, 1e9, "frames (0 = all)");
+  number("checkpoint_every_s", c.checkpoint_every_s, 0, 1e6, "s", true);
+}
+
 PerceptionTrainConfig ReadTrainConfig(YamlReader& y) {
   PerceptionTrainConfig c;
-  y.Read("train.epochs", c.epochs);
-  y.Read("train.batch_size", c.batch_size);
-  y.Read("train.lr", c.lr);
   y.Read("train.schedule", c.schedule);
-  y.Read("train.pct_start", c.pct_start);
-  y.Read("train.div_factor", c.div_factor);
-  y.Read("train.final_div_factor", c.final_div_factor);
-  y.Read("train.weight_decay", c.weight_decay);
-  y.Read("train.grad_clip", c.grad_clip);
-  int max_steps = 0, seed = 0;
-  y.Read("train.max_steps", max_steps);
-  c.max_steps = max_steps;
-  y.Read("train.time_budget_s", c.time_budget_s);
-  y.Read("train.threads", c.threads);
-  if (y.Read("train.seed", seed)) c.seed = static_cast<std::uint64_t>(seed);
-  y.Read("train.frame_stride", c.frame_stride);
-  y.Read("train.eval_every_steps", c.eval_every_steps);
-  y.Read("train.eval_frames", c.eval_frames);
-  y.Read("train.checkpoint_every_s", c.checkpoint_every_s);
+  ReadTrainNumbers(y, c);
   y.Read("train.device", c.device);
   if (y.Read("train.init_from", c.init_from) && !c.init_from.empty() && fs::path(c.init_from).is_relative() &&
       !fs::exists(c.init_from))
     c.init_from = (fs::path(y.dir()) / c.init_from).string();
   if (c.schedule != "onecycle" && c.schedule != "constant")
     throw ConfigError(y.file(), "train.schedule", "unknown schedule '" + c.schedule + "'", "use onecycle or constant");
-  if (c.batch_size < 1) throw ConfigError(y.file(), "train.batch_size", "must be at least 1");
-  if (c.lr <= 0) throw ConfigError(y.file(), "train.lr", "must be positive");
-  if (c.frame_stride < 1) throw ConfigError(y.file(), "train.frame_stride", "must be at least 1");
   if (c.epochs < 1 && c.max_steps <= 0) throw ConfigError(y.file(), "train.epochs", "must be at least 1");
   return c;
 }

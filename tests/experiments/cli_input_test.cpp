@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <array>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -67,6 +70,27 @@ TEST(CliInput, BatchRefusesSilentlyWrongConfigs) {
 TEST(CliInput, BatchRefusesDuplicateKeysAndAbsurdNumbers) {
   ExpectBatchRefuses("numbers", {{"network: town01\ntraffic: {vehicles: 3}\ntraffic: {vehicles: 4}\n", "traffic"},
                                  {"network: town01\nbev: {pixels_per_meter: 1e9}\n", "bev.pixels_per_meter"}});
+}
+
+// train-perception's train.* numbers are bounded like the experiment's (here on the shipped
+// BEV config with one value changed).
+TEST(CliInput, TrainPerceptionRefusesOutOfRangeNumbers) {
+  const fs::path d = RunDir("train_perception");
+  std::ifstream in(kSource + "/experiments/configs/perception_bev.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string shipped = text.str();
+  for (const auto& [from, to, key] : std::vector<std::array<std::string, 3>>{
+           {"lr: 2.0e-3", "lr: .nan", "train.lr"}, {"batch_size: 8", "batch_size: 0", "train.batch_size"}}) {
+    std::string yaml = shipped;
+    ASSERT_NE(yaml.find(from), std::string::npos) << from;
+    yaml.replace(yaml.find(from), from.size(), to);
+    const fs::path cfg = Write(d / "bev.yaml", yaml);
+    ExpectRefused(Sumodrive("train-perception --model bev --config " + cfg.string() + " --data " + d.string() +
+                            " --out " + (d / "out").string()),
+                  key);
+  }
+  fs::remove_all(d);
 }
 
 }  // namespace
