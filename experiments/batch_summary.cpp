@@ -24,7 +24,9 @@ using nlohmann::json;
 namespace {
 
 std::string GitRevision() {
-  std::string cmd = std::string("git -C '") + SD_SOURCE_DIR + "' describe --always --dirty 2>/dev/null";
+  // --no-optional-locks: reading the revision never takes the source tree's index.lock.
+  std::string cmd =
+      std::string("git --no-optional-locks -C '") + SD_SOURCE_DIR + "' describe --always --dirty 2>/dev/null";
   std::FILE* p = popen(cmd.c_str(), "r");
   if (!p) return "unknown";
   char buf[64] = {0};
@@ -47,6 +49,52 @@ double Metric(const EpisodeResult& r, const std::string& m) {
   if (m == "driving_score") return r.score.driving_score;
   if (m == "route_completion") return r.score.route_completion;
   return r.score.infraction_score;
+}
+
+double Ratio(double num, double den) { return den > 0 ? num / den : 0.0; }
+
+// The traffic-light metrics over the episodes that recorded them (sums, then rates from the
+// sums: runs per km driven and per signal passed, overshoot over every stop at red, the
+// classifier's precision/recall/F1 from its summed confusion counts); null when none did.
+json AggregateSignals(const std::vector<EpisodeResult>& eps) {
+  json sum = json::object();
+  int n = 0;
+  double overshoot_sum = 0, overshoot_max = 0;
+  long tp = 0, fp = 0, fn = 0;
+  bool classifier = false;
+  for (const auto& e : eps) {
+    if (e.signals.is_null()) continue;
+    ++n;
+    for (const char* k : {"distance_m", "signals_passed", "red_runs", "stops_at_red", "stopped_at_red_s",
+                          "dilemma_events", "dilemma_stopped", "dilemma_cleared", "dilemma_ran_red"})
+      sum[k] = sum.value(k, 0.0) + e.signals.at(k).get<double>();
+    overshoot_sum += e.signals.at("overshoot_mean_m").get<double>() * e.signals.at("stops_at_red").get<double>();
+    overshoot_max = std::max(overshoot_max, e.signals.at("overshoot_max_m").get<double>());
+    if (!e.signals.contains("classifier")) continue;
+    classifier = true;
+    tp += e.signals["classifier"].at("tp").get<long>();
+    fp += e.signals["classifier"].at("fp").get<long>();
+    fn += e.signals["classifier"].at("fn").get<long>();
+  }
+  if (n == 0) return nullptr;
+  const double runs = sum["red_runs"].get<double>();
+  json a = {{"red_runs_per_km", Ratio(runs, sum["distance_m"].get<double>() / 1000.0)},
+            {"red_runs_per_signal", Ratio(runs, sum["signals_passed"].get<double>())},
+            {"signals_passed", sum["signals_passed"]},
+            {"overshoot_mean_m", Ratio(overshoot_sum, sum["stops_at_red"].get<double>())},
+            {"overshoot_max_m", overshoot_max},
+            {"stopped_at_red_s_per_episode", sum["stopped_at_red_s"].get<double>() / n},
+            {"dilemma_events", sum["dilemma_events"]},
+            {"dilemma_stopped", sum["dilemma_stopped"]},
+            {"dilemma_cleared", sum["dilemma_cleared"]},
+            {"dilemma_ran_red", sum["dilemma_ran_red"]}};
+  if (classifier) {
+    const double p = Ratio(tp, tp + fp), r = Ratio(tp, tp + fn);
+    a["classifier_precision"] = p;
+    a["classifier_recall"] = r;
+    a["classifier_f1"] = Ratio(2 * p * r, p + r);
+  }
+  return a;
 }
 
 json AggregateEpisodes(const std::vector<EpisodeResult>& eps, json* per_seed) {
@@ -79,6 +127,8 @@ json AggregateEpisodes(const std::vector<EpisodeResult>& eps, json* per_seed) {
   const auto crashed =
       std::count_if(eps.begin(), eps.end(), [](const EpisodeResult& e) { return e.crash_signal != 0; });
   if (crashed > 0) agg["crashed"] = crashed;  // scored 0 in every mean above
+  json signals = AggregateSignals(eps);
+  if (!signals.is_null()) agg["signals"] = signals;
   return agg;
 }
 
@@ -98,6 +148,19 @@ std::string CrashedMarkdown(const json& episodes) {
   return md.str();
 }
 
+// The traffic-light metrics of the aggregate, one line each ("" when none were recorded).
+std::string SignalsMarkdown(const json& aggregate) {
+  if (!aggregate.contains("signals")) return "";
+  std::ostringstream md;
+  md << "\n| traffic lights | value |\n|---|---|\n";
+  for (const auto& [k, v] : aggregate["signals"].items()) {
+    char buf[128];
+    std::snprintf(buf, sizeof(buf), "| %s | %.4g |\n", k.c_str(), v.get<double>());
+    md << buf;
+  }
+  return md.str();
+}
+
 std::string Markdown(const json& summary) {
   std::ostringstream md;
   char buf[256];
@@ -112,6 +175,7 @@ std::string Markdown(const json& summary) {
     std::snprintf(buf, sizeof(buf), "| %s | %.3f | %.3f |\n", m, a[m]["mean"].get<double>(), a[m]["std"].get<double>());
     md << buf;
   }
+  md << SignalsMarkdown(a);
   md << "\n| route | seed | DS | RC | IS | end | infractions | sim s |\n|---|---|---|---|---|---|---|---|\n";
   for (const json& e : summary["episodes"]) {
     if (e.contains("crash")) continue;  // listed apart below

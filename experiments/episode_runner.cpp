@@ -2,9 +2,30 @@
 
 #include <chrono>
 
+#include "core/channel_key.hpp"
 #include "experiments/stop_signal.hpp"
 
 namespace sd {
+namespace {
+
+// The first BEV plane of the stop_zone channel when the stop classifier feeds it
+// (predicted_binary: every plane all 255 when it says "affected by a red light"), else -1.
+int PredictedStopPlane(const ObservationConfig& o) {
+  int plane = 0;
+  for (ChannelKey key : AllChannelKeys()) {
+    if (key == ChannelKey::StopZone) return o.source(key) == SourceKind::PredictedBinary ? plane : -1;
+    plane += SourcePlanes(key, o.source(key));
+  }
+  return -1;
+}
+
+SignalMetricsConfig SignalConfig(const EnvConfig& c) {
+  SignalMetricsConfig s;
+  s.yellow_scale = c.traffic.yellow_scale;
+  return s;
+}
+
+}  // namespace
 
 EpisodeResult RunAutopilotEpisode(DrivingEnv& env, const AutopilotConfig& autopilot_config, const Route& route,
                                   int seed, const std::function<void(const DrivingEnv&, const Autopilot&)>& on_tick) {
@@ -22,12 +43,22 @@ EpisodeResult RunEpisode(DrivingEnv& env, Agent& autopilot, const Route& route, 
   EpisodeResult r;
   r.route = route.name;
   r.seed = seed;
+  SignalMetrics signals(env.map(), SignalConfig(env.config()));
+  signals.Reset(route, env.world());
+  const int stop_plane = PredictedStopPlane(env.config().observation);
   while (true) {
     const StepResult step = env.Step(autopilot.Act(env));
     ++r.steps;
+    signals.Update(env.world(), env.monitor(), step.info.events);
+    if (stop_plane >= 0) {
+      const Observation& o = env.observation();
+      signals.AddClassifierTick(o.bev[static_cast<std::size_t>(stop_plane) * o.height * o.width] == 255,
+                                step.info.affected_by_red_light);
+    }
     if (on_tick) on_tick(env, autopilot);
     if (step.terminated || step.truncated) break;
   }
+  r.signals = SignalsToJson(signals.Report());
   const EpisodeMonitor& m = env.monitor();
   r.events = m.all_events();
   r.score = ScoreRoute(r.events, m.route_completion(), m.outside_fraction());
@@ -63,9 +94,28 @@ nlohmann::json EpisodeToJson(const EpisodeResult& r) {
                       {"sumo_seconds", r.sumo_seconds},
                       {"steps", r.steps},
                       {"wall_seconds", r.wall_seconds}};
+  if (!r.signals.is_null()) j["signals"] = r.signals;
   if (r.crash_signal != 0)
     j["crash"] = {
         {"signal", SignalName(r.crash_signal)}, {"signal_number", r.crash_signal}, {"last_stderr", r.crash_stderr}};
+  return j;
+}
+
+nlohmann::json SignalsToJson(const SignalReport& r) {
+  nlohmann::json j = {{"distance_m", r.distance_m},
+                      {"signals_passed", r.signals_passed},
+                      {"red_runs", r.red_runs},
+                      {"stops_at_red", r.stops_at_red},
+                      {"overshoot_mean_m", r.overshoot_mean_m},
+                      {"overshoot_max_m", r.overshoot_max_m},
+                      {"stopped_at_red_s", r.stopped_at_red_s},
+                      {"dilemma_events", r.dilemma_events},
+                      {"dilemma_stopped", r.dilemma_stopped},
+                      {"dilemma_cleared", r.dilemma_cleared},
+                      {"dilemma_ran_red", r.dilemma_ran_red}};
+  if (r.classifier_ran)
+    j["classifier"] = {
+        {"tp", r.classifier_tp}, {"fp", r.classifier_fp}, {"fn", r.classifier_fn}, {"tn", r.classifier_tn}};
   return j;
 }
 
@@ -98,6 +148,7 @@ EpisodeResult EpisodeFromJson(const nlohmann::json& j) {
   r.steps = j.at("steps").get<long>();
   r.wall_seconds = j.value("wall_seconds", 0.0);
   r.raw_events = j.at("events");
+  if (j.contains("signals")) r.signals = j["signals"];
   if (j.contains("crash")) {
     r.crash_signal = j["crash"].at("signal_number").get<int>();
     r.crash_stderr = j["crash"].at("last_stderr").get<std::vector<std::string>>();

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/metrics.hpp"
+#include "core/signal_metrics.hpp"
 #include "rl/agent.hpp"
 #include "rl/autopilot.hpp"
 #include "rl/driving_env.hpp"
@@ -25,6 +26,9 @@ struct EpisodeResult {
   long steps = 0;
   double wall_seconds = 0;
   nlohmann::json raw_events;  // events as read back from a summary (resume), else null
+  // The traffic-light metrics of the episode (SignalReport as JSON: SignalsToJson); null for
+  // crashed episodes and summaries written before they were recorded.
+  nlohmann::json signals;
   // A crashed episode (end "crashed", scored 0): the signal that killed the process running
   // it (0 for any other episode) and that process's last stderr lines.
   int crash_signal = 0;
@@ -37,6 +41,9 @@ EpisodeResult RunEpisode(DrivingEnv& env, Agent& agent, const Route& route, int 
 // RunEpisode with a fresh autopilot.
 EpisodeResult RunAutopilotEpisode(DrivingEnv& env, const AutopilotConfig& autopilot, const Route& route, int seed,
                                   const std::function<void(const DrivingEnv&, const Autopilot&)>& on_tick = {});
+
+// One episode's signal metrics as JSON (counts, rates and the classifier's confusion counts).
+nlohmann::json SignalsToJson(const SignalReport& r);
 
 // A crashed episode: DS 0, RC 0, IS 0 (a crash is no evidence of safe driving), end "crashed".
 EpisodeResult CrashedEpisode(const std::string& route, int seed, int signal, std::vector<std::string> last_stderr);

@@ -158,10 +158,16 @@ void ReadAgents(const YAML::Node& root, StudyConfig& s) {
   }
 }
 
-// An axis key path named by `key` whose values are all numbers.
-void CheckNumericAxis(const StudyConfig& s, const std::string& key, const std::string& value) {
+// `value` (named by `key`) is one of the study's axes.
+const StudyAxis& CheckIsAxis(const StudyConfig& s, const std::string& key, const std::string& value) {
   const StudyAxis* axis = s.FindAxis(value);
   if (!axis) throw ConfigError(s.file, key, "'" + value + "' is not an axis of the study", "name one of axes: or zip:");
+  return *axis;
+}
+
+// An axis key path named by `key` whose values are all numbers.
+void CheckNumericAxis(const StudyConfig& s, const std::string& key, const std::string& value) {
+  const StudyAxis* axis = &CheckIsAxis(s, key, value);
   for (const YAML::Node& v : axis->values) {
     try {
       v.as<double>();
@@ -180,8 +186,8 @@ void ReadPlots(const YAML::Node& root, StudyConfig& s) {
     s.heatmap = {As<std::string>(s.file, "heatmap.x", h["x"], "an axis key path"),
                  As<std::string>(s.file, "heatmap.y", h["y"], "an axis key path"),
                  As<std::string>(s.file, "heatmap.metric", h["metric"], "a metric name")};
-    CheckNumericAxis(s, "heatmap.x", s.heatmap.x);
-    CheckNumericAxis(s, "heatmap.y", s.heatmap.y);
+    CheckIsAxis(s, "heatmap.x", s.heatmap.x);  // any values: numbers sorted, others in order
+    CheckIsAxis(s, "heatmap.y", s.heatmap.y);
   }
   const YAML::Node plots = root["plots"];
   if (plots && !plots.IsSequence()) throw ConfigError(s.file, "plots", "expected a list of {x: AXIS, metric: KEY}");

@@ -26,10 +26,24 @@ std::vector<double> AxisValues(const json& study, const std::string& key) {
   return v;
 }
 
+// An axis's values for a heatmap: ascending when all are numbers, else in the file's order.
+std::vector<json> AxisLevels(const json& study, const std::string& key) {
+  std::vector<json> v;
+  for (const json& a : study["axes"])
+    if (a["key"] == key) v.assign(a["values"].begin(), a["values"].end());
+  if (std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_number(); }))
+    std::sort(v.begin(), v.end(), [](const json& a, const json& b) { return a.get<double>() < b.get<double>(); });
+  return v;
+}
+
 std::string Fmt(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%.3g", v);
   return b;
+}
+
+std::string Label(const json& v) {
+  return v.is_number() ? Fmt(v.get<double>()) : v.is_string() ? v.get<std::string>() : v.dump();
 }
 
 void Text(cv::Mat& img, const std::string& s, cv::Point p, double scale = 0.45) {
@@ -44,20 +58,20 @@ void WritePng(const std::string& path, const cv::Mat& img) {
 // One agent's heatmap: a coloured (viridis) square per (x, y) with its value written in it.
 cv::Mat Heatmap(const json& study, const std::string& agent, const json& h) {
   const std::string x = h["x"], y = h["y"], metric = h["metric"];
-  const std::vector<double> xs = AxisValues(study, x), ys = AxisValues(study, y);
-  const int cell = 90, left = 90, top = 50;
+  const std::vector<json> xs = AxisLevels(study, x), ys = AxisLevels(study, y);
+  const int cell = 90, left = 110, top = 50;
   cv::Mat img(top + cell * static_cast<int>(ys.size()) + 60,
               std::max(380, left + cell * static_cast<int>(xs.size()) + 20), CV_8UC3, cv::Scalar(255, 255, 255));
   Text(img, agent + ": " + metric, {10, 22}, 0.55);
   std::vector<double> vals;
-  for (double yv : ys)
-    for (double xv : xs) vals.push_back(MeanMetric(study, agent, metric, x, xv, y, yv));
+  for (const json& yv : ys)
+    for (const json& xv : xs) vals.push_back(MeanMetric(study, agent, metric, x, xv, y, yv));
   double lo = INFINITY, hi = -INFINITY;
   for (double v : vals)
     if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
   for (std::size_t j = 0; j < ys.size(); ++j) {
     const int row = static_cast<int>(ys.size() - 1 - j);  // y grows upwards
-    Text(img, Fmt(ys[j]), {10, top + row * cell + cell / 2});
+    Text(img, Label(ys[j]), {10, top + row * cell + cell / 2});
     for (std::size_t i = 0; i < xs.size(); ++i) {
       const double v = vals[j * xs.size() + i];
       const cv::Rect r(left + static_cast<int>(i) * cell, top + row * cell, cell - 2, cell - 2);
@@ -71,8 +85,8 @@ cv::Mat Heatmap(const json& study, const std::string& agent, const json& h) {
     }
   }
   for (std::size_t i = 0; i < xs.size(); ++i)
-    Text(img, Fmt(xs[i]),
-         {left + static_cast<int>(i) * cell + cell / 3, top + cell * static_cast<int>(ys.size()) + 20});
+    Text(img, Label(xs[i]),
+         {left + static_cast<int>(i) * cell + cell / 4, top + cell * static_cast<int>(ys.size()) + 20});
   Text(img, "x: " + x + "   y: " + y, {10, img.rows - 12});
   return img;
 }
@@ -121,10 +135,17 @@ cv::Mat LinePlot(const json& study, const std::string& x, const std::string& met
 
 double MeanMetric(const json& study, const std::string& agent, const std::string& metric, const std::string& x,
                   double xv, const std::string& y, double yv) {
+  return MeanMetric(study, agent, metric, x, json(xv), y, y.empty() ? json() : json(yv));
+}
+
+double MeanMetric(const json& study, const std::string& agent, const std::string& metric, const std::string& x,
+                  const json& xv, const std::string& y, const json& yv) {
   double sum = 0;
   int n = 0;
-  auto at = [](const json& point, const std::string& key, double v) {
-    return point.contains(key) && point[key].is_number() && std::abs(point[key].get<double>() - v) < 1e-12;
+  auto at = [](const json& point, const std::string& key, const json& v) {
+    if (!point.contains(key)) return false;
+    if (v.is_number()) return point[key].is_number() && std::abs(point[key].get<double>() - v.get<double>()) < 1e-12;
+    return point[key] == v;
   };
   for (const json& c : study["cells"]) {
     if (c["agent"] != agent || !c["metrics"].contains(metric) || !at(c["point"], x, xv)) continue;

@@ -1,5 +1,6 @@
 // The PNGs of study.md, drawn with OpenCV as experiments/training_plot.cpp draws its curves:
-// per agent a heatmap of the study's `heatmap: {x, y, metric}` over two numeric axes, and for
+// per agent a heatmap of the study's `heatmap: {x, y, metric}` over two axes (numbers in
+// ascending order, or any values, e.g. programme names, in the study file's order), and for
 // each `plots: [{x, metric}]` entry one line per agent of the metric against a numeric axis.
 // Cells that share x (and y) but differ in other axes are averaged. Written atomically.
 #pragma once
@@ -17,5 +18,8 @@ std::vector<std::string> WriteStudyPlots(const std::string& out_dir, const nlohm
 // yv when `y` is not empty); NaN when there is none.
 double MeanMetric(const nlohmann::json& study, const std::string& agent, const std::string& metric,
                   const std::string& x, double xv, const std::string& y = "", double yv = 0);
+// The same with the axis values as they are in study.json (numbers or strings).
+double MeanMetric(const nlohmann::json& study, const std::string& agent, const std::string& metric,
+                  const std::string& x, const nlohmann::json& xv, const std::string& y, const nlohmann::json& yv);
 
 }  // namespace sd

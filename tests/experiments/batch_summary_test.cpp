@@ -151,3 +151,43 @@ TEST(BatchSummary, RecordingAnEpisodeCostsTheSameLateInARun) {
 
 }  // namespace
 }  // namespace sd
+
+namespace sd {
+namespace {
+
+// The traffic-light metrics: rates from the summed counts, overshoot over every stop at red,
+// the classifier's precision/recall/F1 from its summed confusion counts.
+TEST(BatchSummary, SignalMetricsAggregateFromTheEpisodesCounts) {
+  sd_test::TempFolder d("summary_signals");
+  const ExperimentConfig config = Config(d.path());
+  BatchSummary s(config, "autopilot", d.path().string(), 3);
+  s.Start(false);
+  SignalReport a, b;
+  a.distance_m = 1500, a.signals_passed = 3, a.red_runs = 1, a.stops_at_red = 1, a.overshoot_mean_m = 0.6;
+  a.overshoot_max_m = 0.6, a.stopped_at_red_s = 20, a.classifier_ran = true, a.classifier_tp = 8, a.classifier_fp = 2;
+  b.distance_m = 500, b.signals_passed = 1, b.red_runs = 1, b.stops_at_red = 3, b.overshoot_mean_m = 0.2;
+  b.overshoot_max_m = 0.4, b.stopped_at_red_s = 10, b.dilemma_events = 1, b.dilemma_ran_red = 1;
+  b.classifier_ran = true, b.classifier_fn = 8;
+  EpisodeResult ea = Episode("a", 0, 1.0), eb = Episode("b", 0, 1.0);
+  ea.signals = SignalsToJson(a);
+  eb.signals = SignalsToJson(b);
+  s.Add(ea);
+  s.Add(eb);
+  s.Add(CrashedEpisode("c", 0, SIGSEGV, {}));  // no signal metrics: left out
+  const json g = s.Aggregate().at("signals");
+  EXPECT_DOUBLE_EQ(g["red_runs_per_km"].get<double>(), 1.0);      // 2 runs over 2 km
+  EXPECT_DOUBLE_EQ(g["red_runs_per_signal"].get<double>(), 0.5);  // over 4 signals
+  EXPECT_DOUBLE_EQ(g["overshoot_mean_m"].get<double>(), 0.3);     // (0.6 + 3 x 0.2) / 4
+  EXPECT_DOUBLE_EQ(g["overshoot_max_m"].get<double>(), 0.6);
+  EXPECT_DOUBLE_EQ(g["stopped_at_red_s_per_episode"].get<double>(), 15.0);
+  EXPECT_EQ(g["dilemma_ran_red"].get<double>(), 1);
+  EXPECT_DOUBLE_EQ(g["classifier_precision"].get<double>(), 0.8);  // 8 / (8 + 2)
+  EXPECT_DOUBLE_EQ(g["classifier_recall"].get<double>(), 0.5);     // 8 / (8 + 8)
+  // Read back from the folder (resume), the episodes keep their metrics.
+  BatchSummary again(config, "autopilot", d.path().string(), 3);
+  again.Start(true);
+  EXPECT_EQ(again.Aggregate().at("signals"), g);
+}
+
+}  // namespace
+}  // namespace sd

@@ -155,7 +155,7 @@ TEST(ExperimentConfig, EveryNumberIsBoundedWithItsUnit) {
       {"ego: {max_steer_deg: 90}", "ego.max_steer_deg", "deg"},
       {"ego: {substeps: 0}", "ego.substeps", "sub-steps"},
       {"ego: {cg_to_front: 3, wheelbase: 2.7}", "ego.cg_to_front", "wheelbase"},
-      {"traffic: {cycle_scale: 1e6}", "traffic.cycle_scale", "(0, 100]"},
+      {"traffic: {cycle_scale: 1e6}", "traffic.cycle_scale", "[0.1, 10]"},
       {"traffic: {vehicles: 2000000000}", "traffic.vehicles", "vehicles"},
       {"traffic: {pedestrians: -1}", "traffic.pedestrians", "pedestrians"},
       {"traffic: {sense_radius: 1e7}", "traffic.sense_radius", "m"},

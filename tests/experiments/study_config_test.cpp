@@ -112,11 +112,15 @@ TEST_F(StudyConfigTest, ABadObservationOverrideNamesTheAgent) {
   EXPECT_EQ(e.key(), "agents[0].observation");
 }
 
-TEST_F(StudyConfigTest, AHeatmapNeedsTwoNumericAxes) {
-  const sd::ConfigError e =
+TEST_F(StudyConfigTest, APlotNeedsANumericAxisAndAHeatmapTwoAxes) {
+  const sd::ConfigError plot =
       ErrorOf(Study("axes:\n  traffic.signal_mode: [sumo]\n  traffic.yellow_scale: [1.0]\n"
-                    "heatmap: {x: traffic.yellow_scale, y: traffic.signal_mode, metric: x}\n"));
-  EXPECT_EQ(e.key(), "heatmap.y");
+                    "plots: [{x: traffic.signal_mode, metric: x}]\n"));
+  EXPECT_EQ(plot.key(), "plots[0].x");
+  const sd::ConfigError heat =
+      ErrorOf(Study("axes:\n  traffic.signal_mode: [sumo]\n  traffic.yellow_scale: [1.0]\n"
+                    "heatmap: {x: traffic.yellow_scale, y: traffic.cycle_scale, metric: x}\n"));
+  EXPECT_EQ(heat.key(), "heatmap.y");  // not an axis of the study
 }
 
 TEST_F(StudyConfigTest, CommandExitsTwoNamingFileAndKeyBeforeAnythingRuns) {
