@@ -46,6 +46,16 @@ function(sd_include_root target folder)
   target_include_directories(${target} PUBLIC ${_root})
 endfunction()
 
+# Fuzzing (tests/fuzz): a separate clang build of the libFuzzer targets only, e.g.
+#   CC=clang CXX=clang++ cmake -S . -B build-fuzz -DSUMODRIVE_FUZZ=ON && cmake --build build-fuzz -j2
+#   ctest --test-dir build-fuzz -L fuzz
+option(SUMODRIVE_FUZZ "Build only the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(SUMODRIVE_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 add_subdirectory(core)
 add_subdirectory(sumo_bridge)
 add_subdirectory(render)

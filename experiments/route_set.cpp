@@ -22,18 +22,22 @@ std::vector<RouteSpec> ReadRouteFile(const std::string& file) {
   } catch (const YAML::Exception& e) {
     throw ConfigError(file, "line " + std::to_string(e.mark.line + 1), "not valid YAML: " + e.msg);
   }
-  if (!root["routes"] || !root["routes"].IsSequence())
+  if (!root.IsMap() || !root["routes"] || !root["routes"].IsSequence())
     throw ConfigError(file, "routes", "expected a list 'routes:' of {id, split, edges}");
   std::vector<RouteSpec> out;
   int k = 0;
   for (const auto& r : root["routes"]) {
     RouteSpec s;
     const std::string where = "routes[" + std::to_string(k++) + "]";
-    if (!r["id"] || !r["edges"] || !r["edges"].IsSequence())
+    if (!r.IsMap() || !r["id"] || !r["edges"] || !r["edges"].IsSequence())
       throw ConfigError(file, where, "each route needs 'id' and a list 'edges'");
-    s.id = r["id"].as<std::string>();
-    s.split = r["split"] ? r["split"].as<std::string>() : "test";
-    for (const auto& e : r["edges"]) s.edges.push_back(e.as<std::string>());
+    try {  // a map or list where a name goes (fuzzed: yaml-cpp's bad conversion escaped)
+      s.id = r["id"].as<std::string>();
+      s.split = r["split"] ? r["split"].as<std::string>() : "test";
+      for (const auto& e : r["edges"]) s.edges.push_back(e.as<std::string>());
+    } catch (const YAML::Exception& e) {
+      throw ConfigError(file, where, "id, split and edges must be names (strings)", "e.g. {id: r1, edges: [A0B0]}");
+    }
     out.push_back(std::move(s));
   }
   return out;

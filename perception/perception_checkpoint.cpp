@@ -24,16 +24,8 @@ torch::serialize::InputArchive OpenArchive(const std::string& path) {
   return archive;
 }
 
-json ReadMeta(torch::serialize::InputArchive& archive, const std::string& path) {
-  c10::IValue v;
-  if (!archive.try_read("meta", v) || !v.isString())
-    throw ConfigError(path, "checkpoint", "has no sumodrive metadata (not a sumodrive perception checkpoint)", kHint);
-  json meta;
-  try {
-    meta = json::parse(v.toStringRef());
-  } catch (const json::exception& e) {
-    throw ConfigError(path, "checkpoint meta", std::string("unreadable: ") + e.what(), kHint);
-  }
+// Format, version, model type and model record (throws json::exception on a wrong JSON type).
+void CheckMetaFields(const json& meta, const std::string& path) {
   const std::string format = meta.value("format", "");
   if (format != kPerceptionCheckpointFormat)
     throw ConfigError(path, "checkpoint format",
@@ -45,6 +37,28 @@ json ReadMeta(torch::serialize::InputArchive& archive, const std::string& path) 
                       "is " + std::to_string(meta.value("version", 0)) + ", this build reads up to " +
                           std::to_string(kPerceptionCheckpointVersion),
                       "use a newer sumodrive");
+  if (!meta.at("model_type").is_string() || !meta.at("model").is_object())
+    throw ConfigError(path, "checkpoint meta.model", "needs a string 'model_type' and an object 'model'", kHint);
+}
+
+json ReadMeta(torch::serialize::InputArchive& archive, const std::string& path) {
+  c10::IValue v;
+  if (!archive.try_read("meta", v) || !v.isString())
+    throw ConfigError(path, "checkpoint", "has no sumodrive metadata (not a sumodrive perception checkpoint)", kHint);
+  json meta;
+  try {
+    meta = json::parse(v.toStringRef());
+  } catch (const json::exception& e) {
+    throw ConfigError(path, "checkpoint meta", std::string("unreadable: ") + e.what(), kHint);
+  }
+  // Found by fuzzing (tests/fuzz/perception_checkpoint_meta_fuzz.cpp): a field of another
+  // JSON type made nlohmann's type_error escape; every field read later is checked here.
+  try {
+    if (!meta.is_object()) throw ConfigError(path, "checkpoint meta", "is not a JSON object", kHint);
+    CheckMetaFields(meta, path);
+  } catch (const json::exception& e) {
+    throw ConfigError(path, "checkpoint meta", std::string("malformed: ") + e.what(), kHint);
+  }
   return meta;
 }
 

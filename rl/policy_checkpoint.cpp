@@ -64,6 +64,21 @@ torch::serialize::InputArchive OpenArchive(const std::string& path) {
   return archive;
 }
 
+// Format, network, version and input shape (throws json::exception on a wrong JSON type).
+void CheckMetaFields(const json& meta, const std::string& path) {
+  if (meta.value("format", "") != kPpoCheckpointFormat || meta.value("network", "") != "roach_ppo")
+    throw ConfigError(path, "checkpoint meta.network",
+                      "is '" + meta.value("network", std::string("?")) + "', expected 'roach_ppo' (a PPO policy)",
+                      "give a PPO checkpoint (agent_ppo.pt, runs/<run>/best.pt)");
+  if (meta.value("version", 0) != kPpoCheckpointVersion)
+    throw ConfigError(path, "checkpoint meta.version",
+                      "is " + std::to_string(meta.value("version", 0)) + ", this build reads version " +
+                          std::to_string(kPpoCheckpointVersion));
+  const PolicyShape s = ShapeFromJson(meta.at("shape"));
+  if (s.channels <= 0 || s.height <= 0 || s.width <= 0 || s.measurements <= 0 || s.actions <= 0)
+    throw ConfigError(path, "checkpoint meta.shape", "has a size <= 0: " + s.Describe());
+}
+
 json ReadMeta(torch::serialize::InputArchive& archive, const std::string& path) {
   c10::IValue v;
   if (!archive.try_read("meta", v) || !v.isString())
@@ -75,14 +90,15 @@ json ReadMeta(torch::serialize::InputArchive& archive, const std::string& path) 
   } catch (const json::exception& e) {
     throw ConfigError(path, "checkpoint meta", std::string("unreadable: ") + e.what());
   }
-  if (meta.value("format", "") != kPpoCheckpointFormat || meta.value("network", "") != "roach_ppo")
-    throw ConfigError(path, "checkpoint meta.network",
-                      "is '" + meta.value("network", std::string("?")) + "', expected 'roach_ppo' (a PPO policy)",
-                      "give a PPO checkpoint (agent_ppo.pt, runs/<run>/best.pt)");
-  if (meta.value("version", 0) != kPpoCheckpointVersion)
-    throw ConfigError(path, "checkpoint meta.version",
-                      "is " + std::to_string(meta.value("version", 0)) + ", this build reads version " +
-                          std::to_string(kPpoCheckpointVersion));
+  // Found by fuzzing (tests/fuzz/policy_checkpoint_meta_fuzz.cpp): a field of another JSON
+  // type made nlohmann's type_error escape; every field read later is checked here.
+  try {
+    if (!meta.is_object()) throw ConfigError(path, "checkpoint meta", "is not a JSON object");
+    CheckMetaFields(meta, path);
+  } catch (const json::exception& e) {
+    throw ConfigError(path, "checkpoint meta", std::string("malformed: ") + e.what(),
+                      "use a checkpoint written by `sumodrive train`");
+  }
   return meta;
 }
 

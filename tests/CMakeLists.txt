@@ -2,6 +2,11 @@
 # perception/dataset/ in test_perception); CTest runs each GoogleTest case on its own via
 # gtest_discover_tests.
 include(GoogleTest)
+# Tests run in a folder of the build tree, so a relative path a test (or the program it runs,
+# e.g. batch's default runs/) writes never lands in the source tree; temp folders are made
+# per test run (tests/temp_dir.hpp).
+set(SD_TEST_CWD ${CMAKE_BINARY_DIR}/test_cwd)
+file(MAKE_DIRECTORY ${SD_TEST_CWD})
 function(sd_test name)
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*_test.cpp
        ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*/*_test.cpp)
@@ -10,7 +15,7 @@ function(sd_test name)
     target_link_libraries(test_${name} PRIVATE ${ARGN} GTest::gtest_main)
     target_include_directories(test_${name} PRIVATE ${SD_ROOT})  # tests may include any folder
     target_compile_definitions(test_${name} PRIVATE SD_SOURCE_DIR="${SD_ROOT}" SD_BINARY_DIR="${CMAKE_BINARY_DIR}")
-    gtest_discover_tests(test_${name} WORKING_DIRECTORY ${SD_ROOT} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+    gtest_discover_tests(test_${name} WORKING_DIRECTORY ${SD_TEST_CWD} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
   endif()
 endfunction()
 sd_test(core sd_core)

@@ -7,13 +7,14 @@
 
 #include "core/config_error.hpp"
 #include "experiments/experiment_config.hpp"
+#include "tests/temp_dir.hpp"
 
 namespace sd {
 namespace {
 namespace fs = std::filesystem;
 
 fs::path Write(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "sumodrive_camera_config_test";
+  const fs::path dir = sd_test::TestTempRootPath() / "camera_config";
   fs::create_directories(dir);
   const fs::path f = dir / name;
   std::ofstream(f) << text;

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <string>
 
+#include "tests/temp_dir.hpp"
+
 namespace sd_test {
 namespace fs = std::filesystem;
 
@@ -31,12 +33,8 @@ inline RunResult Shell(const std::string& command) {
 
 inline RunResult Sumodrive(const std::string& args) { return Shell(std::string(SD_BINARY_DIR) + "/sumodrive " + args); }
 
-inline fs::path TempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("sumodrive_cli_test_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+// A fresh, empty folder unique to this test run (tests/temp_dir.hpp).
+inline fs::path TempDir(const std::string& name) { return TestTempDir("cli_" + name); }
 
 inline fs::path Write(const fs::path& file, const std::string& text) {
   std::ofstream(file) << text;

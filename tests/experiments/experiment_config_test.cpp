@@ -8,13 +8,14 @@
 #include <fstream>
 
 #include "core/config_error.hpp"
+#include "tests/temp_dir.hpp"
 
 namespace sd {
 namespace {
 namespace fs = std::filesystem;
 
 fs::path WriteConfig(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "sumodrive_config_test";
+  const fs::path dir = sd_test::TestTempRootPath() / "config";
   fs::create_directories(dir);
   const fs::path f = dir / name;
   std::ofstream(f) << text;

@@ -177,15 +177,27 @@ TEST(BevRasterizer, PastBoxesAreDrawnInTheCurrentEgoFrame) {
   EXPECT_NEAR(b.centroid(bev::kVehicles + 3).y, 152 - 5 * 5.0, 0.6);
 }
 
-TEST(BevRasterizer, ObjectRangeIsApplied) {
+// Vehicle pixels of one car `ahead` m in front of the ego, drawn with `spec`.
+int VehiclePixels(const BevSpec& spec, double ahead) {
   const RoadMap map = test::StraightRoad();
-  BevRasterizer r(map);
+  BevRasterizer r(map, spec);
   WorldState w;
-  w.actors = {test::MakeActor(1, ActorKind::Vehicle, {40, 0}, 0, 4.5, 1.8)};  // > 39 m
+  w.actors = {test::MakeActor(1, ActorKind::Vehicle, {ahead, 0}, 0, 4.5, 1.8)};
   r.Observe(Ctx(map, w));
   Bev b;
   r.Render(Ctx(map, w), b.data.data());
-  EXPECT_EQ(b.count(bev::kVehicles + 3), 0);
+  return b.count(bev::kVehicles + 3);
+}
+
+TEST(BevRasterizer, ObjectRangeIsApplied) {
+  // The default range (39 m) reaches past the image (30 m ahead), so a shorter one is
+  // tested: both cars are inside the image, only the one within range is drawn.
+  BevSpec spec = DefaultBevSpec();
+  spec.object_range = 20;
+  EXPECT_GT(VehiclePixels(spec, 15), 100);
+  EXPECT_EQ(VehiclePixels(spec, 25), 0);
+  spec.object_range = 30;
+  EXPECT_GT(VehiclePixels(spec, 25), 100);
 }
 
 TEST(BevRasterizer, PedestrianBoxesAreEnlargedWithAMinimum) {
@@ -269,18 +281,30 @@ TEST(BevRasterizer, SharedLaneDrawsTheRouteLinkElseTheMostRestrictive) {
   EXPECT_EQ(b.at(bev::kStopLines + 3, 96, 52), 80);
 }
 
-TEST(BevRasterizer, LightsBeyondTheLightDistanceAreNotDrawn) {
+// Stop-line pixels of a red light `ahead` m in front of the ego, drawn with `spec`.
+int RedLightPixels(const BevSpec& spec, double ahead) {
   RoadMap map;
   const int lane = test::AddLane(map, {Vec2(-10, 0), Vec2(60, 0)});
-  test::AddStopLine(map, lane, LinkControl::Signal);
-  BevRasterizer r(map);
+  test::AddStopLine(map, lane, LinkControl::Signal);  // at x = 60
+  BevRasterizer r(map, spec);
   WorldState w;
   w.stop_lines = {SignalState::Red};
-  w.ego.pose = Pose2{5, 0, kPi};  // 55 m away, facing away
+  w.ego.pose = Pose2{60 - ahead, 0, 0};  // facing the line
   r.Observe(Ctx(map, w));
   Bev b;
   r.Render(Ctx(map, w), b.data.data());
-  EXPECT_EQ(b.count(bev::kStopLines + 3), 0);
+  return b.count(bev::kStopLines + 3);
+}
+
+TEST(BevRasterizer, LightsBeyondTheLightDistanceAreNotDrawn) {
+  // The default distance (50 m) reaches past the image, so a shorter one is tested: the
+  // line is inside the image both times, and drawn only within the distance.
+  BevSpec spec = DefaultBevSpec();
+  spec.light_distance = 20;
+  EXPECT_GT(RedLightPixels(spec, 15), 0);
+  EXPECT_EQ(RedLightPixels(spec, 25), 0);
+  spec.light_distance = 30;
+  EXPECT_GT(RedLightPixels(spec, 25), 0);
 }
 
 TEST(BevRasterizer, StopSignZoneIsDrawnWhileActive) {

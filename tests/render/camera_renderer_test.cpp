@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
@@ -218,14 +219,30 @@ TEST(CameraRenderer, NightAndRainAreDarkerThanNoon) {
 }
 
 TEST(CameraRenderer, DetailLevelsTradeTrianglesAndAllRender) {
-  const RoadMap map = test::GridNetwork(300, 200, 100);
-  std::size_t prev = 0;
+  // A road with edges and a sidewalk: scenery (buildings, trees, furniture) is placed along
+  // edges, so a map of bare lanes would build the same scene at every level.
+  const RoadMap map = test::SignalRoad();
+  const WorldState w = test::EgoBefore(map, 60);
+  std::size_t prev_scene = 0, prev_drawn = 0;
   for (DetailLevel d : {DetailLevel::Low, DetailLevel::Medium, DetailLevel::High}) {
     CameraConfig c = TestConfig();
     c.detail = d;
-    const StaticScene s = BuildStaticScene(map, c);
-    EXPECT_GE(s.triangles(), prev) << ToString(d);
-    prev = s.triangles();
+    // More detail is more triangles in the town (trees, then street furniture) ...
+    const std::size_t scene = BuildStaticScene(map, c).triangles();
+    EXPECT_GT(scene, prev_scene) << ToString(d);
+    prev_scene = scene;
+    // ... and each level renders: the front camera draws triangles (not fewer with more
+    // detail) and sees the road ahead.
+    CameraRenderer r(map, c);
+    CameraImages im;
+    r.Render(w, im);
+    ASSERT_EQ(r.stats().submitted_triangles.size(), 3u) << ToString(d);
+    const std::size_t drawn = r.stats().submitted_triangles[0];
+    EXPECT_GT(drawn, 0u) << ToString(d);
+    EXPECT_GE(drawn, prev_drawn) << ToString(d);
+    prev_drawn = drawn;
+    const std::uint8_t* sem = im.semantic_of(0);
+    EXPECT_GT(std::count(sem, sem + im.pixels(), semantic::kRoad), static_cast<long>(im.pixels() / 20)) << ToString(d);
   }
 }
 

@@ -6,7 +6,11 @@
 #include "rl/dataset_collector.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -14,16 +18,14 @@
 #include "core/route_builder.hpp"
 #include "perception/dataset/dataset_index.hpp"
 #include "perception/dataset/dataset_reader.hpp"
+#include "tests/temp_dir.hpp"
 
 namespace sd {
 namespace {
 namespace fs = std::filesystem;
 
-fs::path Fresh(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("sumodrive_collector_test_" + name);
-  fs::remove_all(d);
-  return d;
-}
+// A path unique to this test run, not yet created (tests/temp_dir.hpp).
+fs::path Fresh(const std::string& name) { return sd_test::TestTempPath("collector_" + name); }
 
 CollectTown Town(const std::string& name, std::vector<std::string> edges) {
   CollectTown t;
@@ -182,21 +184,55 @@ TEST(DatasetCollector, RefusesToOverwriteOrToResumeAnotherCollection) {
   EXPECT_THROW(CollectDataset(config, o), ConfigError);
 }
 
+// Plans of episodes 0..19 as text, one line each.
+std::string PlanText(const CollectConfig& c) {
+  std::string text;
+  for (int e = 0; e < 20; ++e) {
+    const EpisodePlan p = PlanEpisode(c, e);
+    text += "PLAN " + std::to_string(e) + " " + std::to_string(p.episode_seed) + " " + std::to_string(p.route_draw) +
+            " " + std::to_string(p.town) + " " + std::to_string(p.vehicles) + " " + std::to_string(p.pedestrians) +
+            " " + p.weather + " " + p.split + "\n";
+  }
+  return text;
+}
+
+// The PLAN lines printed by this test run in a fresh process of this test binary.
+std::string PlanTextOfAnotherProcess() {
+  const std::string cmd = "SD_PRINT_EPISODE_PLANS=1 /proc/" + std::to_string(getpid()) +
+                          "/exe --gtest_filter=DatasetCollector.EpisodePlansAreAPureFunctionOfSeedAndEpisode";
+  std::FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return "";
+  std::string text;
+  char line[512];
+  while (std::fgets(line, sizeof(line), pipe))
+    if (std::strncmp(line, "PLAN ", 5) == 0) text += line;
+  pclose(pipe);
+  return text;
+}
+
 TEST(DatasetCollector, EpisodePlansAreAPureFunctionOfSeedAndEpisode) {
   const CollectConfig c = SmallConfig();
+  if (std::getenv("SD_PRINT_EPISODE_PLANS")) {  // the child run of PlanTextOfAnotherProcess
+    std::fputs(PlanText(c).c_str(), stdout);
+    return;
+  }
+  // Hidden state would show as a plan that depends on what was planned before it...
+  const EpisodePlan late = PlanEpisode(c, 19);
+  CollectConfig other = c;
+  other.seed = 12;
+  EXPECT_NE(PlanEpisode(other, 0).episode_seed, PlanEpisode(c, 0).episode_seed);
+  const std::string here = PlanText(c);
+  EXPECT_EQ(late.episode_seed, PlanEpisode(c, 19).episode_seed);
+  // ... or on the process (its start time, addresses, a generator seeded once): a fresh
+  // process plans the same episodes.
+  EXPECT_EQ(PlanTextOfAnotherProcess(), here);
   for (int e = 0; e < 20; ++e) {
-    const EpisodePlan a = PlanEpisode(c, e), b = PlanEpisode(c, e);
-    EXPECT_EQ(a.episode_seed, b.episode_seed);
-    EXPECT_EQ(a.route_draw, b.route_draw);
-    EXPECT_EQ(a.weather, b.weather);
+    const EpisodePlan a = PlanEpisode(c, e);
     EXPECT_EQ(a.town, e % 2);
     EXPECT_GE(a.vehicles, 0);
     EXPECT_LE(a.vehicles, 6);
     EXPECT_LT(a.episode_seed, 1ULL << 63);
   }
-  CollectConfig other = c;
-  other.seed = 12;
-  EXPECT_NE(PlanEpisode(c, 0).episode_seed, PlanEpisode(other, 0).episode_seed);
 }
 
 }  // namespace

@@ -17,8 +17,10 @@ namespace {
 const std::string kTown01 = std::string(SD_SOURCE_DIR) + "/networks/town01/town01.net.xml";
 
 // Signal state changes over all signalised stop lines during `ticks` ticks, the ego parked.
+// `signal_reads` counts the readings of stop lines that the map says are signalised, so a
+// test of "lit == 0" can tell lights that are off from lights that were never read.
 struct SignalStats {
-  long changes = 0, lit = 0;
+  long changes = 0, lit = 0, signal_reads = 0;
 };
 
 SignalStats Observe(const TrafficConfig& cfg, int ticks) {
@@ -34,8 +36,10 @@ SignalStats Observe(const TrafficConfig& cfg, int ticks) {
     sim->SetEgo(ego, 5);
     sim->Step();
     sim->Read(world);
+    EXPECT_EQ(world.stop_lines.size(), sim->map().stop_lines.size());
     for (std::size_t i = 0; i < world.stop_lines.size(); ++i) {
       stats.lit += world.stop_lines[i] != SignalState::None;
+      stats.signal_reads += sim->map().stop_lines[i].control == LinkControl::Signal;
       if (!last.empty() && last[i] != world.stop_lines[i]) ++stats.changes;
     }
     last = world.stop_lines;
@@ -54,7 +58,13 @@ TEST(SignalModes, OffTurnsEveryLightOff) {
   TrafficConfig c = Quiet();
   c.signal_mode = "off";
   const SignalStats s = Observe(c, 50);
+  // The signalised stop lines were read on every tick and none was lit...
+  EXPECT_GT(s.signal_reads, 50) << "no signalised stop line read: the test would pass vacuously";
   EXPECT_EQ(s.lit, 0);
+  // ... while SUMO's own programme lights them over the same ticks.
+  const SignalStats on = Observe(Quiet(), 50);
+  EXPECT_EQ(on.signal_reads, s.signal_reads);
+  EXPECT_GT(on.lit, 0);
 }
 
 TEST(SignalModes, ScaledCyclesChangeLessOften) {

@@ -9,16 +9,13 @@
 
 #include "perception/dataset/dataset_index.hpp"
 #include "perception/dataset/episode_writer.hpp"
+#include "tests/temp_dir.hpp"
 
 namespace sd_test {
 namespace fs = std::filesystem;
 
-inline fs::path FreshDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("sumodrive_dataset_test_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+// A fresh, empty folder unique to this test run (tests/temp_dir.hpp).
+inline fs::path FreshDir(const std::string& name) { return TestTempDir("dataset_" + name); }
 
 inline sd::EpisodeMeta SmallMeta(int episode, const std::string& split = "train") {
   sd::EpisodeMeta m;
