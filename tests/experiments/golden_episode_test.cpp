@@ -5,6 +5,7 @@
 // traffic, rasterizer) changes the hash and fails here, naming the first checkpoint tick
 // that differs; a change made on purpose is recorded with SUMODRIVE_UPDATE_GOLDEN=1.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -96,7 +97,7 @@ std::map<std::string, std::vector<std::string>> ReadGolden() {
 void UpdateGolden(const std::string& backend, const std::vector<std::string>& lines) {
   auto golden = ReadGolden();
   golden[backend] = lines;
-  const std::string tmp = kGoldenFile + ".tmp";
+  const std::string tmp = kGoldenFile + ".tmp." + std::to_string(getpid());
   {
     std::ofstream out(tmp);
     out << "# Golden hashes of the smoke episode (tests/experiments/golden_episode_test.cpp): experiments/\n"
@@ -105,8 +106,8 @@ void UpdateGolden(const std::string& backend, const std::vector<std::string>& li
         << " ticks; a FNV-1a 64 chain over\n"
            "# each tick's BEV planes, measurements, action, reward, done flags and events.\n"
            "# Lines: backend tick hash. A behaviour change made on purpose is recorded with\n"
-           "#   SUMODRIVE_UPDATE_GOLDEN=1 ctest --test-dir build -R GoldenEpisode\n"
-           "# (or build/tests/test_experiments --gtest_filter='GoldenEpisode.*'); commit the result.\n";
+           "#   SUMODRIVE_UPDATE_GOLDEN=1 build/tests/test_experiments --gtest_filter='GoldenEpisode.*'\n"
+           "# (or SUMODRIVE_UPDATE_GOLDEN=1 ctest --test-dir build -R GoldenEpisode, serially); commit the result.\n";
     for (const auto& [name, hashes] : golden)
       for (const std::string& h : hashes) out << name << " " << h << "\n";
   }
