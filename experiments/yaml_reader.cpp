@@ -14,6 +14,15 @@ std::vector<std::string> Split(const std::string& path) {
   while (std::getline(ss, p, '.')) parts.push_back(p);
   return parts;
 }
+
+// A mapping key as text; a key that is a list, a map or null is a ConfigError (found by
+// fuzzing, tests/fuzz/config_reader_fuzz.cpp: yaml-cpp's bad conversion escaped).
+std::string KeyName(const YAML::Node& key, const std::string& file, const std::string& where) {
+  if (!key.IsScalar())
+    throw ConfigError(file, where.empty() ? "(top level)" : where, "has a key that is not a name (a list, map or ~)",
+                      "write keys as plain names, e.g. `vehicles: 30`");
+  return key.Scalar();
+}
 }  // namespace
 
 YamlReader::YamlReader(const std::string& file) : file_(file) {
@@ -108,7 +117,7 @@ std::vector<std::string> YamlReader::Keys(const std::string& path) {
   std::vector<std::string> keys;
   if (!n.IsDefined() || n.IsNull()) return keys;
   if (!n.IsMap()) throw ConfigError(file_, path, "expected a mapping of keys to values");
-  for (const auto& kv : n) keys.push_back(kv.first.as<std::string>());
+  for (const auto& kv : n) keys.push_back(KeyName(kv.first, file_, path));
   return keys;
 }
 
@@ -117,9 +126,10 @@ void YamlReader::Consume(const std::string& path) { used_.insert(path); }
 void YamlReader::CollectLeaves(const YAML::Node& node, const std::string& prefix, std::vector<std::string>& out) const {
   if (!prefix.empty() && used_.count(prefix)) return;  // consumed as a whole
   if (node.IsMap() && node.size() > 0) {
-    for (const auto& kv : node)
-      CollectLeaves(kv.second, prefix.empty() ? kv.first.as<std::string>() : prefix + "." + kv.first.as<std::string>(),
-                    out);
+    for (const auto& kv : node) {
+      const std::string key = KeyName(kv.first, file_, prefix);
+      CollectLeaves(kv.second, prefix.empty() ? key : prefix + "." + key, out);
+    }
   } else if (!prefix.empty()) {
     out.push_back(prefix);
   }
