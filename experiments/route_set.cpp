@@ -35,7 +35,7 @@ std::vector<RouteSpec> ReadRouteFile(const std::string& file) {
       s.id = r["id"].as<std::string>();
       s.split = r["split"] ? r["split"].as<std::string>() : "test";
       for (const auto& e : r["edges"]) s.edges.push_back(e.as<std::string>());
-    } catch (const YAML::Exception& e) {
+    } catch (const YAML::Exception&) {
       throw ConfigError(file, where, "id, split and edges must be names (strings)", "e.g. {id: r1, edges: [A0B0]}");
     }
     out.push_back(std::move(s));
