@@ -22,6 +22,15 @@ std::string KindOf(const YAML::Node& n) {
   return "'" + n.Scalar() + "'";
 }
 
+// A mapping key as text; a key that is a list, a map or null is a ConfigError (found by
+// fuzzing, tests/fuzz/config_reader_fuzz.cpp: yaml-cpp's bad conversion escaped).
+std::string KeyName(const YAML::Node& key, const std::string& file, const std::string& where) {
+  if (!key.IsScalar())
+    throw ConfigError(file, where.empty() ? "(top level)" : where, "has a key that is not a name (a list, map or ~)",
+                      "write keys as plain names, e.g. `vehicles: 30`");
+  return key.Scalar();
+}
+
 // yaml-cpp keeps every pair of a mapping but finds the first: a key given twice would
 // silently lose its second value.
 void RejectDuplicateKeys(const YAML::Node& node, const std::string& prefix, const std::string& file) {
@@ -30,7 +39,7 @@ void RejectDuplicateKeys(const YAML::Node& node, const std::string& prefix, cons
   if (!node.IsMap()) return;
   std::vector<std::pair<std::string, int>> seen;  // key, line (1-based)
   for (const auto& kv : node) {
-    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "?";
+    const std::string key = KeyName(kv.first, file, prefix);
     const std::string path = prefix.empty() ? key : prefix + "." + key;
     const int line = kv.first.Mark().line + 1;
     for (const auto& [k, first_line] : seen)
@@ -42,6 +51,7 @@ void RejectDuplicateKeys(const YAML::Node& node, const std::string& prefix, cons
     RejectDuplicateKeys(kv.second, path, file);
   }
 }
+
 }  // namespace
 
 YamlReader::YamlReader(const std::string& file) : file_(file) {
@@ -145,7 +155,7 @@ std::vector<std::string> YamlReader::Keys(const std::string& path) {
   std::vector<std::string> keys;
   if (!n.IsDefined() || n.IsNull()) return keys;
   if (!n.IsMap()) throw ConfigError(file_, path, "expected a mapping of keys to values");
-  for (const auto& kv : n) keys.push_back(kv.first.as<std::string>());
+  for (const auto& kv : n) keys.push_back(KeyName(kv.first, file_, path));
   return keys;
 }
 
@@ -154,9 +164,10 @@ void YamlReader::Consume(const std::string& path) { used_.insert(path); }
 void YamlReader::CollectLeaves(const YAML::Node& node, const std::string& prefix, std::vector<std::string>& out) const {
   if (!prefix.empty() && used_.count(prefix)) return;  // consumed as a whole
   if (node.IsMap() && node.size() > 0) {
-    for (const auto& kv : node)
-      CollectLeaves(kv.second, prefix.empty() ? kv.first.as<std::string>() : prefix + "." + kv.first.as<std::string>(),
-                    out);
+    for (const auto& kv : node) {
+      const std::string key = KeyName(kv.first, file_, prefix);
+      CollectLeaves(kv.second, prefix.empty() ? key : prefix + "." + key, out);
+    }
   } else if (!prefix.empty()) {
     out.push_back(prefix);
   }

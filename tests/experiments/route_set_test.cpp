@@ -1,14 +1,15 @@
 // The routes-file reader: every malformed file is a ConfigError naming the file and the
-// route's key, never a raw yaml-cpp conversion error.
+// route's key, never a raw yaml-cpp conversion error (the fuzz target
+// tests/fuzz/routes_reader_fuzz.cpp found such escapes).
 #include "experiments/route_set.hpp"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "core/config_error.hpp"
+#include "tests/temp_dir.hpp"
 
 namespace sd {
 namespace {
@@ -16,9 +17,7 @@ namespace fs = std::filesystem;
 
 // The key of the error that reading `text` as a routes file gives ("accepted" when none).
 std::string KeyOfError(const std::string& text) {
-  static const fs::path dir = fs::temp_directory_path() / ("sumodrive_route_set_test_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  const fs::path file = dir / "routes.yaml";
+  const fs::path file = sd_test::TestTempRootPath() / "routes.yaml";
   std::ofstream(file) << text;
   try {
     ReadRouteFile(file.string());
