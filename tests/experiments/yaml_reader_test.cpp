@@ -41,8 +41,15 @@ TEST(YamlReader, KeysThatAreNotNamesAreAConfigErrorNamingWhere) {
 TEST(YamlReader, KeysOfASectionAreItsNames) {
   YamlReader y(WriteConfig("traffic: {vehicles: 3, pedestrians: 4}\n"));
   EXPECT_EQ(y.Keys("traffic"), (std::vector<std::string>{"vehicles", "pedestrians"}));
-  YamlReader bad(WriteConfig("traffic: {[1]: 3}\n"));
-  EXPECT_THROW(bad.Keys("traffic"), ConfigError);
+  // A key that is not a name is refused when the file is read (or, at the latest, by Keys).
+  const std::string bad = WriteConfig("traffic: {[1]: 3}\n");
+  try {
+    YamlReader y2(bad);
+    y2.Keys("traffic");
+    FAIL() << "a list as a key was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "traffic");
+  }
 }
 
 }  // namespace
