@@ -56,6 +56,8 @@ void AddBatchCommand(CLI::App& app, int* exit_status) {
   b->add_option("--agent", batch.agent, "autopilot | ppo:CHECKPOINT")->default_val("autopilot");
   b->add_flag("--resume", batch.resume, "skip the episodes already recorded in OUT (episodes.jsonl)");
   b->add_flag("--quiet", batch.quiet, "no per-episode progress");
+  b->add_option("--junit", batch.junit,
+                "also write a JUnit XML report here (a test case per episode; expect: misses are failures)");
   b->add_option("--max-episodes", batch.max_episodes, "refuse runs of more routes x seeds than this")
       ->default_val(10000)
       ->check(CLI::Range(1, 100000000));

@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -17,6 +18,7 @@
 #include "experiments/episode_process.hpp"
 #include "experiments/episode_runner.hpp"
 #include "experiments/expect_check.hpp"
+#include "experiments/junit_report.hpp"
 #include "experiments/run_fingerprint.hpp"
 #include "experiments/run_lock.hpp"
 #include "experiments/stop_signal.hpp"
@@ -86,16 +88,27 @@ int RunEpisodes(EpisodeProcess& worker, const std::vector<Route>& routes, const 
   return 0;
 }
 
-// Prints the mean scores and each missed `expect:` bound of the config; the exit status (0, or
+// Prints the mean scores, each missed `expect:` bound of the config and each episode that
+// missed an `expect.episode:` bound; writes the JUnit report when asked; the exit status (0, or
 // 1 when a bound is missed).
-int CheckExpectations(const ExperimentConfig& config, const BatchSummary& summary) {
+int CheckExpectations(const ExperimentConfig& config, const BatchSummary& summary, const std::string& junit) {
   const json agg = summary.Aggregate();
   std::fprintf(stderr, "mean DS %.3f  RC %.3f  IS %.3f over %zu episodes -> %s\n",
                agg["driving_score"]["mean"].get<double>(), agg["route_completion"]["mean"].get<double>(),
                agg["infraction_score"]["mean"].get<double>(), summary.episodes().size(), summary.path().c_str());
   const std::vector<MissedExpectation> missed = MissedExpectations(agg, config.expect);
   for (const MissedExpectation& m : missed) std::fprintf(stderr, "expect: %s\n", DescribeMiss(m).c_str());
-  return missed.empty() ? 0 : 1;
+  std::ifstream in(summary.path());
+  const json written = json::parse(in);
+  bool episode_missed = false;
+  for (const json& e : written.at("episodes"))
+    for (const MissedExpectation& m : MissedEpisodeExpectations(e, config.expect_episode)) {
+      std::fprintf(stderr, "expect: %s seed %d: %s\n", e["route"].get<std::string>().c_str(), e["seed"].get<int>(),
+                   DescribeEpisodeMiss(m).c_str());
+      episode_missed = true;
+    }
+  if (!junit.empty()) WriteJunit(junit, written, config.expect, config.expect_episode);
+  return missed.empty() && !episode_missed ? 0 : 1;
 }
 
 // Refuses a run of more episodes than --max-episodes (or none at all).
@@ -190,7 +203,7 @@ int RunBatch(const BatchOptions& opt) {
                  SignalName(stopped), summary.episodes().size(), summary.planned(), summary.path().c_str());
     return StopSignal::ExitStatus(stopped);
   }
-  return CheckExpectations(config, summary);
+  return CheckExpectations(config, summary, opt.junit);
 }
 
 }  // namespace sd

@@ -24,6 +24,7 @@ struct BatchOptions {
   bool resume = false;
   bool quiet = false;
   int max_episodes = 10000;  // routes x seeds above this exit 2
+  std::string junit;         // "" = none; else a JUnit XML report written here at the end
 };
 
 int RunBatch(const BatchOptions& options);

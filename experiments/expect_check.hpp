@@ -1,5 +1,6 @@
 // The `expect:` check of `sumodrive batch`: which of a config's bounds on the mean scores a
-// batch missed. Pure: the caller prints and sets the exit status (batch_runner.cpp).
+// batch missed, and which per-episode bounds (`expect.episode:`) an episode missed. Pure: the
+// caller prints and sets the exit status (batch_runner.cpp) and writes JUnit (junit_report.hpp).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -24,5 +25,18 @@ std::vector<MissedExpectation> MissedExpectations(const nlohmann::json& aggregat
 
 // "<metric> mean <mean, 3 decimals> is outside [<min>, <max>]", an unset side as "-".
 std::string DescribeMiss(const MissedExpectation& miss);
+
+// Per-episode count metrics: "collisions" (vehicle, pedestrian and layout) and every infraction
+// key of a RouteScore ("red_light", "timeout", ...).
+bool IsEpisodeCountMetric(const std::string& metric);
+std::string EpisodeCountMetricNames();  // "collisions, blocked, ..." for messages
+
+// The bounds of `expect` (expect.episode) that the episode `e` (as in summary.json's
+// "episodes") misses; `mean` holds the episode's value. A crashed episode misses every bound.
+std::vector<MissedExpectation> MissedEpisodeExpectations(const nlohmann::json& e,
+                                                         const std::vector<ExpectBound>& expect);
+
+// "<metric> <value> is outside [<min>, <max>]" for a per-episode miss.
+std::string DescribeEpisodeMiss(const MissedExpectation& miss);
 
 }  // namespace sd

@@ -13,6 +13,7 @@
 #include "core/config_error.hpp"
 #include "experiments/camera_config_reader.hpp"
 #include "experiments/data_dir.hpp"
+#include "experiments/expect_check.hpp"
 #include "experiments/yaml_json.hpp"
 #include "experiments/yaml_reader.hpp"
 #include "perception/json_config.hpp"
@@ -77,20 +78,43 @@ void ReadInt(YamlReader& y, const std::string& key, int& value, int lo, int hi, 
   if (y.Read(key, value)) CheckRange(y.file(), key, value, lo, hi, unit, false);
 }
 
-// expect.<metric>: {min, max}: fractions in [0, 1], min <= max, at least one of them.
-ExpectBound ReadExpectBound(YamlReader& y, const std::string& metric) {
-  const std::string key = "expect." + metric;
+// <key>: {min, max}, at least one of them, min <= max: fractions in [0, 1] for the scores,
+// counts >= 0 for the rest (per-episode infraction counts).
+ExpectBound ReadExpectBound(YamlReader& y, const std::string& key, const std::string& metric, bool fraction) {
   ExpectBound b;
   b.metric = metric;
   b.has_min = y.Read(key + ".min", b.min);
   b.has_max = y.Read(key + ".max", b.max);
-  auto fraction = [](double v) { return v >= 0 && v <= 1; };  // false for NaN
+  auto in_range = [&](double v) { return v >= 0 && (!fraction || v <= 1) && std::isfinite(v); };  // false for NaN
   if (!b.has_min && !b.has_max) throw ConfigError(y.file(), key, "expected min and/or max", "e.g. {min: 0.9}");
-  if ((b.has_min && !fraction(b.min)) || (b.has_max && !fraction(b.max)))
-    throw ConfigError(y.file(), key, "bounds are scores, fractions in [0, 1]");
+  if ((b.has_min && !in_range(b.min)) || (b.has_max && !in_range(b.max)))
+    throw ConfigError(y.file(), key, fraction ? "bounds are scores, fractions in [0, 1]" : "bounds are counts, >= 0");
   if (b.has_min && b.has_max && b.min > b.max)
     throw ConfigError(y.file(), key, "min is above max: no episode could meet it");
   return b;
+}
+
+bool IsScore(const std::string& m) {
+  return m == "driving_score" || m == "route_completion" || m == "infraction_score";
+}
+
+// expect: {<score>: {min, max}, episode: {<score or count>: {min, max}}}.
+void ReadExpect(YamlReader& y, ExperimentConfig& c) {
+  for (const std::string& metric : y.Keys("expect")) {
+    if (metric == "episode") continue;
+    if (!IsScore(metric))
+      throw ConfigError(
+          y.file(), "expect." + metric, "unknown metric",
+          "use driving_score, route_completion, infraction_score, or episode: {...} for per-episode bounds");
+    c.expect.push_back(ReadExpectBound(y, "expect." + metric, metric, true));
+  }
+  for (const std::string& metric : y.Keys("expect.episode")) {
+    const std::string key = "expect.episode." + metric;
+    if (!IsScore(metric) && !IsEpisodeCountMetric(metric))
+      throw ConfigError(y.file(), key, "unknown metric",
+                        "use a score, collisions, or an infraction: " + EpisodeCountMetricNames());
+    c.expect_episode.push_back(ReadExpectBound(y, key, metric, IsScore(metric)));
+  }
 }
 
 void ReadVehicle(YamlReader& y, VehicleParams& v) {
@@ -395,12 +419,7 @@ ExperimentConfig ReadExperimentConfig(YamlReader& y) {
   ReadPpo(y, c);
   y.Read("seeds", c.seeds);
   CheckSeeds(file, "seeds", c.seeds);
-  for (const std::string& metric : y.Keys("expect")) {
-    if (metric != "driving_score" && metric != "route_completion" && metric != "infraction_score")
-      throw ConfigError(file, "expect." + metric, "unknown metric",
-                        "use driving_score, route_completion or infraction_score");
-    c.expect.push_back(ReadExpectBound(y, metric));
-  }
+  ReadExpect(y, c);
   return c;
 }
 

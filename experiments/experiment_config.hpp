@@ -30,7 +30,8 @@ struct RouteSource {
 };
 
 struct ExpectBound {
-  std::string metric;  // driving_score | route_completion | infraction_score
+  std::string metric;  // driving_score | route_completion | infraction_score; per episode also
+                       // collisions or an infraction key (counts)
   bool has_min = false, has_max = false;
   double min = 0, max = 1;
 };
@@ -54,10 +55,11 @@ struct ExperimentConfig {
   std::map<ChannelKey, SourceKind> observation_given;
   AutopilotConfig autopilot;
   std::vector<int> seeds = {0};
-  std::vector<ExpectBound> expect;
-  PpoConfig ppo;               // `ppo:` (sumodrive train)
-  TrainEvalConfig train_eval;  // `ppo.eval:`
-  std::string device = "cpu";  // `ppo.device`: cpu | cuda
+  std::vector<ExpectBound> expect;          // `expect:` bounds on the batch's means
+  std::vector<ExpectBound> expect_episode;  // `expect.episode:` bounds every episode must meet
+  PpoConfig ppo;                            // `ppo:` (sumodrive train)
+  TrainEvalConfig train_eval;               // `ppo.eval:`
+  std::string device = "cpu";               // `ppo.device`: cpu | cuda
 };
 
 // Folder of the bundled towns (networks/ of the source tree, or $SUMODRIVE_NETWORKS).

@@ -128,6 +128,36 @@ TEST(Cli, MissedExpectBoundExitsOne) {
   EXPECT_NE(r.output.find("route_completion"), std::string::npos) << r.output;
 }
 
+// A per-episode bound an episode misses exits 1, and --junit writes a report a JUnit-reading
+// tool (Debian's python3-junitparser) reads: one test case per episode plus the aggregate,
+// the missed bound a failure.
+TEST(Cli, JunitReportMarksAMissedPerEpisodeBoundAsAFailure) {
+  const fs::path d = TempDir("junit");
+  const fs::path cfg = Write(d / "c.yaml", "network: " + kSource +
+                                               "/networks/town01/town01.net.xml\n"
+                                               "routes: [town01_test_05]\ntraffic: {vehicles: 5, pedestrians: 5}\n"
+                                               "expect:\n  driving_score: {min: 0.5}\n"
+                                               "  episode: {route_completion: {max: 0.1}, collisions: {max: 0}}\n");
+  const fs::path xml = d / "report.xml";
+  const RunResult r =
+      Sumodrive("batch --config " + cfg.string() + " --out " + (d / "out").string() + " --junit " + xml.string());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("town01_test_05 seed 0: route_completion"), std::string::npos) << r.output;
+  const RunResult read = sd_test::Shell(
+      "/usr/bin/python3 -c \"import junitparser, sys\n"
+      "x = junitparser.JUnitXml.fromfile(sys.argv[1])\n"
+      "for s in x:\n"
+      "    print('suite', s.name, s.tests, s.failures, s.errors)\n"
+      "    for c in s:\n"
+      "        print('case', c.name, 'failed' if any(isinstance(r, junitparser.Failure) for r in c.result) else "
+      "'passed')\n\" " +
+      xml.string());
+  ASSERT_EQ(read.status, 0) << read.output;
+  EXPECT_NE(read.output.find("suite c 2 1 0"), std::string::npos) << read.output;
+  EXPECT_NE(read.output.find("case town01_test_05 seed 0 failed"), std::string::npos) << read.output;
+  EXPECT_NE(read.output.find("case aggregate passed"), std::string::npos) << read.output;
+}
+
 TEST(Cli, MissingNetworkExitsTwoNamingIt) {
   const fs::path d = TempDir("missing");
   const fs::path cfg = Write(d / "c.yaml", "network: nowhere/none.net.xml\n");

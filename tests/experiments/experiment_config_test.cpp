@@ -105,6 +105,14 @@ TEST(ExperimentConfig, BadValuesAreNamed) {
   EXPECT_EQ(error_of("network: town01\nexpect: {driving_score: {min: 90}}\n"), "expect.driving_score");
   EXPECT_EQ(error_of("network: town01\nexpect: {driving_score: {min: 0.9, max: 1}}\n"), "accepted");
   EXPECT_EQ(error_of("network: town01\ndt: 0.0333\n"), "dt");  // SUMO counts whole milliseconds
+  // Per-episode bounds: scores are fractions, counts are >= 0, the metric must exist.
+  EXPECT_EQ(error_of("network: town01\nexpect: {episode: {collisions: {max: 0}, route_completion: {min: 1}}}\n"),
+            "accepted");
+  EXPECT_EQ(error_of("network: town01\nexpect: {episode: {red_light: {max: 2}}}\n"), "accepted");
+  EXPECT_EQ(error_of("network: town01\nexpect: {episode: {collisions: {max: -1}}}\n"), "expect.episode.collisions");
+  EXPECT_EQ(error_of("network: town01\nexpect: {episode: {driving_score: {min: 2}}}\n"),
+            "expect.episode.driving_score");
+  EXPECT_EQ(error_of("network: town01\nexpect: {episode: {crashes: {max: 0}}}\n"), "expect.episode.crashes");
 }
 
 // Channel keys and sources are checked against the one table, with the file and key named.
