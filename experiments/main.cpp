@@ -32,9 +32,10 @@ namespace {
 constexpr const char* kExitStatusHelp =
     "Exit status:\n"
     "  0 ok\n"
-    "  1 a missed `expect:` bound (batch)\n"
+    "  1 a missed `expect:` or `expect.episode:` bound (batch, study)\n"
     "  2 bad input (the message names the file or flag and the key)\n"
-    "  3 a runtime failure (e.g. a SUMO server that died, a failed fork)";
+    "  3 a runtime failure (e.g. a SUMO server that died, a failed fork)\n"
+    "  130, 143 stopped by SIGINT, SIGTERM (batch, collect, train, study: what finished is kept)";
 
 // LibTorch allocates and frees tensors of tens of MB per minibatch; glibc's default serves
 // those by mmap/munmap, and the page faults cost 10x the compute on this VM (measured:

@@ -211,7 +211,8 @@ TEST(Cli, WrongFlagsExitTwoAndHelpExitsZero) {
 TEST(Cli, HelpListsTheExitStatuses) {
   const RunResult h = Sumodrive("--help");
   EXPECT_EQ(h.status, 0) << h.output;
-  for (const char* s : {"Exit status", "0 ok", "1 a missed `expect:` bound", "2 bad input", "3 a runtime failure"})
+  for (const char* s : {"Exit status", "0 ok", "1 a missed `expect:`", "2 bad input", "3 a runtime failure",
+                        "130, 143 stopped by SIGINT, SIGTERM"})
     EXPECT_NE(h.output.find(s), std::string::npos) << s << "\n" << h.output;
 }
 
