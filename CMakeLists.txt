@@ -12,6 +12,7 @@ set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG")
 
 option(SUMODRIVE_TESTS "Build the GoogleTest suite" ON)
 option(SUMODRIVE_BENCH "Build the Google Benchmark targets" ON)
+option(SUMODRIVE_SOAK "Add the soak test (label soak: 1 M env steps through batch, ~30 min)" OFF)
 
 # Dependencies (Debian packages; scripts/bootstrap installs them). See ../shared/DEPENDENCIES.md.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -27,6 +27,17 @@ sd_test(experiments sd_experiments)
 add_dependencies(test_experiments sumodrive)
 target_compile_definitions(test_experiments PRIVATE SD_CMAKE_COMMAND="${CMAKE_COMMAND}")
 
+# Soak (opt-in, label soak): 1 M env steps through `batch`, memory flat (tests/soak/).
+if(SUMODRIVE_SOAK)
+  add_executable(test_soak ${CMAKE_CURRENT_SOURCE_DIR}/soak/batch_rss_soak_test.cpp)
+  target_link_libraries(test_soak PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+  target_include_directories(test_soak PRIVATE ${SD_ROOT})
+  target_compile_definitions(test_soak PRIVATE SD_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  add_dependencies(test_soak sumodrive)
+  add_test(NAME Soak.BatchMemoryDoesNotGrowWithTheRun COMMAND test_soak WORKING_DIRECTORY ${SD_TEST_CWD})
+  set_tests_properties(Soak.BatchMemoryDoesNotGrowWithTheRun PROPERTIES LABELS soak TIMEOUT 7200)
+endif()
+
 # The layering guard: each probe includes a header of a folder its library may not see, and
 # must fail to compile; the control includes an allowed one and must compile (so a failure
 # means the include, nothing else). Built only by these tests.
