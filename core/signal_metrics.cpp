@@ -9,6 +9,12 @@ namespace {
 
 double Ratio(double num, double den) { return den > 0 ? num / den : 0.0; }
 
+// The rates of `r` from its counts.
+void DeriveRates(SignalReport& r) {
+  r.red_runs_per_km = Ratio(r.red_runs, r.distance_m / 1000.0);
+  r.red_runs_per_signal = Ratio(r.red_runs, r.signals_passed);
+}
+
 // Route s of stop line `sl` on the route, or NaN.
 double StopS(const Route& route, int sl) {
   for (const RouteStop& stop : route.stops)
@@ -117,14 +123,37 @@ void SignalMetrics::AddClassifierTick(bool predicted, bool truth) {
 
 SignalReport SignalMetrics::Report() const {
   SignalReport r = r_;
-  r.red_runs_per_km = Ratio(r.red_runs, r.distance_m / 1000.0);
-  r.red_runs_per_signal = Ratio(r.red_runs, r.signals_passed);
+  DeriveRates(r);
   if (!overshoots_.empty()) {
     double sum = 0;
     for (double o : overshoots_) sum += o, r.overshoot_max_m = std::max(r.overshoot_max_m, o);
     r.overshoot_mean_m = sum / static_cast<double>(overshoots_.size());
   }
   return r;
+}
+
+SignalReport SumReports(const std::vector<SignalReport>& reports) {
+  SignalReport sum;
+  double overshoot_sum = 0;
+  for (const SignalReport& r : reports) {
+    sum.distance_m += r.distance_m;
+    sum.signals_passed += r.signals_passed;
+    sum.red_runs += r.red_runs;
+    sum.stops_at_red += r.stops_at_red;
+    overshoot_sum += r.overshoot_mean_m * r.stops_at_red;
+    sum.overshoot_max_m = std::max(sum.overshoot_max_m, r.overshoot_max_m);
+    sum.stopped_at_red_s += r.stopped_at_red_s;
+    sum.dilemma_events += r.dilemma_events;
+    sum.dilemma_stopped += r.dilemma_stopped;
+    sum.dilemma_cleared += r.dilemma_cleared;
+    sum.dilemma_ran_red += r.dilemma_ran_red;
+    sum.classifier_tp += r.classifier_tp, sum.classifier_fp += r.classifier_fp;
+    sum.classifier_fn += r.classifier_fn, sum.classifier_tn += r.classifier_tn;
+    sum.classifier_ran = sum.classifier_ran || r.classifier_ran;
+  }
+  sum.overshoot_mean_m = Ratio(overshoot_sum, sum.stops_at_red);
+  DeriveRates(sum);
+  return sum;
 }
 
 }  // namespace sd

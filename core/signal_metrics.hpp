@@ -44,6 +44,10 @@ struct SignalReport {
   double f1() const;
 };
 
+// Several episodes' reports as one: counts and times summed, the overshoot mean weighted by the
+// stops at red and its max the largest, the rates derived from the sums as Report() does.
+SignalReport SumReports(const std::vector<SignalReport>& reports);
+
 class SignalMetrics {
  public:
   SignalMetrics(const RoadMap& map, SignalMetricsConfig config);

@@ -51,48 +51,29 @@ double Metric(const EpisodeResult& r, const std::string& m) {
   return r.score.infraction_score;
 }
 
-double Ratio(double num, double den) { return den > 0 ? num / den : 0.0; }
-
-// The traffic-light metrics over the episodes that recorded them (sums, then rates from the
-// sums: runs per km driven and per signal passed, overshoot over every stop at red, the
-// classifier's precision/recall/F1 from its summed confusion counts); null when none did.
+// The traffic-light metrics over the episodes that recorded them (core's SumReports: rates
+// from the summed counts, overshoot over every stop at red, the classifier's precision,
+// recall and F1 from its summed confusion counts); null when none did.
 json AggregateSignals(const std::vector<EpisodeResult>& eps) {
-  json sum = json::object();
-  int n = 0;
-  double overshoot_sum = 0, overshoot_max = 0;
-  long tp = 0, fp = 0, fn = 0;
-  bool classifier = false;
-  for (const auto& e : eps) {
-    if (e.signals.is_null()) continue;
-    ++n;
-    for (const char* k : {"distance_m", "signals_passed", "red_runs", "stops_at_red", "stopped_at_red_s",
-                          "dilemma_events", "dilemma_stopped", "dilemma_cleared", "dilemma_ran_red"})
-      sum[k] = sum.value(k, 0.0) + e.signals.at(k).get<double>();
-    overshoot_sum += e.signals.at("overshoot_mean_m").get<double>() * e.signals.at("stops_at_red").get<double>();
-    overshoot_max = std::max(overshoot_max, e.signals.at("overshoot_max_m").get<double>());
-    if (!e.signals.contains("classifier")) continue;
-    classifier = true;
-    tp += e.signals["classifier"].at("tp").get<long>();
-    fp += e.signals["classifier"].at("fp").get<long>();
-    fn += e.signals["classifier"].at("fn").get<long>();
-  }
-  if (n == 0) return nullptr;
-  const double runs = sum["red_runs"].get<double>();
-  json a = {{"red_runs_per_km", Ratio(runs, sum["distance_m"].get<double>() / 1000.0)},
-            {"red_runs_per_signal", Ratio(runs, sum["signals_passed"].get<double>())},
-            {"signals_passed", sum["signals_passed"]},
-            {"overshoot_mean_m", Ratio(overshoot_sum, sum["stops_at_red"].get<double>())},
-            {"overshoot_max_m", overshoot_max},
-            {"stopped_at_red_s_per_episode", sum["stopped_at_red_s"].get<double>() / n},
-            {"dilemma_events", sum["dilemma_events"]},
-            {"dilemma_stopped", sum["dilemma_stopped"]},
-            {"dilemma_cleared", sum["dilemma_cleared"]},
-            {"dilemma_ran_red", sum["dilemma_ran_red"]}};
-  if (classifier) {
-    const double p = Ratio(tp, tp + fp), r = Ratio(tp, tp + fn);
-    a["classifier_precision"] = p;
-    a["classifier_recall"] = r;
-    a["classifier_f1"] = Ratio(2 * p * r, p + r);
+  std::vector<SignalReport> reports;
+  for (const auto& e : eps)
+    if (!e.signals.is_null()) reports.push_back(SignalsFromJson(e.signals));
+  if (reports.empty()) return nullptr;
+  const SignalReport r = SumReports(reports);
+  json a = {{"red_runs_per_km", r.red_runs_per_km},
+            {"red_runs_per_signal", r.red_runs_per_signal},
+            {"signals_passed", static_cast<double>(r.signals_passed)},
+            {"overshoot_mean_m", r.overshoot_mean_m},
+            {"overshoot_max_m", r.overshoot_max_m},
+            {"stopped_at_red_s_per_episode", r.stopped_at_red_s / static_cast<double>(reports.size())},
+            {"dilemma_events", static_cast<double>(r.dilemma_events)},
+            {"dilemma_stopped", static_cast<double>(r.dilemma_stopped)},
+            {"dilemma_cleared", static_cast<double>(r.dilemma_cleared)},
+            {"dilemma_ran_red", static_cast<double>(r.dilemma_ran_red)}};
+  if (r.classifier_ran) {
+    a["classifier_precision"] = r.precision();
+    a["classifier_recall"] = r.recall();
+    a["classifier_f1"] = r.f1();
   }
   return a;
 }

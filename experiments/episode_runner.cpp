@@ -119,6 +119,28 @@ nlohmann::json SignalsToJson(const SignalReport& r) {
   return j;
 }
 
+SignalReport SignalsFromJson(const nlohmann::json& j) {
+  SignalReport r;
+  r.distance_m = j.at("distance_m").get<double>();
+  r.signals_passed = j.at("signals_passed").get<int>();
+  r.red_runs = j.at("red_runs").get<int>();
+  r.stops_at_red = j.at("stops_at_red").get<int>();
+  r.overshoot_mean_m = j.at("overshoot_mean_m").get<double>();
+  r.overshoot_max_m = j.at("overshoot_max_m").get<double>();
+  r.stopped_at_red_s = j.at("stopped_at_red_s").get<double>();
+  r.dilemma_events = j.at("dilemma_events").get<int>();
+  r.dilemma_stopped = j.at("dilemma_stopped").get<int>();
+  r.dilemma_cleared = j.at("dilemma_cleared").get<int>();
+  r.dilemma_ran_red = j.at("dilemma_ran_red").get<int>();
+  if (j.contains("classifier")) {
+    const nlohmann::json& c = j["classifier"];
+    r.classifier_ran = true;
+    r.classifier_tp = c.at("tp").get<long>(), r.classifier_fp = c.at("fp").get<long>();
+    r.classifier_fn = c.at("fn").get<long>(), r.classifier_tn = c.at("tn").get<long>();
+  }
+  return r;
+}
+
 EpisodeResult CrashedEpisode(const std::string& route, int seed, int signal, std::vector<std::string> last_stderr) {
   EpisodeResult r;
   r.route = route;

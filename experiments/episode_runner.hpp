@@ -42,8 +42,10 @@ EpisodeResult RunEpisode(DrivingEnv& env, Agent& agent, const Route& route, int 
 EpisodeResult RunAutopilotEpisode(DrivingEnv& env, const AutopilotConfig& autopilot, const Route& route, int seed,
                                   const std::function<void(const DrivingEnv&, const Autopilot&)>& on_tick = {});
 
-// One episode's signal metrics as JSON (counts, rates and the classifier's confusion counts).
+// One episode's signal metrics as JSON (counts, rates and the classifier's confusion counts),
+// and back (the rates are left to SumReports / Report).
 nlohmann::json SignalsToJson(const SignalReport& r);
+SignalReport SignalsFromJson(const nlohmann::json& j);
 
 // A crashed episode: DS 0, RC 0, IS 0 (a crash is no evidence of safe driving), end "crashed".
 EpisodeResult CrashedEpisode(const std::string& route, int seed, int signal, std::vector<std::string> last_stderr);

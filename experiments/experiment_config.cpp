@@ -17,6 +17,7 @@
 #include "experiments/yaml_json.hpp"
 #include "experiments/yaml_reader.hpp"
 #include "perception/json_config.hpp"
+#include "sumo_bridge/signal_programmes.hpp"
 
 namespace sd {
 namespace fs = std::filesystem;
@@ -161,11 +162,11 @@ void ReadSignals(YamlReader& y, TrafficConfig& t) {
                {"red_light_runners", &t.red_light_runners, 0, 1, "(fraction of the vehicles)"},
                {"red_runner_time", &t.red_runner_time, 0, 60, "s", true}});
   const std::string& m = t.signal_mode;
-  if (m != "sumo" && m != "static" && m != "scaled" && m != "actuated" && m != "delay_based" && m != "off")
+  if (!IsSignalMode(m))
     throw ConfigError(y.file(), "traffic.signal_mode", "unknown value '" + m + "'",
                       "use sumo, static (or scaled), actuated, delay_based or off");
   const std::string& v = t.signal_convention;
-  if (v != "net" && v != "eu" && v != "us")
+  if (!IsSignalConvention(v))
     throw ConfigError(y.file(), "traffic.signal_convention", "unknown value '" + v + "'", "use net, eu or us");
 }
 

@@ -17,22 +17,20 @@ namespace {
 
 const cv::Scalar kText{40, 40, 40};
 
-std::vector<double> AxisValues(const json& study, const std::string& key) {
-  std::vector<double> v;
-  for (const json& a : study["axes"])
-    if (a["key"] == key)
-      for (const json& x : a["values"]) v.push_back(x.is_number() ? x.get<double>() : std::nan(""));
-  std::sort(v.begin(), v.end());
-  return v;
-}
-
-// An axis's values for a heatmap: ascending when all are numbers, else in the file's order.
+// An axis's values: ascending when all are numbers, else in the file's order (heatmaps).
 std::vector<json> AxisLevels(const json& study, const std::string& key) {
   std::vector<json> v;
   for (const json& a : study["axes"])
     if (a["key"] == key) v.assign(a["values"].begin(), a["values"].end());
   if (std::all_of(v.begin(), v.end(), [](const json& x) { return x.is_number(); }))
     std::sort(v.begin(), v.end(), [](const json& a, const json& b) { return a.get<double>() < b.get<double>(); });
+  return v;
+}
+
+// A numeric axis's values, ascending (line plots; the study file checks the axis is numeric).
+std::vector<double> AxisValues(const json& study, const std::string& key) {
+  std::vector<double> v;
+  for (const json& x : AxisLevels(study, key)) v.push_back(x.is_number() ? x.get<double>() : std::nan(""));
   return v;
 }
 

@@ -18,11 +18,11 @@ bool IsGreen(char c) { return c == 'G' || c == 'g'; }
 
 void CheckConfig(const TrafficConfig& c) {
   const std::string& m = c.signal_mode;
-  if (m != "sumo" && m != "static" && m != "scaled" && m != "actuated" && m != "delay_based" && m != "off")
+  if (!IsSignalMode(m))
     throw ConfigError("", "traffic.signal_mode", "unknown value '" + m + "'",
                       "use one of: sumo, static, scaled, actuated, delay_based, off");
   const std::string& v = c.signal_convention;
-  if (v != "net" && v != "eu" && v != "us")
+  if (!IsSignalConvention(v))
     throw ConfigError("", "traffic.signal_convention", "unknown value '" + v + "'", "use one of: net, eu, us");
 }
 
@@ -77,6 +77,12 @@ std::vector<int> RightTurnLinks(const RoadMap& map, int tls) {
 }
 
 }  // namespace
+
+bool IsSignalMode(const std::string& m) {
+  return m == "sumo" || m == "static" || m == "scaled" || m == "actuated" || m == "delay_based" || m == "off";
+}
+
+bool IsSignalConvention(const std::string& v) { return v == "net" || v == "eu" || v == "us"; }
 
 bool RewritesSignals(const TrafficConfig& c) {
   CheckConfig(c);

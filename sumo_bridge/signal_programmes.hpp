@@ -26,6 +26,10 @@ namespace sd {
 inline constexpr double kRedYellowSeconds = 1.0;                // EU red+yellow before green
 inline constexpr const char* kRedRunnerType = "sd_red_runner";  // vType of red-light runners
 
+// The values traffic.signal_mode and traffic.signal_convention may take.
+bool IsSignalMode(const std::string& mode);              // sumo, static, scaled, actuated, delay_based, off
+bool IsSignalConvention(const std::string& convention);  // net, eu, us
+
 // True when `config` changes the net's programmes or adds the runners' type (then
 // WriteSignalProgrammes writes a file).
 bool RewritesSignals(const TrafficConfig& config);
