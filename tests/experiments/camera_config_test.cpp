@@ -4,6 +4,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "core/config_error.hpp"
 #include "experiments/experiment_config.hpp"
@@ -76,6 +79,62 @@ TEST(CameraConfigYaml, BadValuesAreNamed) {
   EXPECT_EQ(key_of("cameras: {rig: {front: {fov_deg: 200}}}\n"), "cameras.rig.front.fov_deg");
   EXPECT_EQ(key_of("cameras: {rig: {front: {fov: 100}}}\n"), "cameras.rig.front.fov");  // unknown key
   EXPECT_EQ(key_of("weather: {preset: Sunny}\n"), "weather.preset");
+}
+
+// The ConfigError a config gives ("(no error)" when it loads).
+ConfigError ErrorOf(const std::string& text) {
+  try {
+    LoadExperimentConfig(Write("range.yaml", text).string());
+  } catch (const ConfigError& e) {
+    return e;
+  }
+  return ConfigError("", "(no error)", "");
+}
+
+// Every number of the two sections is finite and in its documented range; the message names
+// the key and gives the range with its unit.
+TEST(CameraConfigYaml, NumbersOutOfRangeOrNotFiniteAreRefusedWithTheUnit) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"cameras: {draw_distance: .nan}\n", "cameras.draw_distance"},
+      {"cameras: {draw_distance: 5000}\n", "cameras.draw_distance"},
+      {"cameras: {detail_distance: .inf}\n", "cameras.detail_distance"},
+      {"cameras: {near_plane: .nan}\n", "cameras.near_plane"},
+      {"cameras: {every_ticks: 100000}\n", "cameras.every_ticks"},
+      {"cameras: {rig: {front: {x: .nan}}}\n", "cameras.rig.front.x"},
+      {"cameras: {rig: {front: {y: 1e9}}}\n", "cameras.rig.front.y"},
+      {"cameras: {rig: {front: {z: -1}}}\n", "cameras.rig.front.z"},
+      {"cameras: {rig: {front: {yaw_deg: .inf}}}\n", "cameras.rig.front.yaw_deg"},
+      {"cameras: {rig: {front: {pitch_deg: 120}}}\n", "cameras.rig.front.pitch_deg"},
+      {"cameras: {rig: {front: {fov_deg: .nan}}}\n", "cameras.rig.front.fov_deg"},
+      {"cameras: {rig: {front: {width: 5000, height: 5000}}}\n", "cameras.rig.front.width"},
+      {"cameras: {rig: {front: {height: 4}}}\n", "cameras.rig.front.height"},
+      {"weather: {speed: .nan}\n", "weather.speed"},
+      {"weather: {speed: -1}\n", "weather.speed"},
+  };
+  for (const auto& [yaml, key] : cases) {
+    const ConfigError e = ErrorOf(yaml);
+    EXPECT_EQ(e.key(), key) << yaml;
+    EXPECT_NE(e.file().find("range.yaml"), std::string::npos) << yaml;
+    EXPECT_NE(e.problem().find("expected a number in"), std::string::npos) << yaml << e.problem();
+  }
+  EXPECT_NE(ErrorOf("cameras: {draw_distance: .nan}\n").problem().find("2000] m, got nan"), std::string::npos);
+  EXPECT_NE(ErrorOf("cameras: {rig: {front: {pitch_deg: 120}}}\n").problem().find("90] deg"), std::string::npos);
+  EXPECT_NE(ErrorOf("cameras: {every_ticks: 100000}\n").problem().find("ticks"), std::string::npos);
+  EXPECT_NE(ErrorOf("cameras: {rig: {front: {height: 4}}}\n").problem().find("px"), std::string::npos);
+}
+
+// The ends of each range are accepted (the checks refuse only what is outside).
+TEST(CameraConfigYaml, RangeEndsAreAccepted) {
+  const ConfigError e = ErrorOf(
+      "cameras:\n"
+      "  every_ticks: 1000\n"
+      "  draw_distance: 2000\n"
+      "  detail_distance: 0\n"
+      "  near_plane: 4.99\n"
+      "  rig:\n"
+      "    a: {x: -20, y: 20, z: 0, yaw_deg: -360, pitch_deg: 90, fov_deg: 179, width: 4096, height: 8}\n"
+      "weather: {speed: 1000}\n");
+  EXPECT_EQ(e.key(), "(no error)") << e.what();
 }
 
 }  // namespace

@@ -72,6 +72,13 @@ TEST(CliInput, BatchRefusesDuplicateKeysAndAbsurdNumbers) {
                                  {"network: town01\nbev: {pixels_per_meter: 1e9}\n", "bev.pixels_per_meter"}});
 }
 
+TEST(CliInput, BatchRefusesCameraAndWeatherNumbersOutOfRange) {
+  ExpectBatchRefuses("cameras",
+                     {{"network: town01\ncameras: {draw_distance: .nan}\n", "cameras.draw_distance"},
+                      {"network: town01\ncameras: {rig: {front: {pitch_deg: 400}}}\n", "cameras.rig.front.pitch_deg"},
+                      {"network: town01\nweather: {speed: .inf}\n", "weather.speed"}});
+}
+
 // train-perception's train.* numbers are bounded like the experiment's (here on the shipped
 // BEV config with one value changed).
 TEST(CliInput, TrainPerceptionRefusesOutOfRangeNumbers) {
