@@ -21,7 +21,8 @@ namespace sd {
 namespace {
 
 constexpr std::size_t kTailLines = 20;
-constexpr int kPollMs = 200;  // how soon a stop signal is noticed when the child is silent
+constexpr std::size_t kEpisodeLines = 200;  // stderr lines kept per episode
+constexpr int kPollMs = 200;                // how soon a stop signal is noticed when the child is silent
 
 using Clock = std::chrono::steady_clock;
 
@@ -119,6 +120,8 @@ void EpisodeProcess::CloseFds() {
 
 EpisodeOutcome EpisodeProcess::Run(int route_index, int seed) {
   if (pid_ < 0) Start();
+  episode_lines_.clear();
+  episode_dropped_ = 0;
   // A child that died already makes this write fail (EPIPE, SIGPIPE is ignored): Pump sees EOF.
   WriteAll(to_child_, std::to_string(route_index) + " " + std::to_string(seed) + "\n");
   std::string line;
@@ -131,15 +134,32 @@ EpisodeOutcome EpisodeProcess::Run(int route_index, int seed) {
       return out;
     }
     if (line.empty()) continue;
-    EpisodeOutcome out;
-    try {
-      out.result = EpisodeFromJson(nlohmann::json::parse(line));
-    } catch (const std::exception& e) {
-      throw RuntimeFailure(std::string("the episode worker sent an unreadable result: ") + e.what());
-    }
-    return out;
+    return Received(line);
   }
   return Reap("episode " + std::to_string(route_index) + " seed " + std::to_string(seed));
+}
+
+// The child's result line as the outcome, with the episode's stderr lines. A crashed result
+// (its SUMO server died) ends the child, which has nothing left to run episodes with.
+EpisodeOutcome EpisodeProcess::Received(const std::string& line) {
+  EpisodeOutcome out;
+  try {
+    out.result = EpisodeFromJson(nlohmann::json::parse(line));
+  } catch (const std::exception& e) {
+    throw RuntimeFailure(std::string("the episode worker sent an unreadable result: ") + e.what());
+  }
+  if (out.result.crash_signal != 0) {
+    close(to_child_);
+    to_child_ = -1;
+    Finish();
+    out.result.crash_stderr.assign(tail_.begin(), tail_.end());
+  } else if (errors_ >= 0) {
+    ReadErrors(false);  // what the child wrote before its result (the pipe is non-blocking)
+  }
+  out.result.messages = episode_lines_;
+  if (episode_dropped_ > 0)
+    out.result.messages.push_back("(" + std::to_string(episode_dropped_) + " more lines not kept)");
+  return out;
 }
 
 // One poll of the child's pipes; sets *result_line when a whole result line has arrived.
@@ -180,20 +200,17 @@ void EpisodeProcess::ReadErrors(bool flush) {
     WriteAll(2, line + "\n");
     tail_.push_back(line);
     if (tail_.size() > kTailLines) tail_.pop_front();
+    if (episode_lines_.size() < kEpisodeLines)
+      episode_lines_.push_back(line);
+    else
+      ++episode_dropped_;
   }
 }
 
 // The child closed its result pipe: collect its last words and how it ended.
 EpisodeOutcome EpisodeProcess::Reap(const std::string& what) {
-  const auto deadline = Clock::now() + std::chrono::seconds(2);  // a SUMO server it started may hold stderr
-  while (errors_ >= 0 && Clock::now() < deadline) {
-    pollfd p{errors_, POLLIN, 0};
-    if (poll(&p, 1, 100) > 0) ReadErrors(false);
-  }
-  if (errors_ >= 0) ReadErrors(true);
   const pid_t pid = pid_;
-  const int status = WaitForExit(pid_, std::chrono::seconds(5));
-  CloseFds();
+  const int status = Finish();
   EpisodeOutcome out;
   out.last_stderr.assign(tail_.begin(), tail_.end());
   if (WIFSIGNALED(status)) {
@@ -212,6 +229,19 @@ EpisodeOutcome EpisodeProcess::Reap(const std::string& what) {
                           " exited with status " + std::to_string(code) + "; its last messages:" + Joined(tail_);
   if (code == 2) throw ConfigError("", "batch-worker", msg);
   throw RuntimeFailure(msg);
+}
+
+// Reads the child's stderr until it closes, waits for the child and closes our ends; its wait status.
+int EpisodeProcess::Finish() {
+  const auto deadline = Clock::now() + std::chrono::seconds(2);  // a SUMO server it started may hold stderr
+  while (errors_ >= 0 && Clock::now() < deadline) {
+    pollfd p{errors_, POLLIN, 0};
+    if (poll(&p, 1, 100) > 0) ReadErrors(false);
+  }
+  if (errors_ >= 0) ReadErrors(true);
+  const int status = WaitForExit(pid_, std::chrono::seconds(5));
+  CloseFds();
+  return status;
 }
 
 void EpisodeProcess::Abandon() {

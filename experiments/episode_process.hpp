@@ -9,7 +9,8 @@
 // thread pools, neither of which survives fork() reliably; a fresh program builds its own SUMO
 // and agent from the config file, as any `batch` does, so the episodes stay a pure function of
 // (config, route, seed) and the summary matches an in-process run. The child's stderr passes
-// through to ours (SUMO's warnings stay visible) and its last lines are kept for the record.
+// through to ours (SUMO's warnings stay visible); its last lines are kept for the record of a
+// crash and each episode's lines (at most 200) go into its result.
 #pragma once
 
 #include <sys/types.h>
@@ -25,7 +26,11 @@ namespace sd {
 struct EpisodeOutcome {
   enum class Kind { Finished, Crashed, Interrupted };
   Kind kind = Kind::Finished;
-  EpisodeResult result;                  // Finished: the episode as the child reported it
+  // Finished: the episode as the child reported it, with the child's stderr lines written while
+  // it ran as result.messages (SUMO's warnings). When the child's SUMO server died (libtraci),
+  // the child reports the episode crashed (result.crash_signal, crash_reason) and ends: this
+  // object's last stderr lines become result.crash_stderr and the next Run starts a fresh child.
+  EpisodeResult result;
   int signal = 0;                        // Crashed: the child's fatal signal; Interrupted: the stop signal
   std::vector<std::string> last_stderr;  // Crashed: the child's last stderr lines (at most 20)
 };
@@ -49,9 +54,11 @@ class EpisodeProcess {
  private:
   void Start();
   bool Pump(std::string* result_line);  // false once the child's result pipe is closed
+  EpisodeOutcome Received(const std::string& result_line);
   void ReadErrors(bool flush);
   EpisodeOutcome Reap(const std::string& what);
   void Abandon();
+  int Finish();
   void CloseFds();
 
   std::vector<std::string> argv_;
@@ -59,6 +66,8 @@ class EpisodeProcess {
   int to_child_ = -1, results_ = -1, errors_ = -1;
   std::string result_buf_, error_buf_;
   std::deque<std::string> tail_;
+  std::vector<std::string> episode_lines_;  // stderr lines since the running episode's request
+  std::size_t episode_dropped_ = 0;         // lines past the cap (kEpisodeLines)
 };
 
 }  // namespace sd

@@ -98,6 +98,8 @@ nlohmann::json EpisodeToJson(const EpisodeResult& r) {
   if (r.crash_signal != 0)
     j["crash"] = {
         {"signal", SignalName(r.crash_signal)}, {"signal_number", r.crash_signal}, {"last_stderr", r.crash_stderr}};
+  if (r.crash_signal != 0 && !r.crash_reason.empty()) j["crash"]["reason"] = r.crash_reason;
+  if (!r.messages.empty()) j["messages"] = r.messages;
   return j;
 }
 
@@ -174,7 +176,9 @@ EpisodeResult EpisodeFromJson(const nlohmann::json& j) {
   if (j.contains("crash")) {
     r.crash_signal = j["crash"].at("signal_number").get<int>();
     r.crash_stderr = j["crash"].at("last_stderr").get<std::vector<std::string>>();
+    r.crash_reason = j["crash"].value("reason", std::string());
   }
+  if (j.contains("messages")) r.messages = j["messages"].get<std::vector<std::string>>();
   return r;
 }
 

@@ -33,6 +33,10 @@ struct EpisodeResult {
   // it (0 for any other episode) and that process's last stderr lines.
   int crash_signal = 0;
   std::vector<std::string> crash_stderr;
+  std::string crash_reason;  // e.g. "the SUMO server died (signal 9, Killed)"; "" = the process died
+  // What the episode's process wrote to stderr while it ran (SUMO's warnings and errors), as
+  // `batch` captured it from its worker; empty when none (or not captured).
+  std::vector<std::string> messages;
 };
 
 // `on_tick` (optional) is called after reset and after every step (e.g. to record video).
@@ -51,7 +55,8 @@ SignalReport SignalsFromJson(const nlohmann::json& j);
 EpisodeResult CrashedEpisode(const std::string& route, int seed, int signal, std::vector<std::string> last_stderr);
 
 // A crashed episode also carries "crash": {"signal": "SIGSEGV", "signal_number": 11,
-// "last_stderr": [...]}; other episodes have no "crash" key.
+// "last_stderr": [...], "reason" when known}; other episodes have no "crash" key. Captured
+// stderr lines are "messages": [...] (absent when none).
 nlohmann::json EpisodeToJson(const EpisodeResult& r);
 EpisodeResult EpisodeFromJson(const nlohmann::json& j);
 

@@ -43,6 +43,16 @@ std::string Seconds(double s) {
   return b;
 }
 
+// The stderr lines the episode's process wrote while it ran (SUMO's warnings), one per line
+// after a heading; "" when none.
+std::string Messages(const json& e) {
+  const json lines = e.value("messages", json::array());
+  if (lines.empty()) return "";
+  std::string s = "\nstderr of the episode (SUMO's warnings and errors):";
+  for (const json& l : lines) s += "\n" + l.get<std::string>();
+  return s;
+}
+
 // One episode's <testcase>; counts its failure or error.
 std::string EpisodeCase(const std::string& suite, const json& e, const std::vector<ExpectBound>& bounds, int& failures,
                         int& errors) {
@@ -52,8 +62,9 @@ std::string EpisodeCase(const std::string& suite, const json& e, const std::vect
     << Seconds(e.value("wall_seconds", 0.0)) << "\">\n";
   if (e.contains("crash")) {
     ++errors;
-    x << "      <error type=\"crashed\" message=\""
-      << Escape("the episode's process died by " + e["crash"].value("signal", std::string("a signal"))) << "\"/>\n";
+    const std::string signal = e["crash"].value("signal", std::string("a signal"));
+    const std::string reason = e["crash"].value("reason", "the episode's process died by " + signal);
+    x << "      <error type=\"crashed\" message=\"" << Escape(reason) << "\"/>\n";
     std::string err;
     for (const json& l : e["crash"].value("last_stderr", json::array())) err += l.get<std::string>() + "\n";
     x << "      <system-err>" << Escape(err) << "</system-err>\n";
@@ -70,7 +81,7 @@ std::string EpisodeCase(const std::string& suite, const json& e, const std::vect
   std::snprintf(out, sizeof out, "DS %.3f RC %.3f IS %.3f, end %s, %.1f s simulated", e.value("driving_score", 0.0),
                 e.value("route_completion", 0.0), e.value("infraction_score", 0.0),
                 e.value("end", std::string("?")).c_str(), e.value("sim_seconds", 0.0));
-  x << "      <system-out>" << Escape(out) << "</system-out>\n    </testcase>\n";
+  x << "      <system-out>" << Escape(out + Messages(e)) << "</system-out>\n    </testcase>\n";
   return x.str();
 }
 

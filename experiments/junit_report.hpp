@@ -2,7 +2,9 @@
 // after the config, one <testcase> per episode ("<route> seed <n>", its wall time in s) that
 // fails when the episode misses an `expect.episode:` bound and is an <error> when it crashed
 // (the signal, with the process's last stderr lines as <system-err>), and one "aggregate"
-// testcase that fails when the batch misses an `expect:` bound on its means. The format is the
+// testcase that fails when the batch misses an `expect:` bound on its means. Each episode's
+// <system-out> has its scores and end, then the stderr lines its process wrote while it ran
+// (the episode's "messages": SUMO's warnings), escaped for XML. The format is the
 // one Jenkins, GitLab and junitparser read (testsuites > testsuite > testcase).
 #pragma once
 

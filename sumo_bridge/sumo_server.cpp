@@ -227,10 +227,12 @@ std::string DescribeSumoServer(SumoServer& s) {
     int status = 0;
     if (waitpid(s.pid, &status, WNOHANG) == s.pid) {
       s.pid = -1;
-      if (WIFSIGNALED(status))
-        how = "died (signal " + std::to_string(WTERMSIG(status)) + ", " + strsignal(WTERMSIG(status)) + ")";
-      else
+      if (WIFSIGNALED(status)) {
+        s.end_signal = WTERMSIG(status);
+        how = "died (signal " + std::to_string(s.end_signal) + ", " + strsignal(s.end_signal) + ")";
+      } else {
         how = "exited with status " + std::to_string(WEXITSTATUS(status));
+      }
       break;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));

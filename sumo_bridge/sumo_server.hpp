@@ -16,6 +16,7 @@ struct SumoServer {
   pid_t pid = -1;
   int port = 0;          // TCP port on 127.0.0.1
   std::string log_file;  // the server's stdout and stderr
+  int end_signal = 0;    // the signal it died by, once DescribeSumoServer reaped it (0: none)
 };
 
 // Forks and execs `args` (SumoArgs) with the server options; returns once it listens on

@@ -1,13 +1,15 @@
 // The libtraci backend: starts `sumo --remote-port P` as a child process listening on
 // 127.0.0.1 only (sumo_bridge/sumo_server.hpp), connects once the port listens (no libtraci
 // start() with its 1 s retry sleep), and stops the server on destruction. A server that dies
-// mid-run is a RuntimeFailure saying how it died, with its last output.
+// mid-run is a RuntimeFailure saying how it died, with its last output (SumoServerDied, with
+// the signal, when a signal ended it).
 #include <libsumo/libtraci.h>
 
 #include "core/config_error.hpp"
 #include "core/runtime_failure.hpp"
 #include "sumo_bridge/sumo_backend.ipp"
 #include "sumo_bridge/sumo_server.hpp"
+#include "sumo_bridge/sumo_server_died.hpp"
 
 namespace sd {
 namespace {
@@ -63,7 +65,9 @@ struct TraciApi {
     } catch (const std::runtime_error& e) {
       if (c.server.pid <= 0 && !c.running) throw;
       c.running = false;  // the connection is gone; Stop only reaps the server
-      throw RuntimeFailure(DescribeSumoServer(c.server) + "\n  (libtraci: " + e.what() + ")");
+      const std::string what = DescribeSumoServer(c.server) + "\n  (libtraci: " + e.what() + ")";
+      if (c.server.end_signal != 0) throw SumoServerDied(what, c.server.end_signal);
+      throw RuntimeFailure(what);
     }
   }
 

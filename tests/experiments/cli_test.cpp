@@ -335,6 +335,43 @@ TEST(Cli, CrashedEpisodeIsRecordedAndTheBatchGoesOn) {
   EXPECT_EQ(ReadJson(out / "summary.json")["episodes"], s["episodes"]);
 }
 
+// With libtraci, a SUMO server killed mid-episode costs that episode only: recorded crashed
+// (DS, RC, IS 0) saying the server died, with its signal and the last lines; the next episode
+// runs in a fresh worker with a fresh server and the batch exits by its bounds, not 3. The
+// worker's stderr lines of the episode reach the JUnit report's <system-out>.
+TEST(Cli, SumoServerKilledMidEpisodeIsRecordedCrashedAndTheBatchGoesOn) {
+  const fs::path d = UniqueTempDir("server_killed");
+  const fs::path cfg = Write(d / "c.yaml",
+                             "network: town01\nroutes: [town01_test_00, town01_test_01]\nseeds: [0]\n"
+                             "traffic: {vehicles: 5, pedestrians: 5, backend: libtraci}\n");
+  const fs::path out = d / "out", xml = d / "report.xml";
+  const RunResult r = sd_test::Shell("SUMODRIVE_TEST_KILL_SUMO_SERVER=town01_test_00:0:KILL " +
+                                     std::string(SD_BINARY_DIR) + "/sumodrive batch --config " + cfg.string() +
+                                     " --out " + out.string() + " --junit " + xml.string());
+  ASSERT_EQ(r.status, 0) << r.output;  // no bounds: the crash is recorded, not a failure of the run
+  EXPECT_NE(r.output.find("crashed (SIGKILL)"), std::string::npos) << r.output;
+  const nlohmann::json s = ReadJson(out / "summary.json");
+  ASSERT_EQ(s["episodes"].size(), 2u);
+  const auto& crashed = s["episodes"][0];
+  EXPECT_EQ(crashed["end"], "crashed");
+  for (const char* k : {"driving_score", "route_completion", "infraction_score"})
+    EXPECT_EQ(crashed[k].get<double>(), 0.0) << k;
+  EXPECT_EQ(crashed["crash"]["signal"], "SIGKILL");
+  EXPECT_NE(crashed["crash"]["reason"].get<std::string>().find("the SUMO server died (signal 9"), std::string::npos);
+  std::string last;
+  for (const auto& l : crashed["crash"]["last_stderr"]) last += l.get<std::string>() + "\n";
+  EXPECT_NE(last.find("the SUMO server died (signal 9"), std::string::npos) << last;
+  EXPECT_EQ(s["episodes"][1]["end"], "completed");
+  EXPECT_GT(s["episodes"][1]["route_completion"].get<double>(), 0.9);
+  EXPECT_EQ(s["aggregate"]["crashed"].get<int>(), 1);
+  std::ifstream in(xml);
+  const std::string junit((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_NE(junit.find("message=\"the SUMO server died (signal 9"), std::string::npos) << junit;
+  const std::size_t out_tag = junit.find("<system-out>");
+  ASSERT_NE(out_tag, std::string::npos) << junit;
+  EXPECT_NE(junit.find("test hook: sent signal 9 to 1 SUMO server(s)", out_tag), std::string::npos) << junit;
+}
+
 // The shell lines that start a batch into OUT in the background, wait until episodes.jsonl
 // holds `lines` lines (header included) and send it `signal`; they print "status=N" (all
 // output, the batch's stderr included, is captured).

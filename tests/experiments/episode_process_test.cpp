@@ -77,6 +77,56 @@ TEST(EpisodeProcess, AWorkerThatExitsWithAStatusThrowsWithItsLastMessages) {
   EXPECT_THROW(refusing.Run(0, 0), ConfigError);
 }
 
+// What the worker writes to stderr while an episode runs (SUMO's warnings) comes back with
+// that episode's result, and only with that one.
+TEST(EpisodeProcess, EachEpisodeCarriesTheStderrLinesWrittenWhileItRan) {
+  EpisodeProcess p(
+      Worker("while read i s; do if [ \"$i\" = 0 ]; then echo \"Warning: Teleporting vehicle 'v$s'\" >&2; "
+             "echo 'Warning: second' >&2; fi; " +
+             kAnswer + "; done"));
+  const EpisodeOutcome a = p.Run(0, 4);
+  const EpisodeOutcome b = p.Run(1, 4);
+  ASSERT_EQ(a.kind, EpisodeOutcome::Kind::Finished);
+  EXPECT_EQ(a.result.messages, (std::vector<std::string>{"Warning: Teleporting vehicle 'v4'", "Warning: second"}));
+  EXPECT_TRUE(b.result.messages.empty());
+}
+
+// The lines kept per episode are capped, with a line saying how many were left out.
+TEST(EpisodeProcess, AnEpisodesStderrLinesAreCapped) {
+  EpisodeProcess p(Worker("read i s; n=0; while [ $n -lt 250 ]; do echo \"Warning: $n\" >&2; n=$((n+1)); done; " +
+                          kAnswer + "; read i s"));
+  const EpisodeOutcome a = p.Run(0, 0);
+  ASSERT_EQ(a.result.messages.size(), 201u);
+  EXPECT_EQ(a.result.messages.front(), "Warning: 0");
+  EXPECT_EQ(a.result.messages[199], "Warning: 199");
+  EXPECT_EQ(a.result.messages.back(), "(50 more lines not kept)");
+}
+
+// A worker that reports its episode crashed (its libtraci SUMO server died) and ends: the
+// result keeps the worker's reason and gets its last stderr lines; the next episode runs in
+// a fresh worker.
+TEST(EpisodeProcess, ACrashedResultRetiresTheWorker) {
+  const std::string crashed =
+      "printf '{\"route\":\"r%s\",\"seed\":%s,\"driving_score\":0,\"route_completion\":0,\"infraction_score\":0,"
+      "\"infractions\":{},\"end\":\"crashed\",\"sim_seconds\":0,\"steps\":0,\"events\":[],\"crash\":"
+      "{\"signal\":\"SIGKILL\",\"signal_number\":9,\"last_stderr\":[],\"reason\":\"the SUMO server died\"}}\\n' "
+      "\"$i\" \"$s\" >&3";
+  EpisodeProcess p(Worker("while read i s; do if [ \"$i\" = 1 ]; then echo 'sumo: Error: gone' >&2; " + crashed +
+                          "; echo 'sumo: Warning: after' >&2; exit 0; fi; " + kAnswer + "; done"));
+  ASSERT_EQ(p.Run(0, 0).kind, EpisodeOutcome::Kind::Finished);
+  const pid_t first = p.pid();
+  const EpisodeOutcome c = p.Run(1, 0);
+  ASSERT_EQ(c.kind, EpisodeOutcome::Kind::Finished);
+  EXPECT_EQ(c.result.crash_signal, 9);
+  EXPECT_EQ(c.result.crash_reason, "the SUMO server died");
+  EXPECT_EQ(c.result.crash_stderr, (std::vector<std::string>{"sumo: Error: gone", "sumo: Warning: after"}));
+  EXPECT_EQ(p.pid(), -1);
+  const EpisodeOutcome next = p.Run(2, 0);
+  ASSERT_EQ(next.kind, EpisodeOutcome::Kind::Finished);
+  EXPECT_EQ(next.result.route, "r2");
+  EXPECT_NE(p.pid(), first);
+}
+
 // A stop signal received while an episode runs ends the worker and returns Interrupted.
 TEST(EpisodeProcess, AStopSignalAbandonsTheRunningEpisode) {
   StopSignal stop;

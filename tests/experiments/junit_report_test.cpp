@@ -61,5 +61,39 @@ TEST(JunitReport, NoBoundsNoFailures) {
   EXPECT_EQ(Count(x, "<failure"), 0);
 }
 
+// Each episode's captured stderr lines (SUMO's warnings) go into its <system-out>, escaped;
+// an episode without any has only its scores there.
+TEST(JunitReport, SumoWarningsAreTheEpisodesSystemOut) {
+  json s = Summary();
+  s["episodes"][0]["messages"] = {"Warning: Vehicle 'v<1>' & 'ego' collide; time=12.00.",
+                                  std::string("Warning: control \x01"
+                                              "char")};
+  const std::string x = JunitXml(s, {}, {});
+  const std::size_t r1 = x.find("name=\"r1 seed 0\"");
+  const std::size_t r2 = x.find("name=\"r2 seed 0\"");
+  ASSERT_NE(r1, std::string::npos);
+  ASSERT_NE(r2, std::string::npos);
+  const std::size_t out = x.find("<system-out>", r1);
+  const std::size_t end = x.find("</system-out>", out);
+  ASSERT_LT(end, r2) << x;
+  const std::string text = x.substr(out, end - out);
+  EXPECT_NE(text.find("DS 1.000"), std::string::npos) << text;
+  EXPECT_NE(text.find("\nWarning: Vehicle &apos;v&lt;1&gt;&apos; &amp; &apos;ego&apos; collide; time=12.00.\n"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("Warning: control char"), std::string::npos) << text;  // no control character in XML
+  const std::size_t out2 = x.find("<system-out>", r2);
+  EXPECT_EQ(x.substr(out2, x.find("</system-out>", out2) - out2).find("Warning"), std::string::npos);
+}
+
+// A crash whose reason is known (the libtraci SUMO server died) says so in the error.
+TEST(JunitReport, CrashReasonIsTheErrorMessage) {
+  json s = Summary();
+  s["episodes"][2]["crash"]["reason"] = "the SUMO server died (signal 9, Killed)";
+  const std::string x = JunitXml(s, {}, {});
+  EXPECT_NE(x.find("<error type=\"crashed\" message=\"the SUMO server died (signal 9, Killed)\"/>"), std::string::npos)
+      << x;
+}
+
 }  // namespace
 }  // namespace sd

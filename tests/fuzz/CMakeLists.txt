@@ -61,7 +61,7 @@ sd_fuzz_target(config_reader
   SOURCES ${_exp}/experiment_config.cpp ${_exp}/yaml_reader.cpp ${_exp}/camera_config_reader.cpp
           ${_exp}/data_dir.cpp ${_exp}/yaml_json.cpp ${SD_ROOT}/perception/json_config.cpp
           ${SD_ROOT}/render/camera/camera_config.cpp ${SD_ROOT}/render/camera/camera_rig.cpp
-          ${SD_ROOT}/perception/pose_localizer.cpp
+          ${SD_ROOT}/perception/pose_localizer.cpp ${_exp}/expect_check.cpp ${SD_ROOT}/sumo_bridge/signal_programmes.cpp
   LIBS Ceres::ceres yaml-cpp nlohmann_json::nlohmann_json Eigen3::Eigen opencv_core ${TORCH_LIBRARIES})
 sd_fuzz_target(routes_reader
   SOURCES ${_exp}/route_set.cpp
