@@ -1,5 +1,6 @@
 // The libtraci backend's server: listening on 127.0.0.1 only, and a server that dies
-// mid-run reported as such (how it died, its last output), not as a socket error.
+// mid-run reported as such (how it died, its last output, SumoServerDied with the signal),
+// not as a socket error.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
@@ -11,6 +12,7 @@
 #include "core/runtime_failure.hpp"
 #include "sumo_bridge/sumo_args.hpp"
 #include "sumo_bridge/sumo_server.hpp"
+#include "sumo_bridge/sumo_server_died.hpp"
 #include "sumo_bridge/sumo_sim.hpp"
 
 namespace sd {
@@ -58,9 +60,10 @@ TEST(TraciSim, DeadServerIsReportedWithItsSignal) {
   try {
     for (int i = 0; i < 10; ++i) sim->Step();
     FAIL() << "stepping a dead server did not fail";
-  } catch (const RuntimeFailure& e) {
+  } catch (const SumoServerDied& e) {  // a RuntimeFailure that carries the signal
     const std::string what = e.what();
     EXPECT_NE(what.find("the SUMO server died (signal 9"), std::string::npos) << what;
+    EXPECT_EQ(e.signal(), SIGKILL);
   }
 }
 
