@@ -6,6 +6,17 @@ sd_include_root(sd_experiments experiments)
 target_link_libraries(sd_experiments PUBLIC sd_rl yaml-cpp nlohmann_json::nlohmann_json PRIVATE CLI11::CLI11 opencv_imgcodecs opencv_videoio)
 # The source tree: the data folder of last resort (experiments/data_dir.hpp) and git describe.
 target_compile_definitions(sd_experiments PRIVATE SD_SOURCE_DIR="${SD_ROOT}" SD_VERSION="${PROJECT_VERSION}")
+# Many machines (experiments/mpi_world.hpp): Open MPI when found (scripts/bootstrap installs
+# libopenmpi-dev); without it every command works as before and `mpirun -np N>1` is refused.
+enable_language(C)  # FindMPI probes the C API with the C compiler
+find_package(MPI COMPONENTS C)
+if(MPI_C_FOUND)
+  target_link_libraries(sd_experiments PRIVATE MPI::MPI_C)
+  target_compile_definitions(sd_experiments PUBLIC SUMODRIVE_HAVE_MPI)
+  message(STATUS "sumodrive: MPI support on (${MPI_C_LIBRARIES})")
+else()
+  message(STATUS "sumodrive: MPI not found, built without multi-machine support")
+endif()
 add_executable(sumodrive ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 target_link_libraries(sumodrive PRIVATE sd_experiments CLI11::CLI11)
 set_target_properties(sumodrive PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,7 @@
 #include "experiments/episode_runner.hpp"
 #include "experiments/expect_check.hpp"
 #include "experiments/junit_report.hpp"
+#include "experiments/mpi_world.hpp"
 #include "experiments/run_fingerprint.hpp"
 #include "experiments/run_lock.hpp"
 #include "experiments/stop_signal.hpp"
@@ -59,32 +61,118 @@ EpisodeResult Recorded(const EpisodeOutcome& o, const std::string& route, int se
   return o.result;
 }
 
-// Every route x seed not yet in `summary`, seed by seed, each in the worker process and
-// recorded as soon as it ends. Returns the signal that stopped the batch, or 0.
-int RunEpisodes(EpisodeProcess& worker, const std::vector<Route>& routes, const std::vector<int>& seeds, bool quiet,
-                BatchSummary& summary) {
-  const int planned = summary.planned();
-  const auto t0 = std::chrono::steady_clock::now();
-  int k = 0, ran = 0;
+// One episode still to run: its route's index, its seed and its place k (1-based) among all
+// route x seed of the batch, seed by seed.
+struct PlannedEpisode {
+  int route = 0, seed = 0, k = 0;
+};
+
+// Every route x seed not yet in `summary`, seed by seed.
+std::vector<PlannedEpisode> Pending(const std::vector<Route>& routes, const std::vector<int>& seeds,
+                                    const BatchSummary& summary) {
+  std::vector<PlannedEpisode> plan;
+  int k = 0;
   for (int seed : seeds)
-    for (std::size_t i = 0; i < routes.size(); ++i) {
-      const std::string& route = routes[i].name;
-      ++k;
-      if (summary.Finished(route, seed)) continue;
-      if (StopSignal::received()) return StopSignal::received();
-      const EpisodeOutcome o = worker.Run(static_cast<int>(i), seed);
-      if (o.kind == EpisodeOutcome::Kind::Interrupted) return o.signal;
-      const EpisodeResult r = Recorded(o, route, seed);
-      summary.Add(r);
-      summary.WriteIfDue();
+    for (std::size_t i = 0; i < routes.size(); ++i)
+      if (++k, !summary.Finished(routes[i].name, seed)) plan.push_back({static_cast<int>(i), seed, k});
+  return plan;
+}
+
+// Rank 0's plan on every rank (an MPI job: rank 0 alone reads the folder).
+std::vector<PlannedEpisode> SharedPlan(const std::vector<PlannedEpisode>& plan, MpiWorld& world) {
+  if (!world.distributed()) return plan;
+  json j = json::array();
+  for (const PlannedEpisode& p : plan) j.push_back({p.route, p.seed, p.k});
+  std::vector<PlannedEpisode> out;
+  for (const json& e : json::parse(world.Broadcast(j.dump()))) out.push_back({e[0], e[1], e[2]});
+  return out;
+}
+
+// What one rank did in a round: ran `result`, was stopped by `signal`, or had nothing to run.
+struct RankOutcome {
+  bool ran = false;
+  int signal = 0;
+  EpisodeResult result;
+};
+
+// This rank's episode `p` of the plan, run in the worker process.
+RankOutcome RunPlanned(EpisodeProcess& worker, const std::vector<Route>& routes, const PlannedEpisode& p) {
+  RankOutcome out;
+  if ((out.signal = StopSignal::received()) != 0) return out;
+  const EpisodeOutcome o = worker.Run(p.route, p.seed);
+  if (o.kind == EpisodeOutcome::Kind::Interrupted) {
+    out.signal = o.signal;
+    return out;
+  }
+  out.ran = true;
+  out.result = Recorded(o, routes[static_cast<std::size_t>(p.route)].name, p.seed);
+  return out;
+}
+
+// Every rank's outcome of a round, in rank order (the plan's order), on every rank.
+std::vector<RankOutcome> Exchange(RankOutcome mine, MpiWorld& world) {
+  if (!world.distributed()) return {std::move(mine)};
+  const json j = mine.ran ? json{{"episode", EpisodeToJson(mine.result)}} : json{{"signal", mine.signal}};
+  std::vector<RankOutcome> all;
+  for (const std::string& s : world.AllGather(j.dump())) {
+    const json e = json::parse(s);
+    RankOutcome o;
+    o.ran = e.contains("episode");
+    if (o.ran) o.result = EpisodeFromJson(e["episode"]);
+    o.signal = e.value("signal", 0);
+    all.push_back(std::move(o));
+  }
+  return all;
+}
+
+// "batch: 4 episodes over 2 ranks (rank 0: 2, rank 1: 2)" (an MPI job's rank 0).
+void PrintShares(const std::vector<int>& per_rank) {
+  std::string shares;
+  int total = 0;
+  for (std::size_t r = 0; r < per_rank.size(); ++r) {
+    shares += (r ? ", rank " : "rank ") + std::to_string(r) + ": " + std::to_string(per_rank[r]);
+    total += per_rank[r];
+  }
+  std::fprintf(stderr, "batch: %d episodes over %zu ranks (%s)\n", total, per_rank.size(), shares.c_str());
+}
+
+// The plan's episodes dealt to the ranks in rounds (episode j of the plan runs on rank
+// j % ranks), each in this rank's worker process; after each round rank 0 records the round's
+// results in the plan's order (`summary`: null on the other ranks). Returns the signal that
+// stopped the batch (on any rank), or 0.
+int RunEpisodes(EpisodeProcess& worker, const std::vector<Route>& routes, const std::vector<PlannedEpisode>& plan,
+                bool quiet, BatchSummary* summary, MpiWorld& world) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::size_t ranks = static_cast<std::size_t>(world.size());
+  int ran = 0;
+  std::vector<int> per_rank(ranks, 0);
+  for (std::size_t base = 0; base < plan.size(); base += ranks) {
+    const std::size_t j = base + static_cast<std::size_t>(world.rank());
+    const std::vector<RankOutcome> round =
+        Exchange(j < plan.size() ? RunPlanned(worker, routes, plan[j]) : RankOutcome{}, world);
+    int stopped = 0;
+    for (std::size_t r = 0; r < round.size(); ++r) {
+      if (!round[r].ran) {
+        stopped = std::max(stopped, round[r].signal);
+        continue;
+      }
+      const PlannedEpisode& p = plan[base + r];
       ++ran;
-      if (r.crash_signal != 0) {
-        PrintCrash(k, planned, route, seed, r);
+      ++per_rank[r];
+      if (!summary) continue;
+      const EpisodeResult& e = round[r].result;
+      summary->Add(e);
+      summary->WriteIfDue();
+      if (e.crash_signal != 0) {
+        PrintCrash(p.k, summary->planned(), e.route, p.seed, e);
       } else if (!quiet) {
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        PrintProgress(k, planned, route, seed, r, el / ran * (planned - k));
+        PrintProgress(p.k, summary->planned(), e.route, p.seed, e, el / ran * (summary->planned() - p.k));
       }
     }
+    if (stopped != 0) return stopped;
+  }
+  if (summary && world.distributed()) PrintShares(per_rank);
   return 0;
 }
 
@@ -167,6 +255,19 @@ struct IgnoredSigpipe {
   void (*old)(int);
 };
 
+// Rank 0's end of the batch: the summaries written, the stop reported, the `expect:` check.
+int Conclude(const ExperimentConfig& config, BatchSummary& summary, int stopped, const std::string& junit) {
+  summary.Write();
+  if (stopped != 0) {
+    std::fprintf(stderr,
+                 "batch: stopped by %s with %zu of %d episodes recorded (the running one abandoned) -> %s; run again "
+                 "with --resume to finish\n",
+                 SignalName(stopped), summary.episodes().size(), summary.planned(), summary.path().c_str());
+    return StopSignal::ExitStatus(stopped);
+  }
+  return CheckExpectations(config, summary, junit);
+}
+
 }  // namespace
 
 int RunBatch(const BatchOptions& opt) {
@@ -180,30 +281,31 @@ int RunBatch(const BatchOptions& opt) {
   scene->env.reset();  // the episodes run in the worker; its SUMO is its own
   scene->agent.reset();
   if (StopSignal::received()) return StopSignal::ExitStatus(StopSignal::received());
-  const std::string out =
-      PrepareOutFolder(opt.out_dir.empty() ? (fs::path("runs") / config.name).string() : opt.out_dir);
-  RunLock lock(out);
-
-  BatchSummary summary(config, opt.agent, out, static_cast<int>(routes.size() * seeds.size()));
-  summary.Start(opt.resume);
+  // In an MPI job (experiments/mpi_world.hpp) rank 0 alone owns the folder and the summary.
+  MpiWorld& world = MpiWorld::Get();
+  std::optional<RunLock> lock;
+  std::optional<BatchSummary> summary;
+  std::vector<PlannedEpisode> plan;
+  if (world.root()) {
+    const std::string out =
+        PrepareOutFolder(opt.out_dir.empty() ? (fs::path("runs") / config.name).string() : opt.out_dir);
+    lock.emplace(out);
+    summary.emplace(config, opt.agent, out, static_cast<int>(routes.size() * seeds.size()));
+    summary->Start(opt.resume);
+    plan = Pending(routes, seeds, *summary);
+  }
+  plan = SharedPlan(plan, world);
   const IgnoredSigpipe no_sigpipe;  // a worker that died makes writes to it fail, not kill us
   EpisodeProcess worker(WorkerArgv(opt, RunFingerprint(config, opt.agent)));
   int stopped = 0;
   try {
-    stopped = RunEpisodes(worker, routes, seeds, opt.quiet, summary);
+    stopped = RunEpisodes(worker, routes, plan, opt.quiet, summary ? &*summary : nullptr, world);
   } catch (...) {
-    summary.Write();  // what finished is kept; episodes.jsonl has it already
+    if (summary) summary->Write();  // what finished is kept; episodes.jsonl has it already
     throw;
   }
-  summary.Write();
-  if (stopped != 0) {
-    std::fprintf(stderr,
-                 "batch: stopped by %s with %zu of %d episodes recorded (the running one abandoned) -> %s; run again "
-                 "with --resume to finish\n",
-                 SignalName(stopped), summary.episodes().size(), summary.planned(), summary.path().c_str());
-    return StopSignal::ExitStatus(stopped);
-  }
-  return CheckExpectations(config, summary, opt.junit);
+  const int status = summary ? Conclude(config, *summary, stopped, opt.junit) : 0;
+  return std::stoi(world.Broadcast(std::to_string(status)));  // every rank exits as rank 0
 }
 
 }  // namespace sd

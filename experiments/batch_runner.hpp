@@ -7,6 +7,12 @@
 // from it (BatchSummary); --resume skips what the folder holds. SIGINT / SIGTERM abandon the
 // running episode, write the summaries and return 130 / 143; --resume runs that episode again.
 // Returns the exit status (0, or 1 when an `expect:` bound is missed).
+// Under `mpirun -np N` (experiments/mpi_world.hpp) the episodes still to run are dealt to the
+// ranks in rounds (the j-th of them to rank j % N); rank 0 alone locks and reads the folder,
+// and after each round records the round's results in the single-process order, so the
+// summary equals a one-process run's (timing fields aside) and --resume works with any N. A
+// rank that dies (kill -9) ends the job (mpirun's rule): what the record holds stays valid and
+// --resume runs the rest, each episode once. Every rank returns rank 0's status.
 #pragma once
 
 #include <string>

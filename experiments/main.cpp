@@ -19,6 +19,7 @@
 #include "experiments/bench_command.hpp"
 #include "experiments/collect_command.hpp"
 #include "experiments/dataset_info_command.hpp"
+#include "experiments/mpi_world.hpp"
 #include "experiments/perception_commands.hpp"
 #include "experiments/render_bev_command.hpp"
 #include "experiments/render_cams_command.hpp"
@@ -59,9 +60,21 @@ void RestartWithPassiveOpenMpWaits(int argc, char** argv) {
   }
 }
 
-// Prints the error of a failed command; returns its exit status.
+// Prints the error of a failed command; returns its exit status. In an MPI job the other ranks
+// may be waiting for this one in a collective: the whole job ends now with that status.
 int ReportError(const std::exception& e, int status) {
+  sd::MpiWorld& world = sd::MpiWorld::Get();
+  if (world.distributed()) {
+    std::fprintf(stderr, "sumodrive: error (rank %d of %d): %s\n", world.rank(), world.size(), e.what());
+    world.Abort(status);
+  }
   std::fprintf(stderr, "sumodrive: error: %s\n", e.what());
+  return status;
+}
+
+// Ends MPI (when this run started it: every rank gets here with the same flags); returns `status`.
+int Finalized(int status) {
+  sd::MpiWorld::Get().Finalize();
   return status;
 }
 
@@ -88,14 +101,16 @@ int main(int argc, char** argv) {
   sd::AddExportPerceptionCommand(app, &status);
   sd::AddStudyCommand(app, &status);
   try {
+    // MPI only for batch / train / study started by mpirun (experiments/mpi_world.hpp).
+    sd::InitMpiWorld(argc > 1 ? argv[1] : "", &argc, &argv);
     app.parse(argc, argv);  // runs the subcommand named
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return Finalized(app.exit(e));
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return Finalized(app.exit(e));
   } catch (const CLI::ParseError& e) {
     app.exit(e);
-    return 2;
+    return Finalized(2);
   } catch (const sd::ConfigError& e) {
     return ReportError(e, 2);
   } catch (const sd::DatasetError& e) {
@@ -105,5 +120,5 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     return ReportError(e, 3);
   }
-  return status;
+  return Finalized(status);
 }

@@ -1,0 +1,59 @@
+// MpiWorld: the one place sumodrive talks to MPI (Open MPI). `mpirun -np N sumodrive batch|train|
+// study ...` starts N copies of the program, the ranks 0 .. N-1; they deal the work among
+// themselves and exchange results through the collectives below. Every collective must be
+// called by every rank in the same order.
+//
+// MPI is initialised only for those three subcommands and only when the program was started
+// by an MPI launcher (mpirun / srun set OMPI_COMM_WORLD_SIZE, PMI_SIZE or PMIX_RANK); any other
+// run (a plain `sumodrive batch`, the episode and env worker processes a rank starts) never
+// touches MPI and is the singleton world: rank 0 of 1, where every collective is a local no-op.
+// Built without MPI (SUMODRIVE_HAVE_MPI undefined), a launch with N > 1 is refused
+// (RuntimeFailure) instead of running N independent copies into the same folder.
+#pragma once
+
+#include <span>
+#include <string>
+#include <vector>
+
+namespace sd {
+
+class MpiWorld {
+ public:
+  // The process's world (the singleton world until InitMpiWorld ran).
+  static MpiWorld& Get();
+
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  bool distributed() const { return size_ > 1; }
+  bool root() const { return rank_ == 0; }
+
+  void Barrier();
+  // `s` of every rank, in rank order, on every rank.
+  std::vector<std::string> AllGather(const std::string& s);
+  // Rank `from`'s `s` on every rank (the others' argument is ignored).
+  std::string Broadcast(const std::string& s, int from = 0);
+  // Element-wise sums over the ranks, in place (every rank passes a buffer of the same size).
+  void AllReduceSum(std::span<float> values);
+  void AllReduceSum(std::span<double> values);
+  // Ends every rank of the job at once with exit status `status` (for an error on one rank
+  // while the others may wait in a collective); returns only in the singleton world.
+  void Abort(int status);
+  // MPI_Finalize when MPI was initialised (idempotent).
+  void Finalize();
+
+  // Initialises MPI (called by InitMpiWorld).
+  void Init(int* argc, char*** argv);
+
+ private:
+  MpiWorld() = default;
+  int rank_ = 0, size_ = 1;
+  bool initialised_ = false;
+};
+
+// The number of ranks the launcher asked for (1 when not started by an MPI launcher).
+int LaunchedWorldSize();
+// MpiWorld::Get().Init when `subcommand` is batch, train or study and an MPI launcher started
+// us; otherwise nothing. Returns the world.
+MpiWorld& InitMpiWorld(const std::string& subcommand, int* argc, char*** argv);
+
+}  // namespace sd
