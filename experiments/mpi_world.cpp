@@ -97,6 +97,10 @@ void MpiWorld::AllReduceSum(std::span<double> v) {
   if (distributed()) MPI_Allreduce(MPI_IN_PLACE, v.data(), Count(v.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
 }
 
+void MpiWorld::AllReduceMin(std::span<double> v) {
+  if (distributed()) MPI_Allreduce(MPI_IN_PLACE, v.data(), Count(v.size()), MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
+}
+
 void MpiWorld::Abort(int status) {
   if (initialised_) MPI_Abort(MPI_COMM_WORLD, status);
 }
@@ -119,6 +123,7 @@ std::vector<std::string> MpiWorld::AllGather(const std::string& s) { return {s};
 std::string MpiWorld::Broadcast(const std::string& s, int) { return s; }
 void MpiWorld::AllReduceSum(std::span<float>) {}
 void MpiWorld::AllReduceSum(std::span<double>) {}
+void MpiWorld::AllReduceMin(std::span<double>) {}
 void MpiWorld::Abort(int) {}
 void MpiWorld::Finalize() {}
 

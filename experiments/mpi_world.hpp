@@ -35,6 +35,8 @@ class MpiWorld {
   // Element-wise sums over the ranks, in place (every rank passes a buffer of the same size).
   void AllReduceSum(std::span<float> values);
   void AllReduceSum(std::span<double> values);
+  // Element-wise minima over the ranks, in place.
+  void AllReduceMin(std::span<double> values);
   // Ends every rank of the job at once with exit status `status` (for an error on one rank
   // while the others may wait in a collective); returns only in the singleton world.
   void Abort(int status);

@@ -5,11 +5,13 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <set>
 
 #include "core/config_error.hpp"
 #include "core/metrics.hpp"
 #include "experiments/episode_runner.hpp"
+#include "experiments/mpi_train.hpp"
 #include "experiments/route_set.hpp"
 #include "experiments/training_plot.hpp"
 #include "rl/env_worker.hpp"
@@ -148,7 +150,11 @@ int RunTrain(const TrainOptions& opt) {
     std::fprintf(stderr, "sumodrive train: %s, %d training routes, %d eval routes, %d workers, %s, %s\n",
                  config.name.c_str(), s.num_routes, static_cast<int>(eval_routes.size()), s.ppo.n_envs,
                  s.shape.Describe().c_str(), device.str().c_str());
-  return TrainPpo(s);
+  std::optional<DdppoRank> ddppo;  // under mpirun -np N > 1 (experiments/mpi_train.hpp)
+  if (MpiWorld::Get().distributed()) ddppo.emplace(MpiWorld::Get(), &s);
+  const int status = TrainPpo(s);
+  if (ddppo) ddppo->Report();
+  return status;
 }
 
 int RunExportPolicy(const std::string& in, const std::string& out) {

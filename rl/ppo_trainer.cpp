@@ -130,7 +130,7 @@ PolicyShape TrainingShape(const TrainerSetup& s) {
 
 // Updates to run in total: --updates, or enough rollouts of T x N steps for total_steps.
 long TargetUpdates(const TrainerSetup& s) {
-  const int N = s.ppo.n_envs, T = s.ppo.n_steps;
+  const int N = s.ppo.n_envs * (s.sync ? s.sync->ranks() : 1), T = s.ppo.n_steps;
   return s.max_updates >= 0 ? s.max_updates
                             : static_cast<long>((s.ppo.total_steps + T * N - 1) / (static_cast<long>(T) * N));
 }
@@ -236,8 +236,9 @@ PpoRun::PpoRun(const TrainerSetup& setup)
       target_updates_(TargetUpdates(setup)),
       policy_(SeededPolicy()),
       optimizer_(policy_->parameters(), torch::optim::AdamOptions(c_.learning_rate).eps(c_.adam_eps)),
-      rng_(c_.seed),
-      gen_(at::make_generator<at::CPUGeneratorImpl>(c_.seed ^ 0x9e3779b97f4a7c15ULL)),
+      rng_(RankSeed(c_.seed, setup.sync ? setup.sync->rank() : 0)),
+      gen_(at::make_generator<at::CPUGeneratorImpl>(RankSeed(c_.seed, setup.sync ? setup.sync->rank() : 0) ^
+                                                    0x9e3779b97f4a7c15ULL)),
       running_(static_cast<std::size_t>(n_envs_)),
       ep_start_(static_cast<std::size_t>(n_envs_), 0),
       spec_now_(static_cast<std::size_t>(n_envs_)) {
@@ -258,7 +259,8 @@ int PpoRun::Run() {
   StartWorkers();
   started_ = Clock::now();
   seconds_before_ = n_.train_seconds;
-  while (n_.update < target_updates_ && !StopRequested()) {
+  while (n_.update < target_updates_ &&
+         !(s_.sync ? s_.sync->MinOverRanks(StopRequested() ? 0 : 1) == 0 : StopRequested())) {
     RestartEpisodesIfDue();
     const double collect_s = Collect();
     const UpdateOutcome u = Update();
@@ -294,6 +296,10 @@ void PpoRun::Resume() {
   n_ = CountersFromJson(ck.meta.at("counters"));
   std::istringstream(ck.meta.at("rng").at("learner").get<std::string>()) >> rng_;
   if (ck.torch_rng.defined()) gen_.set_state(ck.torch_rng);
+  if (s_.sync && s_.sync->rank() > 0) {  // this rank's own streams, from the checkpoint's
+    rng_.seed(RankSeed(rng_(), s_.sync->rank()));
+    gen_.set_current_seed(RankSeed(rng_(), s_.sync->rank()));
+  }
   if (c_.kl_stops_per_halving <= 0) n_.learning_rate = c_.learning_rate;  // constant schedule: the config's
   SetLearningRate(optimizer_, n_.learning_rate);
   TruncateCsv(csv_path_, n_.update);
@@ -373,7 +379,7 @@ PpoRun::UpdateOutcome PpoRun::Update() {
   UpdateOutcome u;
   const auto t_learn = Clock::now();
   u.imitation_coef = ImitationCoef(c_, n_.env_steps);
-  u.stats = PpoUpdate(policy_, optimizer_, *buf_, c_, gen_, u.imitation_coef);
+  u.stats = PpoUpdate(policy_, optimizer_, *buf_, c_, gen_, u.imitation_coef, s_.sync);
   u.learn_s = Seconds(t_learn, Clock::now());
   if (u.stats.kl_stop) {
     ++n_.kl_stops;
@@ -383,7 +389,7 @@ PpoRun::UpdateOutcome PpoRun::Update() {
     }
   }
   ++n_.update;
-  n_.env_steps += static_cast<std::int64_t>(n_steps_) * n_envs_;
+  n_.env_steps += static_cast<std::int64_t>(n_steps_) * n_envs_ * (s_.sync ? s_.sync->ranks() : 1);
   n_.worker_restarts = venv_->restarts();
   n_.train_seconds = seconds_before_ + Seconds(started_, Clock::now());
   return u;

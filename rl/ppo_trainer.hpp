@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "rl/gradient_sync.hpp"
 #include "rl/policy_network.hpp"
 #include "rl/ppo_config.hpp"
 #include "rl/vec_env.hpp"
@@ -43,6 +44,11 @@ struct TrainerSetup {
   std::function<EvalSummary(RoachPolicy&)> evaluate;  // optional
   std::function<void(const std::string& out_dir)> after_update;  // optional (plots)
   bool quiet = false;
+  // DD-PPO (rl/gradient_sync.hpp; null: one process): every rank trains with its own workers
+  // and the same parameters. Steps count over all ranks (total_steps, env_steps); rank r > 0
+  // draws its episodes, actions and minibatches from RankSeed streams (on resume: derived from
+  // the checkpoint's); the loop stops when any rank is asked to.
+  GradientSync* sync = nullptr;
 };
 
 // Runs (or resumes) training; returns 0 when it reached its step or update target or spent its

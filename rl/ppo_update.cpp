@@ -1,8 +1,49 @@
 #include "rl/ppo_update.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 
 namespace sd {
+namespace {
+
+// DD-PPO (rl/gradient_sync.hpp): the minibatch's advantages normalised with the mean and
+// unbiased std of every rank's minibatch together.
+void NormalizeAdvantagesOverRanks(GradientSync& sync, PpoMinibatch* mb) {
+  if (sync.ranks() <= 1) return;
+  const torch::Tensor a = mb->advantages.to(torch::kFloat64);
+  std::array<double, 3> m = {static_cast<double>(a.numel()), a.sum().item<double>(), (a * a).sum().item<double>()};
+  sync.AllReduceSum(std::span<double>(m));
+  const double mean = m[1] / m[0];
+  const double var = m[0] > 1 ? std::max(0.0, (m[2] - m[0] * mean * mean) / (m[0] - 1)) : 0.0;
+  mb->advantages = (mb->advantages - mean) / (std::sqrt(var) + 1e-8);
+  mb->advantages_normalized = true;
+}
+
+// The epoch's KL sum and minibatch count over every rank.
+void SumOverRanks(GradientSync& sync, double* kl_sum, int* kl_count) {
+  if (sync.ranks() <= 1) return;
+  std::array<double, 2> v = {*kl_sum, static_cast<double>(*kl_count)};
+  sync.AllReduceSum(std::span<double>(v));
+  *kl_sum = v[0];
+  *kl_count = static_cast<int>(v[1]);
+}
+
+// The update's statistics as means over the ranks; the parameters checked equal on every rank.
+void AverageStatsAndCheckParameters(GradientSync& sync, RoachPolicy& policy, PpoUpdateStats* st) {
+  if (sync.ranks() <= 1) return;
+  std::array<double*, 8> f = {&st->policy_loss, &st->value_loss,    &st->entropy,        &st->exploration_loss,
+                              &st->kl,          &st->clip_fraction, &st->imitation_loss, &st->explained_variance};
+  std::array<double, 9> v{};
+  for (std::size_t i = 0; i < f.size(); ++i) v[i] = *f[i] / sync.ranks();
+  v[8] = static_cast<double>(st->samples);
+  sync.AllReduceSum(std::span<double>(v));
+  for (std::size_t i = 0; i < f.size(); ++i) *f[i] = v[i];
+  st->samples = static_cast<long>(v[8]);
+  sync.CheckSame(ParameterHash(policy));
+}
+
+}  // namespace
 
 PpoMinibatch Gather(const RolloutBuffer& r, const torch::Tensor& idx) {
   auto flat = [&](const torch::Tensor& x) {
@@ -32,7 +73,8 @@ PpoLossTerms PpoLoss(RoachPolicy& policy, const PpoMinibatch& mb, const PpoConfi
   const PolicyOutput out = policy->Forward(mb.bev, mb.measurements);
   const torch::Tensor log_prob = out.dist.LogProb(mb.actions).sum(1);
   torch::Tensor adv = mb.advantages;
-  if (c.normalize_advantage && adv.numel() > 1) adv = (adv - adv.mean()) / (adv.std() + 1e-8);
+  if (c.normalize_advantage && !mb.advantages_normalized && adv.numel() > 1)
+    adv = (adv - adv.mean()) / (adv.std() + 1e-8);
   const torch::Tensor ratio = torch::exp(log_prob - mb.log_probs);
   const torch::Tensor s1 = ratio * adv;
   const torch::Tensor s2 = torch::clamp(ratio, 1.0 - c.clip_range, 1.0 + c.clip_range) * adv;
@@ -60,24 +102,27 @@ PpoLossTerms PpoLoss(RoachPolicy& policy, const PpoMinibatch& mb, const PpoConfi
 }
 
 PpoUpdateStats PpoUpdate(RoachPolicy& policy, torch::optim::Adam& optimizer, RolloutBuffer& rollout, const PpoConfig& c,
-                         at::Generator& gen, double imitation_coef) {
+                         at::Generator& gen, double imitation_coef, GradientSync* sync) {
   PpoUpdateStats st;
   const torch::Tensor valid_idx = rollout.valid.reshape({-1}).nonzero().squeeze(1).to(torch::kCPU, torch::kLong);
-  const int64_t n = valid_idx.size(0);
+  const int64_t n_local = valid_idx.size(0);
+  const int64_t n = sync ? static_cast<int64_t>(sync->MinOverRanks(static_cast<double>(n_local))) : n_local;
   if (n == 0) return st;
   const int64_t bs = std::max<int64_t>(1, std::min<int64_t>(c.batch_size, n));
   const torch::Device device = rollout.values.device();
   int batches = 0;
   for (int epoch = 0; epoch < c.epochs; ++epoch) {
-    const torch::Tensor perm = valid_idx.index_select(0, torch::randperm(n, gen, torch::kLong));
+    const torch::Tensor perm = valid_idx.index_select(0, torch::randperm(n_local, gen, torch::kLong));
     double kl_sum = 0;
     int kl_count = 0;
     for (int64_t start = 0; start + bs <= n; start += bs) {
       const torch::Tensor idx = perm.slice(0, start, std::min(start + bs, n)).to(device);
-      const PpoMinibatch mb = Gather(rollout, idx);
+      PpoMinibatch mb = Gather(rollout, idx);
+      if (sync && c.normalize_advantage) NormalizeAdvantagesOverRanks(*sync, &mb);
       PpoLossTerms t = PpoLoss(policy, mb, c, imitation_coef);
       optimizer.zero_grad();
       t.total.backward();
+      if (sync) AverageGradients(*sync, policy);
       torch::nn::utils::clip_grad_norm_(policy->parameters(), c.max_grad_norm);
       optimizer.step();
       st.policy_loss += t.policy.item<double>();
@@ -94,6 +139,7 @@ PpoUpdateStats PpoUpdate(RoachPolicy& policy, torch::optim::Adam& optimizer, Rol
       st.samples += idx.size(0);
     }
     st.epochs = epoch + 1;
+    if (sync) SumOverRanks(*sync, &kl_sum, &kl_count);
     if (c.target_kl > 0 && kl_count > 0 && kl_sum / kl_count > c.target_kl) {
       st.kl_stop = true;
       break;
@@ -116,6 +162,7 @@ PpoUpdateStats PpoUpdate(RoachPolicy& policy, torch::optim::Adam& optimizer, Rol
     const double var_r = r.var().item<double>();
     st.explained_variance = var_r > 0 ? 1.0 - (r - v).var().item<double>() / var_r : 0.0;
   }
+  if (sync) AverageStatsAndCheckParameters(*sync, policy, &st);
   return st;
 }
 

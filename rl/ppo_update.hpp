@@ -6,6 +6,7 @@
 
 #include <torch/torch.h>
 
+#include "rl/gradient_sync.hpp"
 #include "rl/policy_network.hpp"
 #include "rl/ppo_config.hpp"
 #include "rl/rollout_buffer.hpp"
@@ -23,6 +24,7 @@ struct PpoMinibatch {
   torch::Tensor bev, measurements, actions, log_probs, advantages, returns, old_alpha, old_beta;
   torch::Tensor explore_alpha, explore_beta, explore_mask;
   torch::Tensor expert_actions, expert_mask;
+  bool advantages_normalized = false;  // already normalised over every rank's minibatch (DD-PPO)
 };
 
 // The minibatch of `rollout` at flat indices `idx` (into T x N).
@@ -39,7 +41,11 @@ struct PpoUpdateStats {
   long samples = 0;      // minibatch samples processed (for samples/s)
 };
 
+// `sync` (DD-PPO, rl/gradient_sync.hpp): every rank runs the same number of minibatches of the
+// size every rank can fill, its gradients, advantage normalisation, KL stop and statistics
+// reduced over the ranks; null (or one rank): the single-process update, unchanged.
 PpoUpdateStats PpoUpdate(RoachPolicy& policy, torch::optim::Adam& optimizer, RolloutBuffer& rollout,
-                         const PpoConfig& config, at::Generator& gen, double imitation_coef = 0.0);
+                         const PpoConfig& config, at::Generator& gen, double imitation_coef = 0.0,
+                         GradientSync* sync = nullptr);
 
 }  // namespace sd
