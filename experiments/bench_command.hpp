@@ -1,4 +1,5 @@
-// The `bench` subcommand of the sumodrive program: its flags (--config, --steps, --json), and
+// The `bench` subcommand of the sumodrive program: its flags (--config, --steps, --json, --stages,
+// --minibatches), and
 // RunBench (experiments/bench_runner.hpp) once they are parsed.
 #pragma once
 

@@ -2,11 +2,14 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "core/config_error.hpp"
+#include "experiments/bench_learner.hpp"
 #include "experiments/experiment_config.hpp"
 #include "experiments/route_set.hpp"
 #include "render/camera/camera_renderer.hpp"
@@ -81,6 +84,7 @@ class BenchStages {
   // bev_render: the observation of the current tick again (cache bypassed by a new tick id);
   // the seconds of `bev_steps` renders.
   double TimeBevRender(int bev_steps) {
+    if (episode_seed_ == 0) ResetEpisode();
     std::vector<std::uint8_t> planes(15 * 192 * 192);
     TickContext ctx;
     ctx.map = &env_.map();
@@ -159,19 +163,13 @@ nlohmann::json CamerasJson(const CameraTimes& t, const CameraConfig& cam_config,
           {"gl", cameras.gl_version()}};
 }
 
-// The JSON report: the config, the env's size, peak RSS, steps per second of every stage and
-// the camera rig's figures.
-nlohmann::json BenchJson(const BenchOptions& opt, const ExperimentConfig& config, const RoadMap& map,
-                         const BenchTimes& t, nlohmann::json cameras, const rusage& usage) {
+// The env's size and traffic, as the privileged_env stage saw them.
+nlohmann::json EnvJson(const ExperimentConfig& config, const RoadMap& map, const BenchTimes& t) {
   const int steps = t.steps;
   const PrivilegedTimes& p = t.privileged;
   int drivable = 0;
   for (const Lane& l : map.lanes) drivable += l.drivable && !l.internal;
-  return {{"config", config.name},
-          {"config_file", opt.config_file},
-          {"network", config.network},
-          {"cores", std::thread::hardware_concurrency()},
-          {"steps", steps},
+  return {{"steps", steps},
           {"backend", config.env.traffic.backend},
           {"vehicles_target", config.env.traffic.vehicles},
           {"pedestrians_target", config.env.traffic.pedestrians},
@@ -180,55 +178,102 @@ nlohmann::json BenchJson(const BenchOptions& opt, const ExperimentConfig& config
           {"mean_actors_in_range", static_cast<double>(p.actors) / steps},
           {"mean_vehicles_in_range", static_cast<double>(p.vehicles) / steps},
           {"network_lanes", drivable},
-          {"network_extent_m", {map.bounds.max.x() - map.bounds.min.x(), map.bounds.max.y() - map.bounds.min.y()}},
-          {"peak_rss_mb", usage.ru_maxrss / 1024.0},
-          {"steps_per_second",
-           {{"privileged_env", steps / p.env_s},
-            {"traffic_only", steps / t.traffic_s},
-            {"bev_render", t.bev_steps / t.bev_s},
-            {"autopilot_act", steps / p.act_s},
-            {"camera_env", t.camera.steps / t.camera.env_s},
-            {"camera_render", t.camera.steps / t.camera.render_s}}},
-          {"cameras", std::move(cameras)}};
+          {"network_extent_m", {map.bounds.max.x() - map.bounds.min.x(), map.bounds.max.y() - map.bounds.min.y()}}};
 }
 
-// The one-line text report.
-void PrintBenchLine(const BenchTimes& t, int num_cams, const rusage& usage) {
-  const int steps = t.steps, cam_steps = t.camera.steps;
-  std::printf(
-      "privileged_env %.0f steps/s, camera_env %.0f, traffic_only %.0f, bev_render %.0f, autopilot %.0f; "
-      "%.2f ms per camera; peak RSS %.0f MB\n",
-      steps / t.privileged.env_s, cam_steps / t.camera.env_s, steps / t.traffic_s, t.bev_steps / t.bev_s,
-      steps / t.privileged.act_s, 1e3 * t.camera.render_s / cam_steps / num_cams, usage.ru_maxrss / 1024.0);
+bool Has(const std::vector<std::string>& stages, const char* name) {
+  return std::find(stages.begin(), stages.end(), name) != stages.end();
+}
+
+// The env stages that were asked for, run on one env; adds their rates to `rates` and their
+// details to `out`.
+void RunEnvStages(const BenchOptions& opt, const std::vector<std::string>& which, const ExperimentConfig& config,
+                  nlohmann::json& rates, nlohmann::json& out) {
+  BenchStages stages(config, opt.steps);
+  BenchTimes t;
+  t.steps = stages.steps();
+  if (Has(which, "privileged_env")) {
+    t.privileged = stages.TimePrivilegedEnv();
+    out.update(EnvJson(config, stages.env().map(), t));
+    rates["privileged_env"] = t.steps / t.privileged.env_s;
+    rates["autopilot_act"] = t.steps / t.privileged.act_s;
+  }
+  if (Has(which, "bev_render")) {
+    t.bev_steps = std::min(t.steps, 1000);
+    rates["bev_render"] = t.bev_steps / stages.TimeBevRender(t.bev_steps);
+  }
+  if (Has(which, "camera_env")) {
+    CameraConfig cam_config = config.env.cameras;
+    cam_config.enabled = true;
+    cam_config.every_ticks = 1;
+    CameraRenderer cameras(stages.env().map(), cam_config);
+    CameraImages images;
+    t.camera = stages.TimeCameraEnv(cameras, images, std::min(t.steps, 2000));
+    rates["camera_env"] = t.camera.steps / t.camera.env_s;
+    rates["camera_render"] = t.camera.steps / t.camera.render_s;
+    out["cameras"] = CamerasJson(t.camera, cam_config, cameras);
+  }
+  if (Has(which, "traffic_only")) rates["traffic_only"] = t.steps / stages.TimeTrafficOnly();
+}
+
+// The learner stage at the observation shape of the config's env; adds its rate and details.
+void RunLearnerStage(const BenchOptions& opt, const ExperimentConfig& config, nlohmann::json& rates,
+                     nlohmann::json& out) {
+  PolicyShape shape;
+  {
+    const DrivingEnv env(config.env);
+    const Observation& obs = env.observation();
+    shape = {obs.channels,
+             obs.height,
+             obs.width,
+             static_cast<int>(obs.measurements.size()),
+             2,
+             config.ppo.init_concentration};
+  }
+  const LearnerBenchResult r = TimeLearner(shape, config.ppo, opt.minibatches);
+  rates["learner"] = r.samples_per_second;
+  rates["learner_act"] = TimeLearnerAct(shape, config.ppo, 200);
+  out["learner"] = {{"shape", shape.Describe()},    {"batch_size", r.batch}, {"threads", r.threads},
+                    {"minibatches", r.minibatches}, {"seconds", r.seconds},  {"act_batch", config.ppo.n_envs}};
+}
+
+// The one-line text report: every rate, then the peak RSS.
+void PrintBenchLine(const nlohmann::json& rates, const rusage& usage) {
+  std::string line;
+  for (const auto& [name, rate] : rates.items()) {
+    char b[96];
+    std::snprintf(b, sizeof(b), "%s%s %.0f", line.empty() ? "" : ", ", name.c_str(), rate.get<double>());
+    line += b;
+  }
+  std::printf("%s steps/s (learner: samples/s); peak RSS %.0f MB\n", line.c_str(), usage.ru_maxrss / 1024.0);
 }
 
 }  // namespace
 
 int RunBench(const BenchOptions& opt) {
+  const std::vector<std::string>& which = opt.stages.empty() ? kDefaultBenchStages : opt.stages;
+  for (const std::string& s : which)
+    if (!Has(kBenchStages, s.c_str()))
+      throw ConfigError("", "--stages", "'" + s + "' is not a bench stage",
+                        "use privileged_env, bev_render, camera_env, traffic_only or learner");
   ExperimentConfig config = LoadExperimentConfig(opt.config_file);
   config.env.monitors = DefaultLeaderboardMonitors();
-  BenchStages stages(config, opt.steps);
-  BenchTimes t;
-  t.steps = stages.steps();
-  t.privileged = stages.TimePrivilegedEnv();
-  t.bev_steps = std::min(t.steps, 1000);
-  t.bev_s = stages.TimeBevRender(t.bev_steps);
-  CameraConfig cam_config = config.env.cameras;
-  cam_config.enabled = true;
-  cam_config.every_ticks = 1;
-  CameraRenderer cameras(stages.env().map(), cam_config);
-  CameraImages images;
-  t.camera = stages.TimeCameraEnv(cameras, images, std::min(t.steps, 2000));
-  t.traffic_s = stages.TimeTrafficOnly();
-
+  nlohmann::json rates = nlohmann::json::object();
+  nlohmann::json out = {{"config", config.name},
+                        {"config_file", opt.config_file},
+                        {"network", config.network},
+                        {"cores", std::thread::hardware_concurrency()}};
+  if (std::any_of(which.begin(), which.end(), [](const std::string& s) { return s != "learner"; }))
+    RunEnvStages(opt, which, config, rates, out);
+  if (Has(which, "learner")) RunLearnerStage(opt, config, rates, out);
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  const nlohmann::json out =
-      BenchJson(opt, config, stages.env().map(), t, CamerasJson(t.camera, cam_config, cameras), usage);
+  out["peak_rss_mb"] = usage.ru_maxrss / 1024.0;
+  out["steps_per_second"] = rates;
   if (opt.json) {
     std::printf("%s\n", out.dump(2).c_str());
   } else {
-    PrintBenchLine(t, static_cast<int>(cam_config.rig.cameras.size()), usage);
+    PrintBenchLine(rates, usage);
   }
   return 0;
 }

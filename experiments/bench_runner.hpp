@@ -5,11 +5,16 @@
 //   bev_render:     the 15-plane BEV from a recorded tick
 //   camera_env:     privileged_env plus the camera rig (default: three 320 x 160) every tick
 //   camera_render:  the camera rig alone (also reported as ms per camera, with the scene's
-//                   triangle count)
-// Prints one JSON object; also the peak RSS, core count, actor counts and the network size.
+//                   triangle count; runs with camera_env)
+//   learner:        PPO minibatch samples per second (experiments/bench_learner.hpp), with the
+//                   config's BEV size, ppo.batch_size and ppo.threads; also learner_act, the
+//                   rollout's batched action draws (env steps/s at batch ppo.n_envs)
+// --stages picks them (default: every stage but learner). Prints one JSON object; also the peak
+// RSS, core count and, with privileged_env, the actor counts and the network size.
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace sd {
 
@@ -17,7 +22,15 @@ struct BenchOptions {
   std::string config_file;
   int steps = 2000;
   bool json = false;
+  // Stage names (kBenchStages); empty = kDefaultBenchStages.
+  std::vector<std::string> stages;
+  int minibatches = 20;  // learner: timed minibatch updates
 };
+
+inline const std::vector<std::string> kBenchStages = {"privileged_env", "bev_render", "camera_env", "traffic_only",
+                                                      "learner"};
+inline const std::vector<std::string> kDefaultBenchStages = {"privileged_env", "bev_render", "camera_env",
+                                                             "traffic_only"};
 
 int RunBench(const BenchOptions& options);
 

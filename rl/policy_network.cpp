@@ -32,6 +32,10 @@ void InitOrthogonal(torch::nn::Module& m, double gain) {
   }
 }
 
+// In place: every layer before a ReLU (convolution, linear) keeps its input, not its output,
+// for the backward pass, so the activation can overwrite its input (one buffer less per layer).
+torch::nn::ReLU Relu() { return torch::nn::ReLU(torch::nn::ReLUOptions(/*inplace=*/true)); }
+
 }  // namespace
 
 RoachPolicyImpl::RoachPolicyImpl(PolicyShape shape) : shape_(shape) {
@@ -42,21 +46,19 @@ RoachPolicyImpl::RoachPolicyImpl(PolicyShape shape) : shape_(shape) {
     const int pw = w < c.kernel ? (c.kernel - w + 1) / 2 : 0;
     cnn_->push_back(torch::nn::Conv2d(
         torch::nn::Conv2dOptions(in, c.out, c.kernel).stride(c.stride).padding(torch::ExpandingArray<2>({ph, pw}))));
-    cnn_->push_back(torch::nn::ReLU());
+    cnn_->push_back(Relu());
     h = (h + 2 * ph - c.kernel) / c.stride + 1;
     w = (w + 2 * pw - c.kernel) / c.stride + 1;
     in = c.out;
   }
   cnn_->push_back(torch::nn::Flatten());
   flatten_ = in * h * w;
-  state_ = torch::nn::Sequential(torch::nn::Linear(shape.measurements, 256), torch::nn::ReLU(),
-                                 torch::nn::Linear(256, 256), torch::nn::ReLU());
-  joint_ = torch::nn::Sequential(torch::nn::Linear(flatten_ + 256, 512), torch::nn::ReLU(), torch::nn::Linear(512, 256),
-                                 torch::nn::ReLU());
-  policy_ = torch::nn::Sequential(torch::nn::Linear(256, 256), torch::nn::ReLU(), torch::nn::Linear(256, 256),
-                                  torch::nn::ReLU());
-  value_ = torch::nn::Sequential(torch::nn::Linear(256, 256), torch::nn::ReLU(), torch::nn::Linear(256, 256),
-                                 torch::nn::ReLU(), torch::nn::Linear(256, 1));
+  state_ =
+      torch::nn::Sequential(torch::nn::Linear(shape.measurements, 256), Relu(), torch::nn::Linear(256, 256), Relu());
+  joint_ = torch::nn::Sequential(torch::nn::Linear(flatten_ + 256, 512), Relu(), torch::nn::Linear(512, 256), Relu());
+  policy_ = torch::nn::Sequential(torch::nn::Linear(256, 256), Relu(), torch::nn::Linear(256, 256), Relu());
+  value_ = torch::nn::Sequential(torch::nn::Linear(256, 256), Relu(), torch::nn::Linear(256, 256), Relu(),
+                                 torch::nn::Linear(256, 1));
   alpha_ = torch::nn::Linear(256, shape.actions);
   beta_ = torch::nn::Linear(256, shape.actions);
   register_module("cnn", cnn_);
@@ -87,8 +89,16 @@ RoachPolicyImpl::RoachPolicyImpl(PolicyShape shape) : shape_(shape) {
 }
 
 torch::Tensor RoachPolicyImpl::Encode(const torch::Tensor& bev, const torch::Tensor& measurements) {
-  const torch::Tensor x = bev.to(torch::kFloat32).div(255.0);
-  const torch::Tensor f = cnn_->forward(x);
+  // One pass to float in channels-last order (oneDNN's convolutions then reorder no
+  // activations, forward or backward; the layout changes no value). The 1/255 scale is folded
+  // into the first convolution's weight: conv(x / 255, W) = conv(x, W / 255), a pass less.
+  const torch::Tensor x =
+      bev.to(torch::kFloat32, /*non_blocking=*/false, /*copy=*/false, torch::MemoryFormat::ChannelsLast);
+  auto layer = cnn_->begin();
+  const auto& first = *layer->get<torch::nn::Conv2d>();
+  const auto& padding = c10::get<torch::ExpandingArray<2>>(first.options.padding());
+  torch::Tensor f = torch::conv2d(x, first.weight * (1.0 / 255.0), first.bias, *first.options.stride(), *padding);
+  for (++layer; layer != cnn_->end(); ++layer) f = layer->forward(f);
   const torch::Tensor s = state_->forward(measurements.to(torch::kFloat32));
   return joint_->forward(torch::cat({f, s}, 1));
 }
