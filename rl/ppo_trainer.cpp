@@ -153,6 +153,12 @@ class PpoRun {
     double imitation_coef = 0;
     double learn_s = 0;  // s spent in PpoUpdate
   };
+  // Where a rollout's collection time went, s (the rest is booking and copies).
+  struct CollectTimes {
+    double total_s = 0;
+    double env_s = 0;     // waiting for the workers' steps and resets (env, autopilot label, IPC)
+    double policy_s = 0;  // the learner's batched forward passes, action draws, bootstrap values
+  };
   // Means over the window of the last (up to 100) finished episodes.
   struct WindowMeans {
     EpisodeStat mean;   // ret and route_completion are means; length is the sum
@@ -171,10 +177,10 @@ class PpoRun {
   // The loop's steps.
   bool StopRequested();
   void RestartEpisodesIfDue();
-  double Collect();
+  CollectTimes Collect();
   UpdateOutcome Update();
   WindowMeans MeanOfWindow() const;
-  void AppendTrainRow(const UpdateOutcome& u, double collect_s, const WindowMeans& w);
+  void AppendTrainRow(const UpdateOutcome& u, const CollectTimes& ct, const WindowMeans& w);
   std::string EvaluateIfDue();
   void SaveIfDue();
   void PrintProgress(const UpdateOutcome& u, double collect_s, const WindowMeans& w,
@@ -219,6 +225,7 @@ class PpoRun {
   bool first_ = true;
   int status_ = 0;
   bool stopped_early_ = false;  // by the time budget or a signal
+  CollectTimes collect_;        // of the rollout being collected
 };
 
 PpoRun::PpoRun(const TrainerSetup& setup)
@@ -260,10 +267,11 @@ int PpoRun::Run() {
   seconds_before_ = n_.train_seconds;
   while (n_.update < target_updates_ && !StopRequested()) {
     RestartEpisodesIfDue();
-    const double collect_s = Collect();
+    const CollectTimes ct = Collect();
+    const double collect_s = ct.total_s;
     const UpdateOutcome u = Update();
     const WindowMeans w = MeanOfWindow();
-    AppendTrainRow(u, collect_s, w);
+    AppendTrainRow(u, ct, w);
     const std::string eval_note = EvaluateIfDue();
     SaveIfDue();
     if (s_.after_update) s_.after_update(s_.out_dir);
@@ -355,17 +363,20 @@ void PpoRun::RestartEpisodesIfDue() {
   }
 }
 
-// Fills the rollout buffer from the workers and computes its advantages; returns the
-// collection's wall time, s.
-double PpoRun::Collect() {
+// Fills the rollout buffer from the workers and computes its advantages; returns where the
+// collection's wall time went.
+PpoRun::CollectTimes PpoRun::Collect() {
   ClearRolloutMarks();
+  collect_ = {};
   const auto t_collect = Clock::now();
   for (int t = 0; t < n_steps_; ++t) CollectStep(t);
+  const auto t_last = Clock::now();
   const torch::Tensor last_values = LastValues();
+  collect_.policy_s += Seconds(t_last, Clock::now());
   std::fill(ep_start_.begin(), ep_start_.end(), 0);
-  const double collect_s = Seconds(t_collect, Clock::now());
+  collect_.total_s = Seconds(t_collect, Clock::now());
   buf_->ComputeGae(last_values, c_.gamma, c_.gae_lambda);
-  return collect_s;
+  return collect_;
 }
 
 // One PPO update, the KL-stop learning-rate schedule, and the counters.
@@ -401,24 +412,27 @@ PpoRun::WindowMeans PpoRun::MeanOfWindow() const {
 }
 
 // One row of train_log.csv.
-void PpoRun::AppendTrainRow(const UpdateOutcome& u, double collect_s, const WindowMeans& w) {
+void PpoRun::AppendTrainRow(const UpdateOutcome& u, const CollectTimes& ct, const WindowMeans& w) {
   const int T = n_steps_, N = n_envs_;
+  const double collect_s = ct.total_s;
   const PpoUpdateStats& st = u.stats;
   const std::string header =
       "update,env_steps,episodes,episode_return,episode_length,route_completion,policy_loss,value_loss,entropy,"
       "exploration_loss,kl,clip_fraction,explained_variance,epochs,learning_rate,collect_steps_per_s,"
       "learn_samples_per_s,steps_per_s,wall_seconds,worker_restarts,dropped_episodes,imitation_loss,imitation_coef,"
-      "params_hash";
+      "params_hash,collect_seconds,collect_env_seconds,collect_policy_seconds,learn_seconds";
   char row[1024];
   const std::string hash = ParameterHash(*policy_);
-  std::snprintf(
-      row, sizeof(row),
-      "%ld,%lld,%ld,%.4f,%.1f,%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f,%d,%.3g,%.1f,%.1f,%.1f,%.1f,%ld,%ld,%.6f,%.4g,%s",
-      n_.update, static_cast<long long>(n_.env_steps), n_.episodes, w.mean.ret, w.length, w.mean.route_completion,
-      st.policy_loss, st.value_loss, st.entropy, st.exploration_loss, st.kl, st.clip_fraction, st.explained_variance,
-      st.epochs, n_.learning_rate, T * N / collect_s, st.samples / std::max(u.learn_s, 1e-9),
-      T * N / (collect_s + u.learn_s), n_.train_seconds, n_.worker_restarts, n_.dropped_episodes, st.imitation_loss,
-      u.imitation_coef, hash.c_str());
+  std::snprintf(row, sizeof(row),
+                "%ld,%lld,%ld,%.4f,%.1f,%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f,%d,%.3g,%.1f,%.1f,%.1f,%.1f,%ld,%ld,%."
+                "6f,%.4g,%s,%.3f,%.3f,%"
+                ".3f,%.3f",
+                n_.update, static_cast<long long>(n_.env_steps), n_.episodes, w.mean.ret, w.length,
+                w.mean.route_completion, st.policy_loss, st.value_loss, st.entropy, st.exploration_loss, st.kl,
+                st.clip_fraction, st.explained_variance, st.epochs, n_.learning_rate, T * N / collect_s,
+                st.samples / std::max(u.learn_s, 1e-9), T * N / (collect_s + u.learn_s), n_.train_seconds,
+                n_.worker_restarts, n_.dropped_episodes, st.imitation_loss, u.imitation_coef, hash.c_str(), collect_s,
+                ct.env_s, ct.policy_s, u.learn_s);
   AppendCsv(csv_path_, header, row);
 }
 
@@ -522,7 +536,12 @@ void PpoRun::ClearRolloutMarks() {
 // whose episode ended.
 void PpoRun::CollectStep(int t) {
   StoreObservations(t, all_);
-  const std::vector<bool> died = venv_->Step(SampleActions(t));
+  const auto t0 = Clock::now();
+  const std::vector<std::array<float, 2>> actions = SampleActions(t);
+  const auto t1 = Clock::now();
+  const std::vector<bool> died = venv_->Step(actions);
+  collect_.policy_s += Seconds(t0, t1);
+  collect_.env_s += Seconds(t1, Clock::now());
   std::vector<int> to_reset, truncated;
   const torch::Tensor rewards = buf_->rewards[t];
   for (int i = 0; i < n_envs_; ++i) {
@@ -533,8 +552,12 @@ void PpoRun::CollectStep(int t) {
       to_reset.push_back(i);
     }
   }
+  const auto t2 = Clock::now();
   BootstrapTruncated(truncated, rewards);
+  const auto t3 = Clock::now();
   ResetEnvs(to_reset);
+  collect_.policy_s += Seconds(t2, t3);
+  collect_.env_s += Seconds(t3, Clock::now());
   for (int i : to_reset) ep_start_[i] = t + 1;
 }
 
@@ -542,7 +565,7 @@ void PpoRun::CollectStep(int t) {
 // Betas, and returns them as (acc, steer) in [-1, 1].
 std::vector<std::array<float, 2>> PpoRun::SampleActions(int t) {
   std::vector<std::array<float, 2>> actions(static_cast<std::size_t>(n_envs_));
-  torch::NoGradGuard no_grad;
+  c10::InferenceMode no_autograd;  // lighter than NoGradGuard: no version counters, no views tracked
   const PolicyOutput out = policy_->Forward(buf_->bev[t], buf_->measurements[t]);
   const torch::Tensor x = out.dist.Sample(gen_).to(s_.device);
   buf_->actions[t].copy_(x);
