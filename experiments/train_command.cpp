@@ -120,6 +120,7 @@ int RunTrain(const TrainOptions& opt) {
   s.max_updates = opt.updates;
   s.quiet = opt.quiet;
   s.num_routes = static_cast<int>(train_routes.size());
+  s.predictors = MakePredictorServer(TrainingEnvConfig(config));  // the workers' predictors, batched here
   s.worker_argv = {SelfExe(), "ppo-worker", "--config", fs::absolute(opt.config_file).string()};
   s.meta = {{"observation", ObservationMeta(config.env)},
             {"config", {{"file", fs::absolute(opt.config_file).string()}, {"name", config.name}}},

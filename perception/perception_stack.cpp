@@ -8,11 +8,39 @@
 #include "perception/perception_models.hpp"
 
 namespace sd {
+namespace {
+
+// The stack's own models, at batch 1 in this process.
+class LocalRunner final : public PredictorRunner {
+ public:
+  explicit LocalRunner(PerceptionModels& m) : m_(m) {}
+
+  void RunCameraModels(const CameraImages& cams, std::uint8_t* bev_planes, float* stop_p) override {
+    if (bev_planes) {
+      std::vector<const std::uint8_t*> images;
+      for (int k = 0; k < cams.count; ++k) images.push_back(cams.rgb_of(k));
+      m_.bev->Predict(images, bev_planes, m_.device);
+    }
+    if (stop_p) *stop_p = m_.stop->Probability(cams.rgb_of(m_.stop_camera), cams.width, cams.height, m_.device);
+  }
+
+  void RunRoute(const std::uint8_t* road, const std::uint8_t* lane, const float* targets,
+                std::uint8_t* route) override {
+    m_.route->Predict(road, lane, targets, route, m_.device);
+  }
+
+ private:
+  PerceptionModels& m_;
+};
+
+}  // namespace
 
 PerceptionStack::PerceptionStack(PerceptionConfig config, PerceptionInputs inputs)
     : config_(std::move(config)),
       in_(std::move(inputs)),
       models_(std::make_unique<PerceptionModels>()),
+      local_(std::make_shared<LocalRunner>(*models_)),
+      runner_(local_),
       tracker_(config_.target_reached_m) {
   if (!in_.gnss || !in_.imu || !in_.speed || !in_.cameras || !in_.map)
     throw std::invalid_argument("PerceptionStack: the sensor inputs and the map must not be null");
@@ -28,6 +56,14 @@ PerceptionStack::PerceptionStack(PerceptionConfig config, PerceptionInputs input
 }
 
 PerceptionStack::~PerceptionStack() = default;
+
+void PerceptionStack::SetRunner(std::shared_ptr<PredictorRunner> runner) {
+  runner_ = runner ? std::move(runner) : local_;
+}
+
+int PerceptionStack::bev_classes() const { return models_->bev ? static_cast<int>(models_->bev->classes().size()) : 0; }
+bool PerceptionStack::uses_route() const { return models_->route != nullptr; }
+bool PerceptionStack::uses_stop() const { return models_->stop != nullptr; }
 
 void PerceptionStack::RequireCameras(const std::string& key, const char* what) const {
   if (!in_.rig)
@@ -99,18 +135,7 @@ void PerceptionStack::Observe(const TickContext& ctx) {
   pose_ = localizer_.Update(gnss_xy, in_.imu->gyro_z, in_.imu->compass, *in_.speed, dt);
 
   // 2 the camera models, on the frames not used yet (the last results stand in between).
-  const CameraImages& cams = *in_.cameras;
-  PerceptionModels& m = *models_;
-  if (m.bev && cams.tick >= 0 && cams.tick != bev_camera_tick_) {
-    PredictBev();
-    bev_camera_tick_ = cams.tick;
-    bev_pose_ = pose_;
-  }
-  if (m.stop && cams.tick >= 0 && cams.tick != stop_camera_tick_) {
-    stop_p_ = m.stop->Probability(cams.rgb_of(m.stop_camera), cams.width, cams.height, m.device);
-    stop_affected_ = m.stop->Affected(stop_p_);
-    stop_camera_tick_ = cams.tick;
-  }
+  RunCameraModels();
 
   // 3 history: one snapshot per tick.
   history_.Push(tick, bev_pose_, stop_affected_, bev_.data(), dyn_classes_,
@@ -120,15 +145,29 @@ void PerceptionStack::Observe(const TickContext& ctx) {
   tracker_.Update(ctx.route, pose_);
 }
 
-void PerceptionStack::PredictBev() {
+// The BEV and stop models on the camera frame when it is new to them (one runner call for both).
+void PerceptionStack::RunCameraModels() {
   const CameraImages& cams = *in_.cameras;
-  BevSegmentationTask& bev = *models_->bev;
-  const auto& rig = bev.config().rig.cameras;
-  if (cams.count != static_cast<int>(rig.size()) || cams.width != rig[0].width || cams.height != rig[0].height)
-    throw std::logic_error("PerceptionStack: the camera images do not match the BEV model's rig");
-  std::vector<const std::uint8_t*> images;
-  for (int k = 0; k < cams.count; ++k) images.push_back(cams.rgb_of(k));
-  bev.Predict(images, bev_.data(), models_->device);
+  PerceptionModels& m = *models_;
+  const bool bev_due = m.bev && cams.tick >= 0 && cams.tick != bev_camera_tick_;
+  const bool stop_due = m.stop && cams.tick >= 0 && cams.tick != stop_camera_tick_;
+  if (!bev_due && !stop_due) return;
+  if (bev_due) {
+    const auto& rig = m.bev->config().rig.cameras;
+    if (cams.count != static_cast<int>(rig.size()) || cams.width != rig[0].width || cams.height != rig[0].height)
+      throw std::logic_error("PerceptionStack: the camera images do not match the BEV model's rig");
+  }
+  float p = stop_p_;
+  runner_->RunCameraModels(cams, bev_due ? bev_.data() : nullptr, stop_due ? &p : nullptr);
+  if (bev_due) {
+    bev_camera_tick_ = cams.tick;
+    bev_pose_ = pose_;
+  }
+  if (stop_due) {
+    stop_p_ = p;
+    stop_affected_ = m.stop->Affected(p);
+    stop_camera_tick_ = cams.tick;
+  }
 }
 
 const BevHistory::Snapshot* PerceptionStack::SlotSnapshot(int slot) const {
@@ -176,10 +215,10 @@ void PerceptionStack::FillRoute(const TickContext& ctx, std::uint8_t* plane) {
       std::vector<std::uint8_t> road_lane(2 * P);
       FillBevPlane(road_cls_, road_lane.data());
       FillBevPlane(lane_cls_, road_lane.data() + P);
-      m.route->Predict(road_lane.data(), road_lane.data() + P, targets, route_plane_.data(), m.device);
+      runner_->RunRoute(road_lane.data(), road_lane.data() + P, targets, route_plane_.data());
     } else {
       const std::uint8_t* gt = in_.gt->Planes(ctx);
-      m.route->Predict(gt + bev::kRoad * P, gt + bev::kLane * P, targets, route_plane_.data(), m.device);
+      runner_->RunRoute(gt + bev::kRoad * P, gt + bev::kLane * P, targets, route_plane_.data());
     }
     route_tick_ = tick_;
   }

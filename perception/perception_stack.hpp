@@ -21,6 +21,7 @@
 #include "perception/bev_history.hpp"
 #include "perception/bev_warp.hpp"  // WarpBevPlane, with which the stack warps its planes
 #include "perception/pose_localizer.hpp"
+#include "perception/predictor_runner.hpp"
 #include "perception/target_heatmap.hpp"
 #include "perception/target_tracker.hpp"
 #include "render/bev/bev_rasterizer.hpp"
@@ -79,6 +80,15 @@ class PerceptionStack {
   void UseHeatmap(const std::string& key);
   void UseStopModel(const std::string& key);
 
+  // Where the models run (perception/predictor_runner.hpp): `runner`, or with null the
+  // stack's own models at batch 1 (the default). The stack keeps its state either way.
+  void SetRunner(std::shared_ptr<PredictorRunner> runner);
+  // What the loaded models need of a runner: BEV planes per prediction (0: no BEV model), and
+  // whether the route and stop models are used.
+  int bev_classes() const;
+  bool uses_route() const;
+  bool uses_stop() const;
+
   // Episode start: forgets the history, the localiser's window and the target index.
   void Reset();
   // Once per world tick (further calls of the same tick are ignored; a lower tick starts a new
@@ -111,12 +121,13 @@ class PerceptionStack {
 
  private:
   const BevHistory::Snapshot* SlotSnapshot(int slot) const;
-  void PredictBev();
+  void RunCameraModels();
   void RequireCameras(const std::string& key, const char* what) const;
 
   PerceptionConfig config_;
   PerceptionInputs in_;
   std::unique_ptr<PerceptionModels> models_;
+  std::shared_ptr<PredictorRunner> local_, runner_;  // runner_: local_ unless SetRunner gave another
   PoseLocalizer localizer_;
   std::vector<int> dyn_classes_;       // BEV class indices kept in the history
   bool bev_road_lane_used_ = false;    // some road or lane channel is predicted

@@ -96,6 +96,10 @@ std::shared_ptr<PerceptionStack> DrivingEnv::Perception() {
 
 DrivingEnv::~DrivingEnv() = default;
 
+void DrivingEnv::UsePredictorRunner(std::shared_ptr<PredictorRunner> runner) {
+  if (perception_) perception_->SetRunner(std::move(runner));
+}
+
 TickContext DrivingEnv::Context() const {
   TickContext ctx;
   ctx.map = &sim_->map();

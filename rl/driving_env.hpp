@@ -35,6 +35,7 @@ namespace sd {
 
 class CameraRenderer;
 class PerceptionStack;
+class PredictorRunner;
 
 // ROACH's measurement vector: throttle, steer, brake, gear/5, vx, vy.
 inline constexpr int kRoachMeasurements = 6;
@@ -100,6 +101,9 @@ class DrivingEnv {
   const CameraRenderer* cameras() const { return cameras_.get(); }
   // The predictors behind the predicted channel sources (nullptr when every source is gt/off).
   const PerceptionStack* perception() const { return perception_.get(); }
+  // Where the predictors' models run (perception/predictor_runner.hpp; null: in this env at
+  // batch 1, the default). No effect without a predicted source.
+  void UsePredictorRunner(std::shared_ptr<PredictorRunner> runner);
 
  private:
   void BuildSources();

@@ -11,8 +11,10 @@
 #include <cstring>
 #include <exception>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
+#include "perception/perception_stack.hpp"
 #include "rl/autopilot.hpp"
 
 namespace sd {
@@ -21,6 +23,22 @@ std::size_t WorkerBevOffset() { return (sizeof(WorkerSlot) + 63) / 64 * 64; }
 
 std::size_t WorkerSlotBytes(int channels, int height, int width) {
   return WorkerBevOffset() + static_cast<std::size_t>(channels) * height * width;
+}
+
+std::size_t WorkerPredictorOffset(int channels, int height, int width) {
+  return (WorkerSlotBytes(channels, height, width) + 63) / 64 * 64;
+}
+
+PredictorArea MakePredictorArea(std::size_t image_bytes, std::size_t bev_bytes, std::size_t plane_bytes) {
+  auto up = [](std::size_t n) { return (n + 63) / 64 * 64; };
+  PredictorArea a;
+  a.images = 0;
+  a.bev = up(image_bytes);
+  a.road = a.bev + up(bev_bytes);
+  a.lane = a.road + up(plane_bytes);
+  a.route = a.lane + up(plane_bytes);
+  a.bytes = a.route + up(plane_bytes);
+  return a;
 }
 
 namespace {
@@ -70,6 +88,48 @@ bool MapSlot(int shm_fd, MappedSlot* m) {
   return true;
 }
 
+// A worker's predictor runner: ships the models' inputs to the learner through the slot's
+// predictor area and waits for its outputs (protocol: env_worker.hpp).
+class RemoteRunner final : public PredictorRunner {
+ public:
+  RemoteRunner(WorkerSlot* slot, std::uint8_t* area, PredictorArea layout, int control_fd)
+      : slot_(slot), area_(area), layout_(layout), control_fd_(control_fd) {}
+
+  void RunCameraModels(const CameraImages& cams, std::uint8_t* bev_planes, float* stop_p) override {
+    if (cams.rgb.size() > layout_.bev - layout_.images)
+      throw std::logic_error("RemoteRunner: the camera images do not fit the predictor area");
+    std::memcpy(area_ + layout_.images, cams.rgb.data(), cams.rgb.size());
+    Ask(bev_planes != nullptr, stop_p != nullptr, false);
+    if (bev_planes) std::memcpy(bev_planes, area_ + layout_.bev, layout_.road - layout_.bev);
+    if (stop_p) *stop_p = slot_->stop_p;
+  }
+
+  void RunRoute(const std::uint8_t* road, const std::uint8_t* lane, const float* targets,
+                std::uint8_t* route) override {
+    const std::size_t plane = layout_.lane - layout_.road;
+    std::memcpy(area_ + layout_.road, road, plane);
+    std::memcpy(area_ + layout_.lane, lane, plane);
+    std::memcpy(slot_->route_targets, targets, sizeof(slot_->route_targets));
+    Ask(false, false, true);
+    std::memcpy(route, area_ + layout_.route, plane);
+  }
+
+ private:
+  void Ask(bool bev, bool stop, bool route) {
+    slot_->want_bev = bev ? 1 : 0;
+    slot_->want_stop = stop ? 1 : 0;
+    slot_->want_route = route ? 1 : 0;
+    char c = 0;
+    if (!WriteByte(control_fd_, 'P') || !ReadByte(control_fd_, &c) || c != 'G')
+      throw std::runtime_error("the learner did not answer a predictor request");
+  }
+
+  WorkerSlot* slot_;
+  std::uint8_t* area_;
+  PredictorArea layout_;
+  int control_fd_;
+};
+
 // The imitation teacher drives to the reward's speed cap (ROACH's 6 m/s desired speed), not
 // to the lane limit: a faster teacher would contradict the reward it is trained with.
 AutopilotConfig TeacherConfig(const EnvConfig& env_config) {
@@ -100,6 +160,8 @@ class EnvWorker {
   bool Fail(const std::string& what);
   // "" when the env's observation fits the slot and matches the learner's shape, else why not.
   std::string ShapeMismatch() const;
+  // With a predictor area in the slot, routes the env's predictors through the learner; "" or why not.
+  std::string UseLearnerPredictors();
   // Runs command `cmd`; true when the slot holds the new state (answer 'K'), false after 'E'.
   bool Execute(char cmd);
   bool Reset();
@@ -129,6 +191,10 @@ int EnvWorker::Start(const std::function<std::vector<Route>(TrafficSim&)>& plan_
       Fail("worker has no training routes");
       return 4;
     }
+    if (const std::string why = UseLearnerPredictors(); !why.empty()) {
+      Fail(why);
+      return 4;
+    }
   } catch (const std::exception& e) {
     Fail(std::string("worker start: ") + e.what());
     return 4;
@@ -144,6 +210,26 @@ std::string EnvWorker::ShapeMismatch() const {
     return "worker observation " + std::to_string(obs.channels) + "x" + std::to_string(obs.height) + "x" +
            std::to_string(obs.width) + " + " + std::to_string(obs.measurements.size()) +
            " measurements differs from the learner's";
+  return "";
+}
+
+std::string EnvWorker::UseLearnerPredictors() {
+  const PerceptionStack* stack = env_->perception();
+  if (slot_->predictor_bytes == 0) return "";
+  if (!stack) return "the learner batches predictors, but this worker's observation has no predicted source";
+  const Observation& obs = env_->observation();
+  std::size_t image_bytes = 0;
+  if (env_config_.cameras.enabled)
+    for (const CameraSpec& c : env_config_.cameras.rig.cameras) image_bytes += std::size_t{3} * c.width * c.height;
+  const std::size_t plane = static_cast<std::size_t>(obs.height) * obs.width;
+  const PredictorArea layout =
+      MakePredictorArea(image_bytes, static_cast<std::size_t>(stack->bev_classes()) * plane, plane);
+  const std::size_t offset = WorkerPredictorOffset(obs.channels, obs.height, obs.width);
+  if (layout.bytes != slot_->predictor_bytes || offset + layout.bytes > shm_.bytes)
+    return "worker predictor area of " + std::to_string(layout.bytes) + " bytes differs from the learner's " +
+           std::to_string(slot_->predictor_bytes);
+  env_->UsePredictorRunner(
+      std::make_shared<RemoteRunner>(slot_, static_cast<std::uint8_t*>(shm_.mem) + offset, layout, control_fd_));
   return "";
 }
 

@@ -310,7 +310,7 @@ void PpoRun::StartWorkers() {
   std::signal(SIGINT, RequestStop);
   std::signal(SIGTERM, RequestStop);
   const ObservationShape oshape{shape_.channels, shape_.height, shape_.width, shape_.measurements};
-  venv_.emplace(s_.worker_argv, n_envs_, oshape, c_.worker_timeout);
+  venv_.emplace(s_.worker_argv, n_envs_, oshape, c_.worker_timeout, s_.predictors);
   venv_->RequestExpertActions(imitate_);
   buf_.emplace(n_steps_, n_envs_, shape_.channels, shape_.height, shape_.width, shape_.measurements, s_.device);
 }

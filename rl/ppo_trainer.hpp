@@ -38,6 +38,7 @@ struct TrainerSetup {
   bool resume = false;
   long max_updates = -1;                              // stop after this many updates in total (-1: total_steps decides)
   std::vector<std::string> worker_argv;               // program + args of an env worker (VecEnv appends its fds)
+  std::shared_ptr<PredictorServer> predictors;        // optional: the workers' predictors, batched here
   int num_routes = 0;                                 // training routes the workers know (episode route index < this)
   nlohmann::json meta;                                // stored in every checkpoint (observation, config)
   std::function<EvalSummary(RoachPolicy&)> evaluate;  // optional

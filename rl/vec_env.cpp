@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
@@ -17,8 +18,13 @@
 
 namespace sd {
 
-VecEnv::VecEnv(std::vector<std::string> worker_argv, int n, ObservationShape shape, double timeout)
-    : argv_(std::move(worker_argv)), shape_(shape), timeout_(timeout), workers_(static_cast<std::size_t>(n)) {
+VecEnv::VecEnv(std::vector<std::string> worker_argv, int n, ObservationShape shape, double timeout,
+               std::shared_ptr<PredictorServer> predictors)
+    : argv_(std::move(worker_argv)),
+      shape_(shape),
+      timeout_(timeout),
+      workers_(static_cast<std::size_t>(n)),
+      predictors_(std::move(predictors)) {
   signal(SIGPIPE, SIG_IGN);  // a dead worker's socket must give EPIPE, not kill the learner
   for (int i = 0; i < n; ++i) Spawn(i);
   std::vector<int> all;
@@ -53,7 +59,9 @@ void VecEnv::Spawn(int i) {
   if (socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sv) != 0) throw std::runtime_error("socketpair failed");
   w.shm = memfd_create("sumodrive-worker", MFD_CLOEXEC);
   if (w.shm < 0) throw std::runtime_error("memfd_create failed");
-  w.bytes = WorkerSlotBytes(shape_.channels, shape_.height, shape_.width);
+  const std::size_t area_offset = WorkerPredictorOffset(shape_.channels, shape_.height, shape_.width);
+  w.bytes = predictors_ ? area_offset + predictors_->area().bytes
+                        : WorkerSlotBytes(shape_.channels, shape_.height, shape_.width);
   if (ftruncate(w.shm, static_cast<off_t>(w.bytes)) != 0) throw std::runtime_error("ftruncate failed");
   void* mem = mmap(nullptr, w.bytes, PROT_READ | PROT_WRITE, MAP_SHARED, w.shm, 0);
   if (mem == MAP_FAILED) throw std::runtime_error("mmap failed");
@@ -63,6 +71,10 @@ void VecEnv::Spawn(int i) {
   w.slot->width = shape_.width;
   w.slot->measurements = shape_.measurements;
   w.bev = static_cast<std::uint8_t*>(mem) + WorkerBevOffset();
+  if (predictors_) {
+    w.slot->predictor_bytes = predictors_->area().bytes;
+    w.predictor_area = static_cast<std::uint8_t*>(mem) + area_offset;
+  }
 
   std::vector<std::string> args = argv_;
   args.insert(args.end(), {"--control-fd", "3", "--shm-fd", "4", "--slot", std::to_string(i)});
@@ -134,7 +146,11 @@ std::vector<char> VecEnv::Exchange(const std::vector<int>& ids, char cmd) {
         fds.push_back({workers_[ids[k]].control, POLLIN, 0});
         which.push_back(k);
       }
-    if (fds.empty()) break;
+    if (fds.empty()) {
+      if (std::find(reply.begin(), reply.end(), 'P') == reply.end()) break;
+      ServePredictors(ids, reply);  // every worker asked or finished: one batch for all
+      continue;
+    }
     const auto left =
         std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) {
@@ -151,6 +167,25 @@ std::vector<char> VecEnv::Exchange(const std::vector<int>& ids, char cmd) {
     }
   }
   return reply;
+}
+
+void VecEnv::ServePredictors(const std::vector<int>& ids, std::vector<char>& reply) {
+  std::vector<WorkerSlot*> slots;
+  std::vector<std::uint8_t*> areas;
+  std::vector<std::size_t> asked;
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    if (reply[k] != 'P') continue;
+    if (!predictors_) {
+      reply[k] = 'D';  // a request nobody can answer: the worker is not ours
+      continue;
+    }
+    slots.push_back(workers_[ids[k]].slot);
+    areas.push_back(workers_[ids[k]].predictor_area);
+    asked.push_back(k);
+  }
+  if (!asked.empty()) predictors_->Serve(slots, areas);
+  const char go = 'G';
+  for (std::size_t k : asked) reply[k] = ::write(workers_[ids[k]].control, &go, 1) == 1 ? 0 : 'D';
 }
 
 std::vector<bool> VecEnv::Reset(const std::vector<int>& envs, const std::vector<EpisodeSpec>& specs) {

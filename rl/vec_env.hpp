@@ -2,17 +2,21 @@
 // Each worker is a fresh process (fork + exec of `worker_argv`, plus "--control-fd 3
 // --shm-fd 4"); its observation lives in a shared-memory slot the learner reads in place. A
 // worker that dies or stops answering within `timeout` seconds is killed and restarted; the
-// call reports it so the learner can drop that worker's episode.
+// call reports it so the learner can drop that worker's episode. With a PredictorServer, the
+// workers' learned predictors run here, batched over the workers' requests of each tick
+// (rl/predictor_server.hpp); without one, each worker runs its own at batch 1.
 #pragma once
 
 #include <sys/types.h>
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "rl/env_worker.hpp"
+#include "rl/predictor_server.hpp"
 
 namespace sd {
 
@@ -29,7 +33,8 @@ struct ObservationShape {
 
 class VecEnv {
  public:
-  VecEnv(std::vector<std::string> worker_argv, int n, ObservationShape shape, double timeout = 120.0);
+  VecEnv(std::vector<std::string> worker_argv, int n, ObservationShape shape, double timeout = 120.0,
+         std::shared_ptr<PredictorServer> predictors = nullptr);
   ~VecEnv();
   VecEnv(const VecEnv&) = delete;
   VecEnv& operator=(const VecEnv&) = delete;
@@ -58,6 +63,7 @@ class VecEnv {
     int shm = -1;      // memfd
     WorkerSlot* slot = nullptr;
     std::uint8_t* bev = nullptr;
+    std::uint8_t* predictor_area = nullptr;  // with predictors_
     std::size_t bytes = 0;
   };
   void Spawn(int i);
@@ -66,6 +72,9 @@ class VecEnv {
   // Sends `cmd` to the listed workers and waits for each answer; returns per listed worker
   // 'K', 'E' (error: message in the slot) or 'D' (died / timed out).
   std::vector<char> Exchange(const std::vector<int>& ids, char cmd);
+  // Runs the predictor requests of the workers whose reply is 'P' and lets them go on (reply
+  // back to 0, waiting); 'D' for those that cannot be answered.
+  void ServePredictors(const std::vector<int>& ids, std::vector<char>& reply);
 
   std::vector<std::string> argv_;
   ObservationShape shape_;
@@ -73,6 +82,7 @@ class VecEnv {
   std::vector<Worker> workers_;
   int restarts_ = 0;
   bool expert_ = false;
+  std::shared_ptr<PredictorServer> predictors_;
 };
 
 }  // namespace sd

@@ -5,6 +5,9 @@
 //   SD_STOP_BENCH=<dataset dir>: the stop classifier's training step (batch 32 of the train
 //     split, after a warm-up step) at 224 x 112 and 320 x 160, and its inference per image;
 //     SD_STOP_BENCH_WIDTH=<multiplier> overrides the classifier's width multiplier.
+//   SD_PREDICTOR_MODELS=<models dir> (e.g. experiments/models): the shipped bev_static.pt,
+//     route.pt and stop.pt run through BatchedPredictors at batch 1, 4 and 8 (the requests of
+//     that many envs in one forward pass); env_ticks_per_s is requests served per second.
 //   SD_LOCALIZATION_DATASET=<dataset dir>: the localiser's evaluation on the validation split,
 //     with simulated (/0) and recorded (/1) sensors; its table and JSON are printed.
 #include <benchmark/benchmark.h>
@@ -18,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "perception/batched_predictors.hpp"
 #include "perception/bev_segmentation.hpp"
 #include "perception/dataset/batch_loader.hpp"
 #include "perception/dataset/dataset_reader.hpp"
@@ -191,5 +195,64 @@ void BM_LocalizationEval(benchmark::State& state) {
   state.counters["yaw_rmse_rad"] = r.yaw_rmse_rad;
 }
 BENCHMARK(BM_LocalizationEval)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond);
+
+}  // namespace
+
+namespace {
+
+// The shipped predictors of SD_PREDICTOR_MODELS for one model kind (0 BEV, 1 route, 2 stop).
+std::unique_ptr<sd::BatchedPredictors> ShippedPredictors(benchmark::State& state, int kind) {
+  const char* dir = std::getenv("SD_PREDICTOR_MODELS");
+  if (dir == nullptr) {
+    state.SkipWithError("set SD_PREDICTOR_MODELS=<models dir> to measure");
+    return nullptr;
+  }
+  sd::PerceptionConfig c;
+  c.bev_model = std::string(dir) + "/bev_static.pt";
+  c.route_model = std::string(dir) + "/route.pt";
+  c.stop_model = std::string(dir) + "/stop.pt";
+  sd::PredictorUse use;
+  use.bev = kind == 0;
+  use.route = kind == 1;
+  use.stop = kind == 2;
+  return std::make_unique<sd::BatchedPredictors>(c, sd::DefaultCameraRig(), sd::DefaultBevSpec(), use);
+}
+
+void BM_BatchedPredictor(benchmark::State& state) {
+  SetThreads();
+  const int kind = static_cast<int>(state.range(0)), n = static_cast<int>(state.range(1));
+  auto models = ShippedPredictors(state, kind);
+  if (!models) return;
+  std::mt19937_64 rng(3);
+  const sd::Batch b = SyntheticBatch(n, 3, rng);  // n requests: 3 images, the BEV planes, targets
+  const std::size_t img = 3 * 160 * 320 * 3, bev = 15 * 192 * 192;
+  std::vector<const std::uint8_t*> images, road, lane;
+  std::vector<const float*> targets;
+  std::vector<std::vector<std::uint8_t>> out(n, std::vector<std::uint8_t>(4 * 192 * 192));
+  std::vector<std::uint8_t*> planes;
+  std::vector<float> p(n);
+  std::vector<float*> pp;
+  for (int k = 0; k < n; ++k) {
+    images.push_back(b.rgb.data() + k * img);
+    road.push_back(b.bev.data() + k * bev);
+    lane.push_back(b.bev.data() + k * bev + 2 * 192 * 192);
+    targets.push_back(b.target_ego.data() + k * 10);
+    planes.push_back(out[k].data());
+    pp.push_back(&p[k]);
+  }
+  for (auto _ : state) {
+    if (kind == 0) models->RunBev(images, planes);
+    if (kind == 1) models->RunRoute(road, lane, targets, planes);
+    if (kind == 2) models->RunStop(images, pp);
+  }
+  state.counters["env_ticks_per_s"] =
+      benchmark::Counter(static_cast<double>(n) * state.iterations(), benchmark::Counter::kIsRate);
+}
+// Args: model (0 BEV static, 1 route, 2 stop), requests per forward pass.
+BENCHMARK(BM_BatchedPredictor)
+    ->ArgsProduct({{0, 1, 2}, {1, 4, 8}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 
 }  // namespace

@@ -1,0 +1,123 @@
+#include "perception/batched_predictors.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include "core/config_error.hpp"
+#include "perception/bev_network.hpp"
+#include "perception/camera_preprocess.hpp"
+#include "perception/dataset/dataset_frame.hpp"
+#include "perception/perception_models.hpp"
+
+namespace sd {
+
+struct BatchedPredictors::Models {
+  PerceptionModels models;
+  std::shared_ptr<BevNetworkImpl> bev_net;
+};
+
+BatchedPredictors::BatchedPredictors(const PerceptionConfig& config, const std::optional<CameraRig>& rig,
+                                     const BevSpec& bev, PredictorUse use)
+    : m_(std::make_unique<Models>()), use_(use), rig_(rig), bev_(bev) {
+  PerceptionModels& m = m_->models;
+  m.device = PerceptionDevice(config.device);
+  if ((use.bev || use.stop) && !rig_)
+    throw ConfigError("", use.bev ? "observation.road" : "observation.stop_zone", "predicted sources need the cameras",
+                      "set cameras.enabled: true");
+  if (use.bev) {
+    m.LoadBev(config.bev_model, *rig_, bev_, "road");
+    m_->bev_net = std::dynamic_pointer_cast<BevNetworkImpl>(m.bev->module());
+    if (!m_->bev_net) throw std::logic_error("BatchedPredictors: the BEV task's module is not a BevNetwork");
+  }
+  if (use.route) m.LoadRoute(config.route_model, bev_, "route");
+  if (use.stop) m.LoadStop(config.stop_model, *rig_, "stop_zone");
+}
+
+BatchedPredictors::~BatchedPredictors() = default;
+
+int BatchedPredictors::bev_classes() const {
+  const BevSegmentationTask* bev = m_->models.bev;
+  return bev ? static_cast<int>(bev->classes().size()) : 0;
+}
+
+namespace {
+
+// The requests' packed rig images (or camera `only` of each) as one (N * cams, h, w, 3) tensor.
+torch::Tensor PackImages(const std::vector<const std::uint8_t*>& images, const CameraRig& rig, int only) {
+  const int cams = static_cast<int>(rig.cameras.size());
+  const int h = rig.cameras[0].height, w = rig.cameras[0].width;
+  const std::size_t one = static_cast<std::size_t>(h) * w * 3;
+  const int per = only < 0 ? cams : 1;
+  const std::int64_t n = static_cast<std::int64_t>(images.size());
+  torch::Tensor rgb = torch::empty({n * per, h, w, 3}, torch::kUInt8);
+  std::uint8_t* dst = rgb.data_ptr<std::uint8_t>();
+  for (std::size_t k = 0; k < images.size(); ++k) {
+    const std::uint8_t* src = images[k] + (only < 0 ? 0 : static_cast<std::size_t>(only) * one);
+    std::memcpy(dst + k * per * one, src, per * one);
+  }
+  return rgb;
+}
+
+}  // namespace
+
+// As BevSegmentationTask::Predict, with the requests stacked along the batch dimension.
+void BatchedPredictors::RunBev(const std::vector<const std::uint8_t*>& images,
+                               const std::vector<std::uint8_t*>& planes) {
+  if (images.empty()) return;
+  if (!m_->bev_net) throw std::logic_error("BatchedPredictors::RunBev: no BEV model loaded");
+  c10::InferenceMode inference;
+  BevSegmentationTask& bev = *m_->models.bev;
+  const torch::Device device = m_->models.device;
+  const auto& net = bev.config().net;
+  const torch::Tensor x =
+      PreprocessImages(PackImages(images, bev.config().rig, -1), net.input_width, net.input_height, device);
+  const auto& th_values = bev.config().threshold;
+  const torch::Tensor th =
+      torch::tensor(std::vector<float>(th_values.begin(), th_values.end())).view({1, -1, 1, 1}).to(device);
+  const torch::Tensor mask =
+      torch::sigmoid(m_->bev_net->forward(x)).ge(th).to(torch::kUInt8).mul_(255).to(torch::kCPU).contiguous();
+  const std::size_t one = static_cast<std::size_t>(mask.numel()) / images.size();
+  for (std::size_t k = 0; k < planes.size(); ++k) std::memcpy(planes[k], mask.data_ptr<std::uint8_t>() + k * one, one);
+}
+
+// As StopTask::Probability, on the stop camera's image of each request.
+void BatchedPredictors::RunStop(const std::vector<const std::uint8_t*>& images, const std::vector<float*>& p) {
+  if (images.empty()) return;
+  StopTask* stop = m_->models.stop;
+  if (!stop) throw std::logic_error("BatchedPredictors::RunStop: no stop model loaded");
+  c10::InferenceMode inference;
+  const torch::Tensor rgb = PackImages(images, *rig_, m_->models.stop_camera).to(m_->models.device);
+  const torch::Tensor x = PreprocessImages(rgb, stop->config().input_width, stop->config().input_height);
+  const torch::Tensor prob = torch::sigmoid(stop->net()->forward(x)).to(torch::kCPU).contiguous().view({-1});
+  for (std::size_t k = 0; k < p.size(); ++k) *p[k] = prob.data_ptr<float>()[k];
+}
+
+// As RouteTask::Predict, with the requests stacked along the batch dimension.
+void BatchedPredictors::RunRoute(const std::vector<const std::uint8_t*>& road,
+                                 const std::vector<const std::uint8_t*>& lane, const std::vector<const float*>& targets,
+                                 const std::vector<std::uint8_t*>& route) {
+  if (road.empty()) return;
+  RouteTask* task = m_->models.route;
+  if (!task) throw std::logic_error("BatchedPredictors::RunRoute: no route model loaded");
+  c10::InferenceMode inference;
+  const torch::Device device = m_->models.device;
+  constexpr std::size_t kPlane = std::size_t{kRouteBevSize} * kRouteBevSize;
+  const std::int64_t n = static_cast<std::int64_t>(road.size());
+  std::vector<torch::Tensor> planes;
+  torch::Tensor t = torch::empty({n, kDatasetTargets, 2}, torch::kFloat);
+  for (std::size_t k = 0; k < road.size(); ++k) {
+    planes.push_back(RouteInputPlanes(road[k], lane[k], 0, 1, torch::kCPU));
+    std::memcpy(t.data_ptr<float>() + k * kDatasetTargets * 2, targets[k], sizeof(float) * kDatasetTargets * 2);
+  }
+  const double th = task->config().threshold;
+  const torch::Tensor mask = (task->Forward(torch::cat(planes).to(device), t.to(device)) >= std::log(th / (1 - th)))
+                                 .to(torch::kUInt8)
+                                 .mul_(255)
+                                 .to(torch::kCPU)
+                                 .contiguous();
+  for (std::size_t k = 0; k < route.size(); ++k)
+    std::memcpy(route[k], mask.data_ptr<std::uint8_t>() + k * kPlane, kPlane);
+}
+
+}  // namespace sd
