@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/config_error.hpp"
+#include "perception/bev_segmentation.hpp"
 #include "perception/perception_checkpoint.hpp"
 #include "perception/perception_task_factory.hpp"
 #include "perception/route_generator.hpp"
@@ -35,6 +36,10 @@ const PerceptionConfig& TinyModels() {
     torch::manual_seed(1);
     auto save = [&](const char* name, const char* type, const json& config) {
       auto task = MakePerceptionTask(type, config, "batched_predictors_test");
+      if (std::string(type) == "stop") {
+        torch::NoGradGuard no_grad;  // an untrained head says exactly 0.5 for every image
+        for (auto& p : task->module()->parameters()) p.add_(torch::randn_like(p) * 0.2);
+      }
       if (std::string(type) == "bev") {
         torch::NoGradGuard no_grad;  // masks that vary over the plane (as predicted_sources_env.hpp)
         for (auto& p : task->module()->named_parameters()) {
