@@ -18,3 +18,4 @@ install(DIRECTORY ${SD_ROOT}/networks/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sumo
         PATTERN "*.py" EXCLUDE PATTERN "__pycache__" EXCLUDE)
 install(DIRECTORY ${SD_ROOT}/experiments/configs ${SD_ROOT}/experiments/models ${SD_ROOT}/experiments/studies
         DESTINATION ${CMAKE_INSTALL_DATADIR}/sumodrive/experiments)
+add_subdirectory(python)  # the Python package (experiments/python/CMakeLists.txt)

@@ -49,6 +49,9 @@ class VecEnv {
   const WorkerSlot& slot(int i) const { return *workers_[i].slot; }
   const std::uint8_t* bev(int i) const { return workers_[i].bev; }
   pid_t pid(int i) const { return workers_[i].pid; }
+  // The memfd of worker i's slot (WorkerSlotBytes of the shape): other mappings of it, e.g.
+  // the Python package's batched views, see the same memory. Changes when the worker restarts.
+  int shm_fd(int i) const { return workers_[i].shm; }
   int restarts() const { return restarts_; }
 
  private:

@@ -26,6 +26,7 @@ sd_test(rl sd_rl)
 sd_test(experiments sd_experiments)
 add_dependencies(test_experiments sumodrive)
 target_compile_definitions(test_experiments PRIVATE SD_CMAKE_COMMAND="${CMAKE_COMMAND}")
+add_subdirectory(python)  # the Python package's tests (tests/python/CMakeLists.txt)
 
 # Soak (opt-in, label soak): 1 M env steps through `batch`, memory flat (tests/soak/).
 if(SUMODRIVE_SOAK)
