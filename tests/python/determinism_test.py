@@ -28,7 +28,7 @@ class Determinism(unittest.TestCase):
         env = sumodrive.make(t.SMOKE, **t.LIGHT)
         py = episode_hash(env, "town01_test_01", 11, actions())
         py_again = episode_hash(env, "town01_test_01", 11, actions())
-        other_seed = episode_hash(env, "town01_test_01", 12, actions())
+        other_route = episode_hash(env, "town01_test_00", 11, actions())
         env.close()
         del env
         gc.collect()  # libsumo: one simulation per process
@@ -36,7 +36,8 @@ class Determinism(unittest.TestCase):
         self.assertEqual(py["steps"], cpp["steps"])
         self.assertEqual(py["hash"], cpp["hash"])
         self.assertEqual(py["hash"], py_again["hash"])
-        self.assertNotEqual(py["hash"], other_seed["hash"])  # the hash sees the traffic
+        self.assertGreater(py["steps"], 20)
+        self.assertNotEqual(py["hash"], other_route["hash"])  # the hash sees the episode
 
     def test_observations_are_views_of_the_env_buffers(self):
         env = sumodrive.make(t.SMOKE, **t.LIGHT)

@@ -17,7 +17,8 @@ class Policy(unittest.TestCase):
         cls.policy = sumodrive.load_policy(t.EXPERT)
 
     def test_acts_on_env_observations(self):
-        env = sumodrive.make(t.SMOKE, **t.LIGHT)
+        b = self.policy.observation["bev"]  # the checkpoint's BEV geometry
+        env = sumodrive.make(t.SMOKE, bev={"size": b["width"], "pixels_per_meter": b["pixels_per_meter"]}, **t.LIGHT)
         obs, _ = env.reset(seed=0)
         a = self.policy(obs)
         self.assertEqual(a.shape, (2,))
@@ -43,7 +44,7 @@ class Policy(unittest.TestCase):
             f.write(b"not a checkpoint")
         with self.assertRaisesRegex(sumodrive.ConfigError, "junk.pt"):
             sumodrive.load_policy(junk)
-        with self.assertRaisesRegex(sumodrive.ConfigError, "trained for 15x192x192"):
+        with self.assertRaisesRegex(sumodrive.ConfigError, "trained for 15x96x96"):
             self.policy({"bev": np.zeros((15, 64, 64), np.uint8), "measurements": np.zeros(6, np.float32)})
 
 

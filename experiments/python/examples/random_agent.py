@@ -18,6 +18,7 @@ def main():
     env = sumodrive.make(args.config, traffic={"vehicles": 20, "pedestrians": 20})
     env.action_space.seed(args.seed)
     obs, info = env.reset(seed=args.seed)
+    route = info["route"]
     total, steps, events = 0.0, 0, []
     for steps in range(1, args.steps + 1):
         obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
@@ -25,7 +26,7 @@ def main():
         events += info["events"]
         if terminated or truncated:
             break
-    print(f"route {env.route_ids[0]}: {steps} steps, return {total:.2f}, end {info['end']}, "
+    print(f"route {route}: {steps} steps, return {total:.2f}, end {info['end']}, "
           f"route completion {info['route_completion']:.3f}, events {[e['type'] for e in events]}")
     env.close()
 

@@ -59,8 +59,8 @@ class SumodriveEnv(gymnasium.Env):
 
     def _route(self, options):
         route = options.get("route")
-        if route is None:
-            return self._episodes % len(self.route_ids)
+        if route is None:  # drawn from the env's generator: the same seed gives the same route
+            return int(self.np_random.integers(len(self.route_ids)))
         if isinstance(route, str):
             return self._core.route_index(route)
         return int(route)

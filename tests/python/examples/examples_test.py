@@ -24,7 +24,7 @@ class Examples(unittest.TestCase):
     def test_random_agent(self):
         p, _ = run("random_agent.py", "--config", t.SMOKE, "--steps", "100")
         self.assertEqual(p.returncode, 0, p.stderr)
-        self.assertRegex(p.stdout, r"route town01_test_00: \d+ steps, return -?\d")
+        self.assertRegex(p.stdout, r"route town01_test_0[01]: \d+ steps, return -?\d")
 
     def test_inspect_episode_writes_its_plots(self):
         out = t.temp_dir()
