@@ -4,12 +4,21 @@
 #include <cmath>
 #include <limits>
 
+#include "core/feasible_path.hpp"
+
 namespace sd {
 namespace {
 
 // m the front may already be past an internal junction (see Tick::wait_point) for the ego to
 // still wait there: it then holds where it stands.
 constexpr double kWaitOvershoot = 2.0;
+
+// The path the ego can drive: corners rounded to 1.2 times its turning radius (rear axle).
+FeasiblePathConfig PathConfig(const VehicleParams& vp) {
+  FeasiblePathConfig c;
+  c.min_radius = 1.2 * vp.wheelbase / std::tan(vp.max_steer);
+  return c;
+}
 
 // Speed from which the car can stop within `d` metres at `decel`.
 double StopSpeed(double d, double decel) { return d <= 0 ? 0.0 : std::sqrt(2.0 * decel * d); }
@@ -93,6 +102,7 @@ void Autopilot::Reset(std::uint64_t seed) {
   target_speed_ = 0;
   crossings_route_ = nullptr;
   crossings_.clear();
+  path_.clear();
 }
 
 // The quantities one decision shares between its parts, and the speed limit they lower.
@@ -128,14 +138,14 @@ struct Autopilot::Tick {
   double nudge = 0;  // m, + = left: lateral shift of the steering target around a standing pedestrian
   const std::vector<RouteCrossing>* crossings = nullptr;  // of this route, by s_in
 
-  Tick(const DrivingEnv& env, const AutopilotConfig& c)
+  Tick(const DrivingEnv& env, const AutopilotConfig& c, const std::vector<RouteWaypoint>& path)
       : world(env.world()),
         ego(world.ego),
         route(env.route()),
         map(env.map()),
         monitor(env.monitor()),
         config(c),
-        wps(route.waypoints),
+        wps(path),
         n(static_cast<int>(wps.size())),
         idx(monitor.progress().index),
         v(ego.speed()),
@@ -228,8 +238,12 @@ struct Autopilot::Tick {
   // moved off the crossings where it can be. A `soft` yield (a pedestrian that may step
   // into the path, room behind a queue) is given up when the only stop left is on a
   // crossing: the ego clears the crossing instead.
-  void YieldBefore(double conflict_route_s, double margin, const char* why, bool soft = false) {
+  void YieldBefore(double conflict_route_s, double margin, const char* why, bool soft = false, bool vehicle = false) {
     if (junction_in < 0 && !soft && wait_point >= 0 && conflict_route_s > wait_point) {
+      // Past the point and unable to halt clear of a vehicle's path even braking hard: a
+      // stop now would leave the front in that path, so clear it instead.
+      const double halt_front = front_s + v * v / (2 * config.hard_decel);
+      if (vehicle && wait_point < front_s && halt_front > conflict_route_s - margin) return;
       StopAt(wait_point - front_s, why);  // front the stop margin before SUMO's own waiting place
       return;
     }
@@ -244,10 +258,15 @@ struct Autopilot::Tick {
 };
 
 std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
-  Tick t(env, config_);
-  if (crossings_route_ != &t.route || crossings_route_length_ != t.route.length) FindCrossings(t.map, t.route);
+  const Route& route = env.route();
+  if (crossings_route_ != &route || crossings_route_length_ != route.length) {
+    FindCrossings(env.map(), route);
+    path_ = FeasiblePath(route.waypoints, PathConfig(env.config().vehicle));
+  }
+  Tick t(env, config_, path_);
   t.crossings = &crossings_;
   LimitToRoad(t);
+  LimitToWaitPoint(t);
   LimitToSignals(t);
   LimitToCrossings(t);
   LimitToActors(t);
@@ -289,6 +308,24 @@ void Autopilot::LimitToRoad(Tick& t) const {
       if (kappa > 1e-3) limit = std::min(limit, std::sqrt(config_.max_lateral_accel / kappa));
     }
     t.LimitBy(std::sqrt(limit * limit + 2 * config_.comfort_decel * d), "speed_limit");
+  }
+}
+
+// SUMO's internal junction ahead (where its left-turners wait, see Tick::wait_point) is
+// approached no faster than config.wait_point_speed, so that a yield decided late there
+// still stops at it rather than in the crossing traffic's lane.
+void Autopilot::LimitToWaitPoint(Tick& t) const {
+  bool inside_seen = false;
+  for (int k = std::max(1, t.front_k); k < t.n && t.wps[k].s - t.front_s < 30.0; ++k) {
+    const bool inside = t.map.lanes[t.wps[k].lane].internal, before = t.map.lanes[t.wps[k - 1].lane].internal;
+    if (!inside && inside_seen) return;  // through the junction without one
+    inside_seen = inside_seen || inside;
+    if (inside && before && t.wps[k].lane != t.wps[k - 1].lane) {
+      const double d = std::max(0.0, 0.5 * (t.wps[k - 1].s + t.wps[k].s) - t.front_s);
+      const double v = config_.wait_point_speed;
+      t.LimitBy(std::sqrt(v * v + 2 * config_.comfort_decel * d), "wait_point");
+      return;
+    }
   }
 }
 
@@ -460,7 +497,7 @@ void Autopilot::YieldToPredicted(Tick& t, const Actor& a, const Polyline& path, 
     if (conflict_s < t.half) continue;                         // already beside us
     const double ego_t = (conflict_s - t.half) / ego_v;
     if (ped || dt < ego_t + 1.5) {
-      t.YieldBefore(t.ego_s + conflict_s, ped ? 2.0 : 3.0, ped ? "yield_pedestrian" : "yield_vehicle", ped);
+      t.YieldBefore(t.ego_s + conflict_s, ped ? 2.0 : 3.0, ped ? "yield_pedestrian" : "yield_vehicle", ped, !ped);
       return;
     }
   }

@@ -38,6 +38,7 @@ struct AutopilotConfig {
   double vehicle_margin = 0.6;       // m around the ego's footprint on its path kept to a slow vehicle
   double kerb_watch = 3.5;           // m around a junction's crossings watched before entering it
   double hard_decel = 5.0;           // m/s^2: a stop needing more is not attempted before a crossing
+  double wait_point_speed = 3.0;      // m/s at SUMO's internal junction (a late yield still stops there)
   double queue_speed = 2.0;          // m/s: a leader slower than this is a queue to keep clear of
   // Triangular perturbation of the returned actions (off by default).
   PerturbationConfig perturbation{.enabled = false};
@@ -59,6 +60,7 @@ class Autopilot final : public Agent {
   struct Tick;                                               // one decision's shared quantities (autopilot.cpp)
   double Steer(const DrivingEnv& env, const Tick& t) const;  // after the limits (uses the nudge)
   void LimitToRoad(Tick& t) const;
+  void LimitToWaitPoint(Tick& t) const;
   void LimitToSignals(Tick& t) const;
   void LimitToCrossings(Tick& t) const;
   void LimitToActors(Tick& t) const;
@@ -91,6 +93,9 @@ class Autopilot final : public Agent {
   const Route* crossings_route_ = nullptr;
   double crossings_route_length_ = -1;
   std::vector<RouteCrossing> crossings_;
+  // The route's waypoints with corners tighter than the ego's turning circle rounded: the
+  // path the ego steers along and checks for actors (see core/feasible_path.hpp).
+  std::vector<RouteWaypoint> path_;
 };
 
 }  // namespace sd
