@@ -96,6 +96,22 @@ std::vector<Route> RandomRoutes(TrafficSim& sim, int count, double min_length, d
   return out;
 }
 
+std::string RouteFileOf(const ExperimentConfig& config) {
+  if (!config.routes.file.empty()) return config.routes.file;
+  return (fs::path(config.network).parent_path() / "routes.yaml").string();
+}
+
+std::vector<RouteSpec> SelectedRouteSpecs(const ExperimentConfig& config) {
+  const RouteSource& src = config.routes;
+  std::vector<RouteSpec> out;
+  for (RouteSpec& spec : ReadRouteFile(RouteFileOf(config))) {
+    const bool wanted = src.ids.empty() ? (src.split == "all" || spec.split == src.split)
+                                        : std::find(src.ids.begin(), src.ids.end(), spec.id) != src.ids.end();
+    if (wanted) out.push_back(std::move(spec));
+  }
+  return out;
+}
+
 std::vector<Route> PlanRoutes(const ExperimentConfig& config, TrafficSim& sim) {
   const RouteSource& src = config.routes;
   std::vector<Route> routes;
@@ -103,13 +119,9 @@ std::vector<Route> PlanRoutes(const ExperimentConfig& config, TrafficSim& sim) {
     routes = RandomRoutes(sim, src.random_count, src.random_min_length, src.random_max_length, src.random_seed,
                           fs::path(config.network).stem().stem().string() + "_random_");
   } else {
-    std::string file = src.file;
-    if (file.empty()) file = (fs::path(config.network).parent_path() / "routes.yaml").string();
-    for (const RouteSpec& spec : ReadRouteFile(file)) {
-      const bool wanted = src.ids.empty() ? (src.split == "all" || spec.split == src.split)
-                                          : std::find(src.ids.begin(), src.ids.end(), spec.id) != src.ids.end();
-      if (wanted) routes.push_back(BuildRoute(sim.map(), spec.edges, spec.id, {}, file));
-    }
+    const std::string file = RouteFileOf(config);
+    for (const RouteSpec& spec : SelectedRouteSpecs(config))
+      routes.push_back(BuildRoute(sim.map(), spec.edges, spec.id, {}, file));
     for (const std::string& id : src.ids) {
       bool found = false;
       for (const Route& r : routes) found = found || r.name == id;

@@ -19,6 +19,11 @@ struct RouteSpec {
 
 std::vector<RouteSpec> ReadRouteFile(const std::string& file);
 
+// The routes file the config names (else the town's routes.yaml) and the routes of it that the
+// config selects: the listed ids, else the split. Not for random routes.
+std::string RouteFileOf(const ExperimentConfig& config);
+std::vector<RouteSpec> SelectedRouteSpecs(const ExperimentConfig& config);
+
 // The experiment's routes, built on `sim`'s map (random ones use its router).
 std::vector<Route> PlanRoutes(const ExperimentConfig& config, TrafficSim& sim);
 

@@ -70,13 +70,7 @@ std::vector<std::string> RouteIds(const ExperimentConfig& config) {
     const std::string prefix = fs::path(config.network).stem().stem().string() + "_random_";
     for (int i = 0; i < src.random_count; ++i) ids.push_back(prefix + std::to_string(i));
   } else {
-    std::string file = src.file;
-    if (file.empty()) file = (fs::path(config.network).parent_path() / "routes.yaml").string();
-    for (const RouteSpec& spec : ReadRouteFile(file)) {
-      const bool wanted = src.ids.empty() ? (src.split == "all" || spec.split == src.split)
-                                          : std::find(src.ids.begin(), src.ids.end(), spec.id) != src.ids.end();
-      if (wanted) ids.push_back(spec.id);
-    }
+    for (const RouteSpec& spec : SelectedRouteSpecs(config)) ids.push_back(spec.id);
   }
   if (src.limit >= 0 && static_cast<int>(ids.size()) > src.limit) ids.resize(src.limit);
   return ids;
