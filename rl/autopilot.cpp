@@ -266,7 +266,6 @@ std::array<double, 2> Autopilot::Act(const DrivingEnv& env) {
   Tick t(env, config_, path_);
   t.crossings = &crossings_;
   LimitToRoad(t);
-  LimitToWaitPoint(t);
   LimitToSignals(t);
   LimitToCrossings(t);
   LimitToActors(t);
@@ -308,24 +307,6 @@ void Autopilot::LimitToRoad(Tick& t) const {
       if (kappa > 1e-3) limit = std::min(limit, std::sqrt(config_.max_lateral_accel / kappa));
     }
     t.LimitBy(std::sqrt(limit * limit + 2 * config_.comfort_decel * d), "speed_limit");
-  }
-}
-
-// SUMO's internal junction ahead (where its left-turners wait, see Tick::wait_point) is
-// approached no faster than config.wait_point_speed, so that a yield decided late there
-// still stops at it rather than in the crossing traffic's lane.
-void Autopilot::LimitToWaitPoint(Tick& t) const {
-  bool inside_seen = false;
-  for (int k = std::max(1, t.front_k); k < t.n && t.wps[k].s - t.front_s < 30.0; ++k) {
-    const bool inside = t.map.lanes[t.wps[k].lane].internal, before = t.map.lanes[t.wps[k - 1].lane].internal;
-    if (!inside && inside_seen) return;  // through the junction without one
-    inside_seen = inside_seen || inside;
-    if (inside && before && t.wps[k].lane != t.wps[k - 1].lane) {
-      const double d = std::max(0.0, 0.5 * (t.wps[k - 1].s + t.wps[k].s) - t.front_s);
-      const double v = config_.wait_point_speed;
-      t.LimitBy(std::sqrt(v * v + 2 * config_.comfort_decel * d), "wait_point");
-      return;
-    }
   }
 }
 

@@ -38,7 +38,6 @@ struct AutopilotConfig {
   double vehicle_margin = 0.6;       // m around the ego's footprint on its path kept to a slow vehicle
   double kerb_watch = 3.5;           // m around a junction's crossings watched before entering it
   double hard_decel = 5.0;           // m/s^2: a stop needing more is not attempted before a crossing
-  double wait_point_speed = 3.0;     // m/s at SUMO's internal junction (a late yield still stops there)
   double queue_speed = 2.0;          // m/s: a leader slower than this is a queue to keep clear of
   // Triangular perturbation of the returned actions (off by default).
   PerturbationConfig perturbation{.enabled = false};
@@ -60,7 +59,6 @@ class Autopilot final : public Agent {
   struct Tick;                                               // one decision's shared quantities (autopilot.cpp)
   double Steer(const DrivingEnv& env, const Tick& t) const;  // after the limits (uses the nudge)
   void LimitToRoad(Tick& t) const;
-  void LimitToWaitPoint(Tick& t) const;
   void LimitToSignals(Tick& t) const;
   void LimitToCrossings(Tick& t) const;
   void LimitToActors(Tick& t) const;
