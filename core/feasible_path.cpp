@@ -60,10 +60,15 @@ std::vector<RouteWaypoint> FeasiblePath(const std::vector<RouteWaypoint>& wps, c
   std::vector<RouteWaypoint> path = wps;
   const int n = static_cast<int>(wps.size());
   const double trigger = 1.0 / std::min(config.trigger_radius, config.min_radius);
+  // Curvature counted towards the rounded side (+), or either way when turn_side is 0.
+  const auto bend = [&](int k) {
+    const double c = PathCurvature(wps, k);
+    return config.turn_side == 0 ? std::abs(c) : c * config.turn_side;
+  };
   for (int k = 2; k + 2 < n; ++k) {
-    if (std::abs(PathCurvature(wps, k)) <= trigger) continue;
+    if (bend(k) <= trigger) continue;
     int last = k;
-    while (last + 3 < n && std::abs(PathCurvature(wps, last + 1)) > trigger) ++last;
+    while (last + 3 < n && bend(last + 1) > trigger) ++last;
     const int lo = IndexAt(wps, k, wps[k].s - config.margin, -1);
     const int hi = IndexAt(wps, last, wps[last].s + config.margin, +1);
     RoundWindow(wps, lo, hi, config, path);

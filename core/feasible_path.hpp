@@ -23,6 +23,9 @@ struct FeasiblePathConfig {
   // m: only bends tighter than this are rounded (at most min_radius; a smaller value leaves
   // alone the kinks of junction shapes that a car's steering smooths by itself)
   double trigger_radius = 4.6;
+  // Which turns are rounded: -1 right turns only (right-hand traffic: rounding a left turn
+  // would move the car towards the oncoming lanes), +1 left turns only, 0 both.
+  int turn_side = 0;
   double max_shift = 1.5;  // m, the farthest a waypoint moves from the centreline
   double margin = 8.0;     // m of route before and after a tight bend that may move too
   int max_iterations = 400;

@@ -13,10 +13,13 @@ namespace {
 // still wait there: it then holds where it stands.
 constexpr double kWaitOvershoot = 2.0;
 
-// The path the ego can drive: corners rounded to 1.2 times its turning radius (rear axle).
+// The path the ego can drive: right-turn corners rounded to 1.2 times its turning radius
+// (rear axle). Left turns are left as SUMO draws them: cutting one moves the ego towards the
+// oncoming lanes, where its checks then see conflicts (dense town01's left turns found no gap).
 FeasiblePathConfig PathConfig(const VehicleParams& vp) {
   FeasiblePathConfig c;
   c.min_radius = 1.2 * vp.wheelbase / std::tan(vp.max_steer);
+  c.turn_side = -1;  // right-hand traffic: the tight corners are the right turns
   return c;
 }
 

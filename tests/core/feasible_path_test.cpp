@@ -107,6 +107,22 @@ TEST(FeasiblePath, GentleBendsAndKinksBelowTheTriggerAreUnchanged) {
   }
 }
 
+TEST(FeasiblePath, TurnSideRoundsOnlyTheTurnsToThatSide) {
+  const std::vector<RouteWaypoint> right = RightTurn(2.0);
+  std::vector<RouteWaypoint> left = right;  // mirrored: the same corner turning left
+  for (RouteWaypoint& w : left) {
+    w.position.y() = -w.position.y();
+    w.yaw = -w.yaw;
+  }
+  FeasiblePathConfig config;
+  config.turn_side = -1;  // right turns only
+  EXPECT_GT(MaxShift(right, FeasiblePath(right, config)), 0.3);
+  EXPECT_EQ(MaxShift(left, FeasiblePath(left, config)), 0.0);
+  config.turn_side = +1;
+  EXPECT_EQ(MaxShift(right, FeasiblePath(right, config)), 0.0);
+  EXPECT_LE(MaxCurvature(FeasiblePath(left, config)), 1.0 / config.min_radius + 1e-9);
+}
+
 TEST(FeasiblePath, TheShiftBoundHoldsWhenTheCornerCannotBeRoundedFully) {
   const std::vector<RouteWaypoint> wps = RightTurn(2.0);
   FeasiblePathConfig config;
