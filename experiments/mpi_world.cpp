@@ -1,5 +1,7 @@
 #include "experiments/mpi_world.hpp"
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <limits>
 
@@ -21,6 +23,8 @@ int EnvInt(const char* name, int fallback) {
 }
 
 #ifdef SUMODRIVE_HAVE_MPI
+constexpr int kPointToPointTag = 1;  // Send / TryReceive (the collectives have their own)
+
 // MPI counts are int: a message over 2 GiB is refused rather than truncated.
 int Count(std::size_t n) {
   if (n > static_cast<std::size_t>(std::numeric_limits<int>::max()))
@@ -35,6 +39,15 @@ int LaunchedWorldSize() {
   const int n = EnvInt("OMPI_COMM_WORLD_SIZE", EnvInt("PMI_SIZE", -1));
   if (n > 0) return n;
   return std::getenv("PMIX_RANK") ? 0 : 1;  // 0: launched, size known only after MPI_Init
+}
+
+std::vector<std::string> EnvironmentWithoutLauncher() {
+  std::vector<std::string> env;
+  for (char** e = environ; *e; ++e) {
+    const std::string v = *e;
+    if (v.rfind("OMPI_", 0) != 0 && v.rfind("PMIX_", 0) != 0 && v.rfind("PMI_", 0) != 0) env.push_back(v);
+  }
+  return env;
 }
 
 MpiWorld& MpiWorld::Get() {
@@ -101,6 +114,23 @@ void MpiWorld::AllReduceMin(std::span<double> v) {
   if (distributed()) MPI_Allreduce(MPI_IN_PLACE, v.data(), Count(v.size()), MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
 }
 
+void MpiWorld::Send(int to, const std::string& s) {
+  if (distributed()) MPI_Send(s.data(), Count(s.size()), MPI_CHAR, to, kPointToPointTag, MPI_COMM_WORLD);
+}
+
+std::optional<std::pair<int, std::string>> MpiWorld::TryReceive() {
+  if (!distributed()) return std::nullopt;
+  int ready = 0;
+  MPI_Status st;
+  MPI_Iprobe(MPI_ANY_SOURCE, kPointToPointTag, MPI_COMM_WORLD, &ready, &st);
+  if (!ready) return std::nullopt;
+  int len = 0;
+  MPI_Get_count(&st, MPI_CHAR, &len);
+  std::string s(static_cast<std::size_t>(len), '\0');
+  MPI_Recv(s.data(), len, MPI_CHAR, st.MPI_SOURCE, kPointToPointTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  return std::make_pair(st.MPI_SOURCE, std::move(s));
+}
+
 void MpiWorld::Abort(int status) {
   if (initialised_) MPI_Abort(MPI_COMM_WORLD, status);
 }
@@ -124,6 +154,8 @@ std::string MpiWorld::Broadcast(const std::string& s, int) { return s; }
 void MpiWorld::AllReduceSum(std::span<float>) {}
 void MpiWorld::AllReduceSum(std::span<double>) {}
 void MpiWorld::AllReduceMin(std::span<double>) {}
+void MpiWorld::Send(int, const std::string&) {}
+std::optional<std::pair<int, std::string>> MpiWorld::TryReceive() { return std::nullopt; }
 void MpiWorld::Abort(int) {}
 void MpiWorld::Finalize() {}
 

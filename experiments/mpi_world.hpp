@@ -11,8 +11,10 @@
 // (RuntimeFailure) instead of running N independent copies into the same folder.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sd {
@@ -37,6 +39,11 @@ class MpiWorld {
   void AllReduceSum(std::span<double> values);
   // Element-wise minima over the ranks, in place.
   void AllReduceMin(std::span<double> values);
+  // Point to point (the study's cell reports): `s` to rank `to`; returns once it is sent.
+  void Send(int to, const std::string& s);
+  // The next message sent to this rank, as (sender, text), or nullopt when none has come yet
+  // (never waits). Messages from one sender arrive in the order it sent them.
+  std::optional<std::pair<int, std::string>> TryReceive();
   // Ends every rank of the job at once with exit status `status` (for an error on one rank
   // while the others may wait in a collective); returns only in the singleton world.
   void Abort(int status);
@@ -54,6 +61,10 @@ class MpiWorld {
 
 // The number of ranks the launcher asked for (1 when not started by an MPI launcher).
 int LaunchedWorldSize();
+// This process's environment ("NAME=value") without the MPI launcher's variables (OMPI_*,
+// PMIX_*, PMI_*): for a child `sumodrive batch|train` of a rank, which must run as a plain
+// process rather than join the job as another rank.
+std::vector<std::string> EnvironmentWithoutLauncher();
 // MpiWorld::Get().Init when `subcommand` is batch, train or study and an MPI launcher started
 // us; otherwise nothing. Returns the world.
 MpiWorld& InitMpiWorld(const std::string& subcommand, int* argc, char*** argv);

@@ -10,6 +10,7 @@
 #include <ctime>
 
 #include "core/runtime_failure.hpp"
+#include "experiments/mpi_world.hpp"
 
 namespace sd {
 
@@ -42,6 +43,11 @@ pid_t SpawnLogged(const std::vector<std::string>& argv, const std::string& log_f
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
+  // A rank's cells run as plain processes, not as more ranks of the MPI job.
+  const std::vector<std::string> env = EnvironmentWithoutLauncher();
+  std::vector<char*> envp;
+  for (const std::string& e : env) envp.push_back(const_cast<char*>(e.c_str()));
+  envp.push_back(nullptr);
   const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) throw RuntimeFailure(std::string("study: fork failed: ") + std::strerror(errno));
@@ -60,7 +66,7 @@ pid_t SpawnLogged(const std::vector<std::string>& argv, const std::string& log_f
     close(fd);
   }
   sigprocmask(SIG_SETMASK, &mask, nullptr);
-  execv(args[0], args.data());
+  execve(args[0], args.data(), envp.data());
   _exit(127);
 }
 

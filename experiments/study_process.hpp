@@ -29,7 +29,8 @@ class StudySignals {
   sigset_t set_, old_;
 };
 
-// Starts `argv` (argv[0] is the program to exec) as a child with the signal mask `mask`;
+// Starts `argv` (argv[0] is the program to exec) as a child with the signal mask `mask` and
+// this environment less the MPI launcher's variables (EnvironmentWithoutLauncher);
 // RuntimeFailure when fork fails.
 pid_t SpawnLogged(const std::vector<std::string>& argv, const std::string& log_file, const sigset_t& mask);
 

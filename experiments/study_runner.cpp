@@ -12,10 +12,13 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <thread>
 
 #include "core/config_error.hpp"
 #include "experiments/atomic_file.hpp"
+#include "experiments/mpi_study.hpp"
+#include "experiments/mpi_world.hpp"
 #include "experiments/study_fingerprint.hpp"
 #include "experiments/study_process.hpp"
 #include "experiments/study_report.hpp"
@@ -89,6 +92,9 @@ class StudyRunner {
   void OnExit(pid_t pid, int code);
   void FinishCell(const Running& r, int code);
   void Forward(int sig);
+  void OnRankEvent(const RankEvent& e);
+  void RecordLostElsewhere();
+  bool WaitingForRanks() const;
   void Report();
   void Progress(std::size_t i);
   int ExitStatus() const;
@@ -96,6 +102,7 @@ class StudyRunner {
   StudyConfig s_;
   std::vector<PreparedCell> cells_;
   StudyOptions opt_;
+  StudyRanks ranks_{MpiWorld::Get()};  // the cells shared over MPI ranks (experiments/mpi_study.hpp)
   std::vector<CellState> states_;
   std::string fingerprint_;
   json run_;
@@ -105,7 +112,8 @@ class StudyRunner {
   bool launch_ = true;  // false once a signal came
   std::size_t to_run_ = 0, finished_now_ = 0;
   Clock::time_point t0_ = Clock::now();
-  double wall_before_ = 0;  // s, of earlier invocations
+  Clock::time_point stopped_at_;  // when the signal came
+  double wall_before_ = 0;        // s, of earlier invocations
 };
 
 void StudyRunner::CheckOnly() const {
@@ -176,6 +184,7 @@ void StudyRunner::StartCell(std::size_t i) {
   states_[i] = CellState{};
   states_[i].status = CellStatus::kRunning;
   Launch(i, cells_[i].trains() ? 0 : 1, Clock::now());
+  ranks_.Started(i);
 }
 
 void StudyRunner::Launch(std::size_t i, int step, Clock::time_point started) {
@@ -205,6 +214,7 @@ void StudyRunner::FinishCell(const Running& r, int code) {
       (CellDir(r.cell) / "exit.json").string(),
       json{{"exit", code}, {"step", r.step == 0 ? "train" : "batch"}, {"wall_seconds", st.wall_seconds}}.dump() + "\n");
   if (!LoadFinished(r.cell) && signal_) st.status = CellStatus::kInterrupted;
+  ranks_.Finished(r.cell, st.status == CellStatus::kInterrupted);
   ++finished_now_;
   Progress(r.cell);
   Report();
@@ -228,12 +238,52 @@ void StudyRunner::Forward(int sig) {
   for (const auto& [pid, r] : running_) kill(-pid, sig);
 }
 
+// Rank 0: what a rank > 0 reported about its cells (their files are in the shared OUT).
+void StudyRunner::OnRankEvent(const RankEvent& e) {
+  if (e.kind == RankEvent::Kind::kEnded) return;
+  CellState& st = states_[e.cell];
+  if (e.kind == RankEvent::Kind::kStarted) {
+    st = CellState{};
+    st.status = CellStatus::kRunning;
+  } else {
+    if (!LoadFinished(e.cell) && e.interrupted) st.status = CellStatus::kInterrupted;
+    ++finished_now_;
+    Progress(e.cell);
+  }
+  Report();
+}
+
+// Rank 0 of an MPI job on a signal (as when a rank died): every running cell, its own (being
+// stopped) and the other ranks', is recorded interrupted at once, before Open MPI's SIGKILL
+// may end this rank; the reports that still come update them.
+void StudyRunner::RecordLostElsewhere() {
+  if (!ranks_.distributed() || !ranks_.root()) return;
+  for (const auto& [pid, r] : running_) states_[r.cell].status = CellStatus::kInterrupted;
+  std::string names;
+  for (std::size_t i : ranks_.running_elsewhere()) {
+    states_[i].status = CellStatus::kInterrupted;
+    names += " " + cells_[i].cell.name;
+  }
+  std::fprintf(stderr, "study: recorded interrupted, running on other ranks:%s (--resume reruns them)\n",
+               names.empty() ? " none" : names.c_str());
+  Report();
+}
+
+// Rank 0: whether to keep waiting for the reports of ranks > 0; after a signal at most
+// kRankGrace (a rank that died never reports; Open MPI is ending the job anyway).
+bool StudyRunner::WaitingForRanks() const {
+  constexpr std::chrono::seconds kRankGrace{3};
+  return ranks_.others_working() && (!signal_ || Clock::now() - stopped_at_ < kRankGrace);
+}
+
 void StudyRunner::Report() {
+  if (!ranks_.root()) return;  // rank 0 alone writes study.json / study.md
   run_["wall_seconds"] = wall_before_ + std::chrono::duration<double>(Clock::now() - t0_).count();
   WriteStudyReport(opt_.out_dir, StudyJson(s_, cells_, states_, fingerprint_, run_));
 }
 
 void StudyRunner::Progress(std::size_t i) {
+  if (!ranks_.root()) return;
   const CellState& st = states_[i];
   const double elapsed = std::chrono::duration<double>(Clock::now() - t0_).count();
   const double eta = elapsed / static_cast<double>(finished_now_) * static_cast<double>(to_run_ - finished_now_);
@@ -247,6 +297,7 @@ void StudyRunner::Progress(std::size_t i) {
 
 int StudyRunner::ExitStatus() const {
   if (signal_) return 128 + signal_;
+  if (ranks_.remote_signal()) return 128 + ranks_.remote_signal();
   int status = 0;
   for (std::size_t i = 0; i < cells_.size(); ++i) {
     if (!opt_.only.empty() && cells_[i].cell.name != opt_.only) continue;
@@ -259,35 +310,45 @@ int StudyRunner::ExitStatus() const {
 int StudyRunner::Run() {
   fingerprint_ = StudyFingerprint(s_, cells_);
   CheckOnly();
-  OpenFolder();
-  FolderLock lock(opt_.out_dir);
-  std::deque<std::size_t> queue = CellsToRun();
+  std::optional<FolderLock> lock;  // in an MPI job rank 0 alone owns the folder
+  std::deque<std::size_t> queue;
+  if (ranks_.root()) {
+    OpenFolder();
+    lock.emplace(opt_.out_dir);
+    queue = CellsToRun();
+  }
   to_run_ = queue.size();
+  queue = ranks_.Deal(queue, opt_.out_dir);  // this rank's share of them
   const std::size_t jobs = opt_.jobs > 0 ? static_cast<std::size_t>(opt_.jobs)
                                          : std::max<std::size_t>(1, std::thread::hardware_concurrency());
-  std::fprintf(stderr, "study %s: %zu cells, %zu to run, %zu at a time -> %s\n", s_.name.c_str(), cells_.size(),
-               queue.size(), jobs, opt_.out_dir.c_str());
+  if (ranks_.root())
+    std::fprintf(stderr, "study %s: %zu cells, %zu to run, %zu at a time -> %s\n", s_.name.c_str(), cells_.size(),
+                 to_run_, jobs, opt_.out_dir.c_str());
   signals_ = std::make_unique<StudySignals>();
   Report();
-  while (!queue.empty() || !running_.empty()) {
+  while (!queue.empty() || !running_.empty() || WaitingForRanks()) {
     bool started = false;
     for (; launch_ && running_.size() < jobs && !queue.empty(); started = true) {
       StartCell(queue.front());
       queue.pop_front();
     }
     if (started) Report();  // study.json names the running cells
-    if (const int sig = signals_->Wait(1.0); sig && !signal_) {
+    if (const int sig = signals_->Wait(ranks_.distributed() ? 0.2 : 1.0); sig && !signal_) {
       signal_ = sig;
+      stopped_at_ = Clock::now();
       launch_ = false;
       queue.clear();
       Forward(sig);
+      RecordLostElsewhere();
     }
     int status = 0;
     for (pid_t pid; (pid = waitpid(-1, &status, WNOHANG)) > 0;) OnExit(pid, ExitCode(status));
+    for (const RankEvent& e : ranks_.Poll()) OnRankEvent(e);
   }
+  ranks_.Ended(signal_);
   Report();
   signals_.reset();
-  return ExitStatus();
+  return ranks_.Status(ExitStatus());
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 // every planned episode; --resume skips finished cells and reruns any other from scratch. A
 // folder made from another resolved study (fingerprint) is refused. SIGINT/SIGTERM are
 // forwarded to the running cells, which are waited for; the study then exits 130/143.
+// Under `mpirun -np N` the cells are dealt to the ranks (experiments/mpi_study.hpp): rank 0
+// alone locks OUT and writes study.json; every rank exits with rank 0's status.
 #pragma once
 
 #include <string>

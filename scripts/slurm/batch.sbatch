@@ -12,4 +12,5 @@ CONFIG=${CONFIG:-experiments/configs/town01_dense.yaml}
 OUT=${OUT:-runs/$(basename "$CONFIG" .yaml)}   # on rank 0's node (a shared folder is simplest)
 SEEDS=${SEEDS:-0,1,2}
 # --resume: a job that was cancelled or lost a node continues where it stopped, with any N.
-srun --mpi=pmix build/sumodrive batch --quiet --resume --config "$CONFIG" --out "$OUT" --seeds "$SEEDS"
+# --kill-on-bad-exit=1: a rank that dies ends the step (Slurm would otherwise leave the others running).
+srun --mpi=pmix --kill-on-bad-exit=1 build/sumodrive batch --quiet --resume --config "$CONFIG" --out "$OUT" --seeds "$SEEDS"

@@ -14,4 +14,6 @@ CONFIG=${CONFIG:-experiments/configs/ppo_paper.yaml}
 OUT=${OUT:-runs/ddppo_paper}          # written by rank 0 only
 RESUME=""
 [ -f "$OUT/last.pt" ] && RESUME=--resume
-srun --mpi=pmix build/sumodrive train --config "$CONFIG" --out "$OUT" $RESUME
+# --kill-on-bad-exit=1: a rank that dies ends the step at once; without it the others would wait in
+# the gradient all-reduce until the time limit. last.pt stays intact; resubmit to resume.
+srun --mpi=pmix --kill-on-bad-exit=1 build/sumodrive train --config "$CONFIG" --out "$OUT" $RESUME
