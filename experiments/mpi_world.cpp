@@ -31,6 +31,17 @@ int Count(std::size_t n) {
     throw RuntimeFailure("an MPI message of " + std::to_string(n) + " elements is over MPI's int count limit");
   return static_cast<int>(n);
 }
+// Waits for a nonblocking operation by testing it every millisecond. A blocking MPI call
+// busy-waits (Open MPI spins on a core), taking that core from the SUMO and worker processes
+// of the ranks still working, which matters wherever ranks share cores; for the exchanges of
+// whole episodes and cells (seconds apart) the added latency (<= 1 ms) does not.
+void WaitPolitely(MPI_Request* request) {
+  for (int done = 0;;) {
+    MPI_Test(request, &done, MPI_STATUS_IGNORE);
+    if (done) return;
+    usleep(1000);
+  }
+}
 #endif
 
 }  // namespace
@@ -80,14 +91,17 @@ std::vector<std::string> MpiWorld::AllGather(const std::string& s) {
   if (!distributed()) return {s};
   int len = Count(s.size());
   std::vector<int> lens(size_), offsets(size_);
-  MPI_Allgather(&len, 1, MPI_INT, lens.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  MPI_Request req;
+  MPI_Iallgather(&len, 1, MPI_INT, lens.data(), 1, MPI_INT, MPI_COMM_WORLD, &req);
+  WaitPolitely(&req);
   std::size_t total = 0;
   for (int r = 0; r < size_; ++r) {
     offsets[r] = Count(total);
     total += lens[r];
   }
   std::string all(total, '\0');
-  MPI_Allgatherv(s.data(), len, MPI_CHAR, all.data(), lens.data(), offsets.data(), MPI_CHAR, MPI_COMM_WORLD);
+  MPI_Iallgatherv(s.data(), len, MPI_CHAR, all.data(), lens.data(), offsets.data(), MPI_CHAR, MPI_COMM_WORLD, &req);
+  WaitPolitely(&req);
   std::vector<std::string> out;
   for (int r = 0; r < size_; ++r) out.push_back(all.substr(offsets[r], lens[r]));
   return out;
@@ -96,9 +110,12 @@ std::vector<std::string> MpiWorld::AllGather(const std::string& s) {
 std::string MpiWorld::Broadcast(const std::string& s, int from) {
   if (!distributed()) return s;
   unsigned long long len = s.size();
-  MPI_Bcast(&len, 1, MPI_UNSIGNED_LONG_LONG, from, MPI_COMM_WORLD);
+  MPI_Request req;
+  MPI_Ibcast(&len, 1, MPI_UNSIGNED_LONG_LONG, from, MPI_COMM_WORLD, &req);
+  WaitPolitely(&req);
   std::string out = rank_ == from ? s : std::string(len, '\0');
-  MPI_Bcast(out.data(), Count(len), MPI_CHAR, from, MPI_COMM_WORLD);
+  MPI_Ibcast(out.data(), Count(len), MPI_CHAR, from, MPI_COMM_WORLD, &req);
+  WaitPolitely(&req);
   return out;
 }
 

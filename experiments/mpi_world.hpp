@@ -2,6 +2,9 @@
 // study ...` starts N copies of the program, the ranks 0 .. N-1; they deal the work among
 // themselves and exchange results through the collectives below. Every collective must be
 // called by every rank in the same order.
+// AllGather and Broadcast wait without spinning (they test every millisecond: the exchanges of
+// episodes and cells are seconds apart, and a spinning rank takes a core from the others' SUMO);
+// the AllReduce of gradients, latency bound, waits as Open MPI does (busy).
 //
 // MPI is initialised only for those three subcommands and only when the program was started
 // by an MPI launcher (mpirun / srun set OMPI_COMM_WORLD_SIZE, PMI_SIZE or PMIX_RANK); any other

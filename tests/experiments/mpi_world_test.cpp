@@ -76,3 +76,23 @@ TEST(MpiWorld, OtherSubcommandsNeverStartMpiEvenUnderALauncher) {
 }
 
 }  // namespace
+
+namespace {
+
+// A study rank's cells must not see the launcher's variables (they would start as more ranks).
+TEST(MpiWorld, ChildEnvironmentDropsTheLaunchersVariablesOnly) {
+  const ScopedEnv a("OMPI_COMM_WORLD_SIZE", "2"), b("PMI_SIZE", "2"), c("PMIX_RANK", "1"),
+      keep("SD_TEST_KEEP_ME", "yes");
+  const std::vector<std::string> env = sd::EnvironmentWithoutLauncher();
+  bool kept = false;
+  for (const std::string& e : env) {
+    EXPECT_NE(e.rfind("OMPI_", 0), 0u) << e;
+    EXPECT_NE(e.rfind("PMIX_", 0), 0u) << e;
+    EXPECT_NE(e.rfind("PMI_", 0), 0u) << e;
+    kept = kept || e == "SD_TEST_KEEP_ME=yes";
+  }
+  EXPECT_TRUE(kept);
+  EXPECT_EQ(std::getenv("OMPI_COMM_WORLD_SIZE"), std::string("2"));  // this process is untouched
+}
+
+}  // namespace
