@@ -105,6 +105,36 @@ TEST(MpiStudy, KilledRankEndsTheJobAndOneProcessResumeRunsEachCellOnce) {
   }
 }
 
+// While a 2-rank study runs, rank 0 holds OUT's lock (a second study there exits 2); SIGINT to
+// mpirun (Ctrl-C) reaches every rank as SIGTERM: each stops its running cell, rank 1 reports
+// its cell to rank 0, and study.json records both cells interrupted with the batch's exit 143.
+TEST(MpiStudy, TheLockHoldsAndSigintToMpirunStopsTheCellsOfEveryRank) {
+  if (const std::string why = MpiMissing(); !why.empty()) GTEST_SKIP() << why;
+  const fs::path d = TempDir("mpi_study_sigint");
+  const fs::path study = TinyStudy(d), out = d / "out";
+  const RunResult r =
+      Shell("(" + MpirunLine(2, StudyArgs(study, out)) + " & m=$!; n=0; while [ \"$(ls " + (out / "cells").string() +
+            " 2>/dev/null | wc -l)\" -lt 2 ] && [ $n -lt 600 ]; do sleep 0.05; n=$((n+1)); done; " +
+            std::string(SD_BINARY_DIR) + "/sumodrive " + StudyArgs(study, out, "--resume") +
+            "; echo lock=$?; t=$(date +%s); kill -INT $m; wait $m; echo after=$(( $(date +%s) - t ))s)");
+  EXPECT_NE(r.output.find("another `sumodrive study` is running in this folder"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("lock=2"), std::string::npos) << r.output;
+  const std::size_t after = r.output.find("after=");
+  ASSERT_NE(after, std::string::npos) << r.output;
+  EXPECT_LT(std::stoi(r.output.substr(after + 6)), 20) << r.output;
+  const json s = ReadJsonFile(out / "study.json");
+  int interrupted = 0;
+  for (const json& c : s["cells"]) {
+    EXPECT_NE(c["status"], "running") << c.dump();
+    EXPECT_NE(c["status"], "done") << c.dump();  // stopped within the first cells' ~1 s of driving
+    if (c["status"] == "interrupted") {
+      ++interrupted;
+      EXPECT_EQ(c["exit"], 143) << c.dump();  // its batch ran to the signal and stopped cleanly
+    }
+  }
+  EXPECT_EQ(interrupted, 2) << s.dump();
+}
+
 // A rank that does not see rank 0's --out (another folder here, as on a node without the
 // shared file system) is refused with exit 2 before any cell runs.
 TEST(MpiStudy, RanksThatDoNotShareTheFolderAreRefused) {
