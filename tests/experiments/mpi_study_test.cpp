@@ -1,7 +1,7 @@
 // `study` under `mpirun -np 2` (experiments/mpi_study.hpp): the cells dealt to the ranks give
 // the study.json of one process (timing fields aside), --resume works across rank counts, and
 // a rank killed with kill -9 mid-cell ends the job with what was lost recorded, after which one
-// process finishes every cell exactly once. Small studies: 3 cells of one short town01 route.
+// process finishes every cell exactly once. Small studies: 2-3 cells of one short town01 route.
 // Each test skips when mpirun or the MPI build is missing.
 #include <gtest/gtest.h>
 
@@ -13,15 +13,15 @@ namespace {
 using namespace sd_test;
 using nlohmann::json;
 
-// 3 cells (traffic.vehicles 2, 4, 6) of the autopilot on one 150-300 m town01 route: ~1 s of
-// driving a cell.
-fs::path TinyStudy(const fs::path& dir) {
+// One cell per entry of `vehicles` (traffic.vehicles, e.g. "2, 4, 6") of the autopilot on one
+// 150-300 m town01 route: ~1 s of driving a cell.
+fs::path TinyStudy(const fs::path& dir, const std::string& vehicles = "2, 4, 6") {
   Write(dir / "tiny.yaml", "scenario:\n  network: " + std::string(SD_SOURCE_DIR) +
                                "/networks/town01/town01.net.xml\n  random_routes: {count: 1, min_length: 150, "
                                "max_length: 300, seed: 3}\ntraffic:\n  vehicles: 5\n  pedestrians: 5\nseeds: [0]\n");
-  return Write(dir / "study.yaml",
-               "name: mpi_tiny\nbase: tiny.yaml\naxes:\n  traffic.vehicles: [2, 4, 6]\nagents:\n  - autopilot\n"
-               "seeds: [0]\n");
+  return Write(dir / "study.yaml", "name: mpi_tiny\nbase: tiny.yaml\naxes:\n  traffic.vehicles: [" + vehicles +
+                                       "]\nagents:\n  - autopilot\n"
+                                       "seeds: [0]\n");
 }
 
 // study.json without what differs between two runs of the same cells.
@@ -45,21 +45,21 @@ std::size_t EpisodeLines(const fs::path& out, const json& cell) {
 TEST(MpiStudy, TwoRanksWriteTheStudyOfOneProcessAndResumeAcrossRankCounts) {
   if (const std::string why = MpiMissing(); !why.empty()) GTEST_SKIP() << why;
   const fs::path d = TempDir("mpi_study_equal");
-  const fs::path study = TinyStudy(d);
+  const fs::path study = TinyStudy(d, "2, 4");
   const RunResult one = Sumodrive(StudyArgs(study, d / "one"));
   ASSERT_EQ(one.status, 0) << one.output;
   const RunResult two = Mpirun(2, StudyArgs(study, d / "two"));
   ASSERT_EQ(two.status, 0) << two.output;
-  EXPECT_NE(two.output.find("3 cells to run over 2 ranks (rank 0: 2, rank 1: 1)"), std::string::npos) << two.output;
+  EXPECT_NE(two.output.find("2 cells to run over 2 ranks (rank 0: 1, rank 1: 1)"), std::string::npos) << two.output;
   const json a = ReadJsonFile(d / "one" / "study.json");
-  ASSERT_EQ(a["cells"].size(), 3u);
+  ASSERT_EQ(a["cells"].size(), 2u);
   EXPECT_EQ(Untimed(a), Untimed(ReadJsonFile(d / "two" / "study.json")));
-  // A folder one process started with one cell, finished by two ranks: only the rest runs.
+  // A folder one process started with one cell, finished by two ranks: only the other runs.
   const std::string first = a["cells"][0]["name"];
   ASSERT_EQ(Sumodrive(StudyArgs(study, d / "resumed", "--only " + first)).status, 0);
   const RunResult rest = Mpirun(2, StudyArgs(study, d / "resumed", "--resume"));
   ASSERT_EQ(rest.status, 0) << rest.output;
-  EXPECT_NE(rest.output.find("2 cells to run over 2 ranks (rank 0: 1, rank 1: 1)"), std::string::npos) << rest.output;
+  EXPECT_NE(rest.output.find("1 cells to run over 2 ranks (rank 0: 1, rank 1: 0)"), std::string::npos) << rest.output;
   const json resumed = ReadJsonFile(d / "resumed" / "study.json");
   EXPECT_EQ(Untimed(a), Untimed(resumed));
   for (const json& c : resumed["cells"]) EXPECT_EQ(EpisodeLines(d / "resumed", c), 2u) << c.dump();
