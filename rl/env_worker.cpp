@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/metrics.hpp"
 #include "perception/perception_stack.hpp"
 #include "rl/autopilot.hpp"
 
@@ -27,6 +28,10 @@ std::size_t WorkerSlotBytes(int channels, int height, int width) {
 
 std::size_t WorkerPredictorOffset(int channels, int height, int width) {
   return (WorkerSlotBytes(channels, height, width) + 63) / 64 * 64;
+}
+
+std::size_t WorkerCameraOffset(int channels, int height, int width, std::size_t predictor_bytes) {
+  return (WorkerPredictorOffset(channels, height, width) + predictor_bytes + 63) / 64 * 64;
 }
 
 PredictorArea MakePredictorArea(std::size_t image_bytes, std::size_t bev_bytes, std::size_t plane_bytes) {
@@ -65,6 +70,36 @@ void CopyObservation(const Observation& obs, WorkerSlot* slot, std::uint8_t* bev
   std::memcpy(bev, obs.bev.data(), obs.bev.size());
   const int m = std::min<int>(kMaxWorkerMeasurements, static_cast<int>(obs.measurements.size()));
   for (int i = 0; i < m; ++i) slot->obs_measurements[i] = obs.measurements[i];
+  if (slot->camera_bytes > 0) {
+    std::uint8_t* cams = reinterpret_cast<std::uint8_t*>(slot) +
+                         WorkerCameraOffset(obs.channels, obs.height, obs.width, slot->predictor_bytes);
+    std::memcpy(cams, obs.cameras.rgb.data(), std::min<std::size_t>(obs.cameras.rgb.size(), slot->camera_bytes));
+  }
+}
+
+// The step's events, red light and (at the episode's end) score, into the slot.
+void CopyStepInfo(const DrivingEnv& env, const StepResult& r, WorkerSlot* slot) {
+  slot->affected_by_red_light = r.info.affected_by_red_light ? 1 : 0;
+  slot->num_events = static_cast<std::int32_t>(r.info.events.size());
+  for (std::size_t k = 0; k < r.info.events.size() && k < static_cast<std::size_t>(kMaxWorkerEvents); ++k) {
+    const Event& e = r.info.events[k];
+    slot->events[k] = {
+        static_cast<std::int32_t>(e.type), e.actor, e.on_crossing ? 1 : 0, e.t, e.x, e.y, e.value, e.ego_speed};
+  }
+  slot->driving_score = slot->infraction_score = 0;
+  if (!r.terminated && !r.truncated) return;
+  const EpisodeMonitor& m = env.monitor();
+  const RouteScore s = ScoreRoute(m.all_events(), m.route_completion(), m.outside_fraction());
+  slot->driving_score = static_cast<float>(s.driving_score);
+  slot->infraction_score = static_cast<float>(s.infraction_score);
+}
+
+// Bytes of the cameras' images for this config (0 when they are off).
+std::size_t CameraBytes(const EnvConfig& env_config) {
+  std::size_t bytes = 0;
+  if (env_config.cameras.enabled)
+    for (const CameraSpec& c : env_config.cameras.rig.cameras) bytes += std::size_t{3} * c.width * c.height;
+  return bytes;
 }
 
 // The learner's shared-memory slot, mapped into this process: the WorkerSlot and, at
@@ -210,6 +245,11 @@ std::string EnvWorker::ShapeMismatch() const {
     return "worker observation " + std::to_string(obs.channels) + "x" + std::to_string(obs.height) + "x" +
            std::to_string(obs.width) + " + " + std::to_string(obs.measurements.size()) +
            " measurements differs from the learner's";
+  const std::size_t cams = slot_->camera_bytes;
+  if (cams > 0 && (cams != CameraBytes(env_config_) ||
+                   WorkerCameraOffset(obs.channels, obs.height, obs.width, slot_->predictor_bytes) + cams > shm_.bytes))
+    return "worker camera images of " + std::to_string(CameraBytes(env_config_)) + " bytes differ from the learner's " +
+           std::to_string(cams);
   return "";
 }
 
@@ -218,9 +258,7 @@ std::string EnvWorker::UseLearnerPredictors() {
   if (slot_->predictor_bytes == 0) return "";
   if (!stack) return "the learner batches predictors, but this worker's observation has no predicted source";
   const Observation& obs = env_->observation();
-  std::size_t image_bytes = 0;
-  if (env_config_.cameras.enabled)
-    for (const CameraSpec& c : env_config_.cameras.rig.cameras) image_bytes += std::size_t{3} * c.width * c.height;
+  const std::size_t image_bytes = CameraBytes(env_config_);
   const std::size_t plane = static_cast<std::size_t>(obs.height) * obs.width;
   const PredictorArea layout =
       MakePredictorArea(image_bytes, static_cast<std::size_t>(stack->bev_classes()) * plane, plane);
@@ -277,6 +315,8 @@ bool EnvWorker::Reset() {
   slot_->end = 0;
   slot_->route_completion = 0;
   slot_->tick = env_->world().tick;
+  slot_->affected_by_red_light = slot_->num_events = 0;
+  slot_->driving_score = slot_->infraction_score = 0;
   expert_.Reset(slot_->seed);
   Label(false);
   return true;
@@ -292,6 +332,7 @@ void EnvWorker::Step() {
   slot_->end = static_cast<std::int32_t>(r.info.end);
   slot_->route_completion = static_cast<float>(r.info.route_completion);
   slot_->tick = env_->world().tick;
+  CopyStepInfo(*env_, r, slot_);
   Label(r.terminated || r.truncated);
 }
 

@@ -24,6 +24,18 @@
 namespace sd {
 
 constexpr int kMaxWorkerMeasurements = 16;
+constexpr int kMaxWorkerEvents = 16;
+
+// One of a step's events (core/infraction.hpp's Event) as the slot carries it.
+struct WorkerEvent {
+  std::int32_t type = 0;         // EventType
+  std::int32_t actor = -1;       // actor uid, -1 none
+  std::int32_t on_crossing = 0;  // 1: the ego's footprint overlapped a pedestrian crossing
+  double t = 0;                  // s since the episode's start
+  double x = 0, y = 0;           // m, map frame, the ego's position
+  double value = 0;              // event-specific (e.g. m driven outside lanes)
+  double ego_speed = 0;          // m/s
+};
 
 struct WorkerSlot {
   // learner -> worker
@@ -47,8 +59,16 @@ struct WorkerSlot {
   float obs_measurements[kMaxWorkerMeasurements] = {};
   float expert_action[2] = {0, 0};  // the autopilot's (acc, steer) in [-1, 1] for this state
   char message[512] = {};
+  // worker -> learner: the rest of the step's info (read by the Python vector env)
+  std::int32_t affected_by_red_light = 0;
+  std::int32_t num_events = 0;  // this step's events; the first kMaxWorkerEvents are in `events`
+  WorkerEvent events[kMaxWorkerEvents];
+  float driving_score = 0, infraction_score = 0;  // the episode's (leaderboard formula) at its end, else 0
+  // learner -> worker: bytes of the camera area at WorkerCameraOffset (0: the images are not copied)
+  std::uint64_t camera_bytes = 0;
   // followed by the BEV: channels x height x width uint8 at offset sizeof(WorkerSlot) rounded to
-  // 64, then (predictor_bytes > 0) the predictor area at WorkerPredictorOffset
+  // 64, then (predictor_bytes > 0) the predictor area at WorkerPredictorOffset, then
+  // (camera_bytes > 0) the cameras' RGB8 images (cameras x h x w x 3) at WorkerCameraOffset
 };
 
 // Bytes of a slot for a BEV of this size (without a predictor area).
@@ -56,6 +76,8 @@ std::size_t WorkerSlotBytes(int channels, int height, int width);
 std::size_t WorkerBevOffset();
 // Where the predictor area starts (64-aligned, after the BEV).
 std::size_t WorkerPredictorOffset(int channels, int height, int width);
+// Where the camera area starts (64-aligned, after the BEV and the predictor area).
+std::size_t WorkerCameraOffset(int channels, int height, int width, std::size_t predictor_bytes);
 
 // The predictor area: offsets of its parts (bytes from the area's start) and its size.
 struct PredictorArea {

@@ -60,8 +60,10 @@ void VecEnv::Spawn(int i) {
   w.shm = memfd_create("sumodrive-worker", MFD_CLOEXEC);
   if (w.shm < 0) throw std::runtime_error("memfd_create failed");
   const std::size_t area_offset = WorkerPredictorOffset(shape_.channels, shape_.height, shape_.width);
-  w.bytes = predictors_ ? area_offset + predictors_->area().bytes
-                        : WorkerSlotBytes(shape_.channels, shape_.height, shape_.width);
+  const std::size_t predictor_bytes = predictors_ ? predictors_->area().bytes : 0;
+  w.bytes = predictors_ ? area_offset + predictor_bytes : WorkerSlotBytes(shape_.channels, shape_.height, shape_.width);
+  if (shape_.camera_bytes > 0)
+    w.bytes = WorkerCameraOffset(shape_.channels, shape_.height, shape_.width, predictor_bytes) + shape_.camera_bytes;
   if (ftruncate(w.shm, static_cast<off_t>(w.bytes)) != 0) throw std::runtime_error("ftruncate failed");
   void* mem = mmap(nullptr, w.bytes, PROT_READ | PROT_WRITE, MAP_SHARED, w.shm, 0);
   if (mem == MAP_FAILED) throw std::runtime_error("mmap failed");
@@ -70,6 +72,7 @@ void VecEnv::Spawn(int i) {
   w.slot->height = shape_.height;
   w.slot->width = shape_.width;
   w.slot->measurements = shape_.measurements;
+  w.slot->camera_bytes = shape_.camera_bytes;
   w.bev = static_cast<std::uint8_t*>(mem) + WorkerBevOffset();
   if (predictors_) {
     w.slot->predictor_bytes = predictors_->area().bytes;

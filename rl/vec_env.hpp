@@ -10,6 +10,7 @@
 #include <sys/types.h>
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -29,6 +30,7 @@ struct EpisodeSpec {
 
 struct ObservationShape {
   int channels = 15, height = 192, width = 192, measurements = 6;
+  std::size_t camera_bytes = 0;  // RGB8 bytes of the cameras each worker copies to its slot (0: none)
 };
 
 class VecEnv {
@@ -57,6 +59,8 @@ class VecEnv {
   // The memfd of worker i's slot (WorkerSlotBytes of the shape): other mappings of it, e.g.
   // the Python package's batched views, see the same memory. Changes when the worker restarts.
   int shm_fd(int i) const { return workers_[i].shm; }
+  // Bytes of worker i's slot (the memfd's size).
+  std::size_t slot_bytes(int i) const { return workers_[i].bytes; }
   int restarts() const { return restarts_; }
 
  private:

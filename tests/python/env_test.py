@@ -81,6 +81,19 @@ class Env(unittest.TestCase):
         check_env(env.unwrapped, skip_render_check=True)
         env.close()
 
+    def test_check_env_learned_predictors(self):
+        # The shipped BEV model (road, lane) and stop classifier on the low-detail cameras.
+        observation = {"road": "predicted", "lane": "predicted", "stop_zone": "predicted_binary",
+                       "models": {"bev": t.model("bev_static.pt"), "stop": t.model("stop.pt")}}
+        env = sumodrive.make(t.DEMO, cameras={"enabled": True, "detail": "low"}, observation=observation, **t.LIGHT)
+        self.assertEqual(env.observation_space["bev"].shape, (15, 192, 192))
+        check_env(env.unwrapped, skip_render_check=True)
+        obs, _ = env.reset(seed=2, options={"route": 0})
+        for _ in range(5):
+            obs, *_ = env.step(env.expert_action())
+        self.assertGreater(int(obs["bev"][0].sum()), 0)  # the predicted road plane shows road
+        env.close()
+
     def test_bad_inputs_raise_config_error_with_the_cpp_message(self):
         with self.assertRaisesRegex(sumodrive.ConfigError, "trafic"):
             sumodrive.make(t.SMOKE, trafic={"vehicles": 3})

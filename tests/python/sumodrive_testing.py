@@ -21,6 +21,11 @@ SOURCE_DIR = os.environ.get("SUMODRIVE_SOURCE_DIR", os.path.join(os.path.dirname
 SMOKE = os.path.join(SOURCE_DIR, "experiments", "configs", "smoke.yaml")
 DEMO = os.path.join(SOURCE_DIR, "experiments", "configs", "demo.yaml")
 EXPERT = os.path.join(SOURCE_DIR, "experiments", "models", "agent_ppo.pt")
+def model(name):
+    """A shipped model checkpoint (experiments/models/NAME)."""
+    return os.path.join(SOURCE_DIR, "experiments", "models", name)
+
+
 LIGHT = {"traffic": {"vehicles": 10, "pedestrians": 10}}
 
 

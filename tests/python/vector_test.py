@@ -1,7 +1,8 @@
 """sumodrive.make_vec (experiments/python/sumodrive/vector.py) with 4 worker processes: the
-batched spaces and Gymnasium's vector checks, views of the workers' slots, next-step and
-same-step autoreset, per-env seeds (two runs equal), and a killed worker restarted with its
-episode reported truncated."""
+batched spaces and the vector env checks, views of the workers' slots, next-step and
+same-step autoreset, per-env seeds (two runs equal), a killed worker restarted with its
+episode reported truncated; with cameras on (the images those of make's env); the step's
+events and the episode's scores in the vector info, equal to make's for the same episode."""
 
 import os
 import signal
@@ -15,6 +16,24 @@ import sumodrive_testing as t  # noqa: F401  (skips without gymnasium)
 import sumodrive
 
 SHORT = dict(t.LIGHT, bev={"size": 64, "pixels_per_meter": 1.7})
+
+
+def check_vector_env(test, env, steps=3):
+    """Gymnasium's vector API as checked here: spaces hold what reset/step return, the same
+    seed gives the same reset, per-step arrays of N, and each info key with a bool mask of N."""
+    n = env.num_envs
+    obs, info = env.reset(seed=5)
+    test.assertTrue(env.observation_space.contains(obs))
+    again, _ = env.reset(seed=5)
+    test.assertTrue(data_equivalence({k: v.copy() for k, v in obs.items()}, again))
+    for _ in range(steps):
+        obs, rew, term, trunc, info = env.step(env.action_space.sample())
+        test.assertTrue(env.observation_space.contains(obs))
+        for a, dtype in ((rew, np.float64), (term, np.bool_), (trunc, np.bool_)):
+            test.assertEqual((a.shape, a.dtype), ((n,), dtype))
+        for key in (k for k in info if not k.startswith("_")):
+            test.assertEqual(len(info[key]), n, key)
+            test.assertEqual((info["_" + key].shape, info["_" + key].dtype), ((n,), np.bool_), key)
 
 
 def run(env, steps, seed):
@@ -52,6 +71,9 @@ class Vector(unittest.TestCase):
         self.assertEqual(term.dtype, np.bool_)
         self.assertEqual(info["route_completion"].shape, (4,))
         self.assertTrue(info["_route_completion"].all())
+        self.assertEqual(info["events"].dtype, object)
+        self.assertEqual(info["affected_by_red_light"].dtype, np.bool_)
+        check_vector_env(self, env)
 
     def test_batched_observations_are_views_of_the_worker_slots(self):
         obs, _ = self.env.reset(seed=1)
@@ -108,6 +130,78 @@ class Vector(unittest.TestCase):
             self.env.step(np.zeros((3, 2), np.float32))
         with self.assertRaisesRegex(sumodrive.ConfigError, "NaN"):
             self.env.step(np.full((4, 2), np.nan, np.float32))
+
+
+OFF_ROAD = np.array([1.0, 1.0], np.float32)  # full throttle, full left: off the route within seconds
+
+
+class Cameras(unittest.TestCase):
+    def test_cameras_are_batched_views_equal_to_makes(self):
+        cams = {"enabled": True, "detail": "low"}
+        env = sumodrive.make_vec(t.SMOKE, 2, cameras=cams, **SHORT)
+        self.assertEqual(env.single_observation_space["cameras"].shape, (3, 160, 320, 3))
+        self.assertEqual(env.observation_space["cameras"].shape, (2, 3, 160, 320, 3))
+        check_vector_env(self, env)
+        obs, _ = env.reset(seed=[6, 7], options={"route": [1, 0]})
+        self.assertIs(obs["cameras"].base, env._core)
+        self.assertGreater(int(obs["cameras"][1].max()), 0)
+        vec_cams = obs["cameras"][0].copy()
+        obs, *_ = env.step(np.zeros((2, 2), np.float32))
+        self.assertFalse(np.array_equal(obs["cameras"][0], obs["cameras"][1]))  # different routes
+        env.close()
+        single = sumodrive.make(t.SMOKE, cameras=cams, **SHORT)
+        one, _ = single.reset(seed=6, options={"route": 1})
+        self.assertTrue(np.array_equal(one["cameras"], vec_cams))
+        single.close()
+
+
+def off_road_episode(env, seed, route):
+    """Drives env 0 off the road until its episode ends: per step its events, and the last info."""
+    obs, info = env.reset(seed=[seed] * env.num_envs, options={"route": [route] * env.num_envs})
+    events = []
+    for _ in range(300):
+        obs, rew, term, trunc, info = env.step(np.tile(OFF_ROAD, (env.num_envs, 1)))
+        events.append(info["events"][0])
+        if term[0] or trunc[0]:
+            return events, info
+    raise AssertionError("the off-road episode did not end")
+
+
+class Events(unittest.TestCase):
+    def test_an_episodes_events_and_scores_are_in_the_vector_info_as_in_makes(self):
+        env = sumodrive.make_vec(t.SMOKE, 2, **SHORT)
+        events, info = off_road_episode(env, seed=11, route=0)
+        env.close()
+        flat = [e for step in events for e in step]
+        self.assertIn("outside_lanes", [e["type"] for e in flat])  # an infraction on the way
+        for e in flat:
+            self.assertLessEqual(e["t"], len(events) * env.dt + 1e-9)
+            self.assertTrue(np.isfinite([e["x"], e["y"], e["ego_speed"]]).all())
+        self.assertTrue(info["_driving_score"][0])
+        self.assertAlmostEqual(info["driving_score"][0], info["route_completion"][0] * info["infraction_score"][0], 5)
+        self.assertNotEqual(info["end"][0], "none")
+
+        single = sumodrive.make(t.SMOKE, **SHORT)
+        single.reset(seed=11, options={"route": 0})
+        for step_events in events:
+            _, _, term, trunc, one = single.step(OFF_ROAD)
+            self.assertEqual(step_events, one["events"])
+        self.assertTrue(term or trunc)
+        self.assertAlmostEqual(float(info["driving_score"][0]), one["driving_score"], places=6)
+        self.assertAlmostEqual(float(info["infraction_score"][0]), one["infraction_score"], places=6)
+        single.close()
+
+    def test_same_step_autoreset_gives_the_final_info(self):
+        env = sumodrive.make_vec(t.SMOKE, 2, autoreset_mode=AutoresetMode.SAME_STEP, **SHORT)
+        _, info = off_road_episode(env, seed=11, route=0)
+        env.close()
+        self.assertTrue(info["_final_info"][0])
+        final = info["final_info"]
+        self.assertTrue(final["_driving_score"][0])
+        self.assertEqual(final["end"][0], "deviation")
+        self.assertIn("route_deviation", [e["type"] for e in final["events"][0]])  # the ending's event
+        self.assertEqual(info["tick"][0], 0)  # the top level is the next episode's
+        self.assertEqual(info["events"][0], [])
 
 
 class SameStep(unittest.TestCase):

@@ -25,6 +25,8 @@ ObservationShape ShapeOf(const EnvConfig& env) {
   s.height = env.bev.height;
   s.width = env.bev.width;
   s.measurements = 6 + (red_light_measurement ? 1 : 0);
+  if (env.cameras.enabled)
+    for (const CameraSpec& c : env.cameras.rig.cameras) s.camera_bytes += std::size_t{3} * c.width * c.height;
   return s;
 }
 
@@ -48,13 +50,23 @@ PyVecEnv::PyVecEnv(const std::string& worker_exe, const std::string& config_file
   MapAll();
 }
 
+std::array<int, 3> PyVecEnv::camera_shape() const {
+  const CameraConfig& cams = config_.env.cameras;
+  if (!cams.enabled || cams.rig.cameras.empty()) return {0, 0, 0};
+  return {static_cast<int>(cams.rig.cameras.size()), cams.rig.cameras.front().height, cams.rig.cameras.front().width};
+}
+
+std::size_t PyVecEnv::camera_offset() const {
+  return WorkerCameraOffset(shape_.channels, shape_.height, shape_.width, 0);
+}
+
 PyVecEnv::~PyVecEnv() {
   if (base_) munmap(base_, reserved_);
 }
 
 void PyVecEnv::MapAll() {
   const std::size_t page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
-  const std::size_t bytes = WorkerSlotBytes(shape_.channels, shape_.height, shape_.width);
+  const std::size_t bytes = vec_->slot_bytes(0);
   stride_ = (bytes + page - 1) / page * page;
   reserved_ = stride_ * static_cast<std::size_t>(size());
   void* mem = mmap(nullptr, reserved_, PROT_NONE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
@@ -65,7 +77,7 @@ void PyVecEnv::MapAll() {
 }
 
 void PyVecEnv::Remap(int i) {
-  const std::size_t bytes = WorkerSlotBytes(shape_.channels, shape_.height, shape_.width);
+  const std::size_t bytes = vec_->slot_bytes(i);
   void* at = base_ + stride_ * static_cast<std::size_t>(i);
   void* mem = mmap(at, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_FIXED, vec_->shm_fd(i), 0);
   if (mem != at) throw std::runtime_error("make_vec: could not map env worker " + std::to_string(i) + "'s slot");

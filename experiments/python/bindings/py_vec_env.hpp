@@ -33,6 +33,10 @@ class PyVecEnv {
   void Close() { vec_.reset(); }
   bool closed() const { return !vec_; }
   const ObservationShape& shape() const { return shape_; }
+  // (cameras, height px, width px) of the config's rig ((0, 0, 0) when cameras are off); the
+  // images are at camera_offset() in each slot.
+  std::array<int, 3> camera_shape() const;
+  std::size_t camera_offset() const;
   const ExperimentConfig& config() const { return config_; }
   const std::vector<std::string>& route_ids() const { return route_ids_; }
   // Resets the listed envs; per listed env whether its worker was restarted on the way.

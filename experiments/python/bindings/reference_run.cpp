@@ -9,6 +9,8 @@
 #include <chrono>
 #include <cstdio>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "bindings/bindings.hpp"
 #include "bindings/py_env.hpp"
@@ -58,55 +60,97 @@ py::dict EpisodeHash(const std::string& config, const std::string& overrides, co
   return d;
 }
 
-// Steps per second of DrivingEnv::Step alone, driven by the autopilot (as bench's privileged_env).
-double PrivilegedEnvRate(const std::string& config, const std::string& overrides, int steps) {
-  PyEnv env(config, overrides, "leaderboard");
+// Seconds of DrivingEnv::Step alone over `steps` steps of `env` driven by the autopilot (as
+// bench's privileged_env); a finished episode is followed by seed `*seed` + 1 (untimed).
+double TimedExpertSteps(PyEnv& env, int steps, std::uint64_t* seed) {
   double seconds = 0;
-  std::uint64_t seed = 0;
-  env.Reset(seed, 0, -1);
   for (int i = 0; i < steps; ++i) {
     const std::array<double, 2> action = env.ExpertAction();
     const auto t0 = Clock::now();
     const StepResult r = env.Step(action);
     seconds += std::chrono::duration<double>(Clock::now() - t0).count();
     if (r.terminated || r.truncated) {
-      ++seed;
-      env.Reset(seed, static_cast<int>(seed % env.routes().size()), -1);
+      ++*seed;
+      env.Reset(*seed, static_cast<int>(*seed % env.routes().size()), -1);
     }
   }
-  return steps / seconds;
+  return seconds;
 }
 
-// Env steps per second of the worker VecEnv (all envs stepped `steps` times, action (0.5, 0)).
-double VecEnvRate(const std::string& worker, const std::string& config, const std::string& overrides, int num_envs,
-                  int steps) {
-  sd::python::PyVecEnv v(worker, config, overrides, "training", num_envs, 120.0);
-  std::vector<int> all;
-  std::vector<EpisodeSpec> specs;
-  for (int i = 0; i < num_envs; ++i) {
-    all.push_back(i);
+// Steps per second of DrivingEnv::Step alone, driven by the autopilot (as bench's privileged_env).
+double PrivilegedEnvRate(const std::string& config, const std::string& overrides, int steps) {
+  PyEnv env(config, overrides, "leaderboard");
+  std::uint64_t seed = 0;
+  env.Reset(seed, 0, -1);
+  return steps / TimedExpertSteps(env, steps, &seed);
+}
+
+// Per env the episodes (seed, route) the rate run takes in turn, cycling through them.
+using EpisodeList = std::vector<std::vector<std::pair<std::uint64_t, int>>>;
+
+// The C++ side of the vector env bench: a PyVecEnv over the package's workers stepped with
+// action (0.5, 0), each finished env reset at once (as the trainer does) with its next
+// episode of `episodes` (none listed: env i always runs seed i on route i). Run(k) steps k
+// times and returns the seconds it took, so the bench can interleave it with the Python side.
+class VecEnvReference {
+ public:
+  VecEnvReference(const std::string& worker, const std::string& config, const std::string& overrides, int num_envs,
+                  EpisodeList episodes)
+      : v_(worker, config, overrides, "training", num_envs, 120.0),
+        episodes_(std::move(episodes)),
+        next_(static_cast<std::size_t>(num_envs), 0) {
+    std::vector<int> all;
+    std::vector<EpisodeSpec> specs;
+    for (int i = 0; i < num_envs; ++i) {
+      all.push_back(i);
+      specs.push_back(Next(i));
+    }
+    v_.Reset(all, specs);
+  }
+
+  double Run(int steps) {
+    const std::vector<std::array<float, 2>> actions(static_cast<std::size_t>(v_.size()), {0.5f, 0.f});
+    const auto t0 = Clock::now();
+    for (int k = 0; k < steps; ++k) {
+      v_.Step(actions);
+      std::vector<int> done;
+      std::vector<EpisodeSpec> again;
+      for (int i = 0; i < v_.size(); ++i)
+        if (v_.slot(i).terminated || v_.slot(i).truncated) {
+          done.push_back(i);
+          again.push_back(Next(i));
+        }
+      if (!done.empty()) v_.Reset(done, again);
+    }
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+  }
+
+ private:
+  EpisodeSpec Next(int i) {
     EpisodeSpec s;
     s.seed = static_cast<std::uint64_t>(i);
-    s.route = i % static_cast<int>(v.route_ids().size());
-    s.vehicles = v.config().env.traffic.vehicles;
-    s.pedestrians = v.config().env.traffic.pedestrians;
-    specs.push_back(s);
+    s.route = i % static_cast<int>(v_.route_ids().size());
+    const auto k = static_cast<std::size_t>(i);
+    if (k < episodes_.size() && !episodes_[k].empty()) {
+      const auto& e = episodes_[k][next_[k]++ % episodes_[k].size()];
+      s.seed = e.first;
+      s.route = e.second;
+    }
+    s.vehicles = v_.config().env.traffic.vehicles;
+    s.pedestrians = v_.config().env.traffic.pedestrians;
+    return s;
   }
-  v.Reset(all, specs);
-  const std::vector<std::array<float, 2>> actions(static_cast<std::size_t>(num_envs), {0.5f, 0.f});
-  const auto t0 = Clock::now();
-  for (int k = 0; k < steps; ++k) {
-    v.Step(actions);
-    std::vector<int> done;
-    std::vector<EpisodeSpec> again;
-    for (int i = 0; i < num_envs; ++i)
-      if (v.slot(i).terminated || v.slot(i).truncated) {
-        done.push_back(i);
-        again.push_back(specs[static_cast<std::size_t>(i)]);
-      }
-    if (!done.empty()) v.Reset(done, again);
-  }
-  return static_cast<double>(steps) * num_envs / std::chrono::duration<double>(Clock::now() - t0).count();
+
+  sd::python::PyVecEnv v_;
+  EpisodeList episodes_;
+  std::vector<std::size_t> next_;
+};
+
+// Env steps per second of the worker VecEnv over `steps` steps (VecEnvReference).
+double VecEnvRate(const std::string& worker, const std::string& config, const std::string& overrides, int num_envs,
+                  int steps, const EpisodeList& episodes) {
+  VecEnvReference ref(worker, config, overrides, num_envs, episodes);
+  return static_cast<double>(steps) * num_envs / ref.Run(steps);
 }
 
 }  // namespace
@@ -116,8 +160,21 @@ void BindReference(py::module_& m) {
         py::arg("route"), py::arg("seed"), py::arg("actions"));
   m.def("privileged_env_rate", &PrivilegedEnvRate, py::arg("config"), py::arg("overrides"), py::arg("steps"),
         py::call_guard<py::gil_scoped_release>());
+  m.def(
+      "timed_expert_steps",
+      [](PyEnv& env, int steps, std::uint64_t seed) {
+        if (!env.episode_started()) env.Reset(seed, 0, -1);
+        return TimedExpertSteps(env, steps, &seed);
+      },
+      py::arg("env"), py::arg("steps"), py::arg("seed") = 0, py::call_guard<py::gil_scoped_release>(),
+      "Seconds of the C++ Step alone over `steps` autopilot steps of a sumodrive.make env's _core");
   m.def("vec_env_rate", &VecEnvRate, py::arg("worker"), py::arg("config"), py::arg("overrides"), py::arg("num_envs"),
-        py::arg("steps"), py::call_guard<py::gil_scoped_release>());
+        py::arg("steps"), py::arg("episodes") = EpisodeList{}, py::call_guard<py::gil_scoped_release>());
+  py::class_<VecEnvReference>(m, "VecEnvReference", "The C++ vector env of the overhead bench, run in chunks")
+      .def(py::init<const std::string&, const std::string&, const std::string&, int, EpisodeList>(), py::arg("worker"),
+           py::arg("config"), py::arg("overrides"), py::arg("num_envs"), py::arg("episodes") = EpisodeList{},
+           py::call_guard<py::gil_scoped_release>())
+      .def("run", &VecEnvReference::Run, py::arg("steps"), py::call_guard<py::gil_scoped_release>());
 }
 
 }  // namespace sd::py_bind

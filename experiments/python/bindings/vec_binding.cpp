@@ -5,13 +5,16 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 
 #include "bindings/bindings.hpp"
 #include "bindings/py_vec_env.hpp"
 #include "core/config_error.hpp"
 #include "core/episode_monitor.hpp"
+#include "core/infraction.hpp"
 
 namespace py = pybind11;
 
@@ -26,33 +29,64 @@ py::list ToList(const std::vector<bool>& v) {
   return out;
 }
 
-// Per env: reward, terminated, truncated, route completion, end name, tick, expert action.
-py::dict SlotResults(const PyVecEnv& v) {
-  const int n = v.size();
-  py::array_t<float> reward(n), rc(n), expert({n, 2});
-  py::array_t<bool> term(n), trunc(n);
-  py::array_t<std::int64_t> tick(n);
-  py::list ends;
-  for (int i = 0; i < n; ++i) {
-    const WorkerSlot& s = v.slot(i);
-    reward.mutable_at(i) = s.reward;
-    term.mutable_at(i) = s.terminated != 0;
-    trunc.mutable_at(i) = s.truncated != 0;
-    rc.mutable_at(i) = s.route_completion;
-    tick.mutable_at(i) = s.tick;
-    expert.mutable_at(i, 0) = s.expert_action[0];
-    expert.mutable_at(i, 1) = s.expert_action[1];
-    ends.append(EpisodeEndName(static_cast<EpisodeEnd>(s.end)));
-  }
+// A strided view of one WorkerSlot field over every env's slot: (n,) or (n, count) of T at
+// `offset` bytes into each slot (base: the vector env; the slots stay mapped at their places).
+template <typename T>
+py::array SlotField(py::object self, std::size_t offset, py::ssize_t count) {
+  PyVecEnv& v = self.cast<PyVecEnv&>();
+  const auto stride = static_cast<py::ssize_t>(v.stride());
+  const auto* at = reinterpret_cast<const T*>(v.base() + offset);
+  if (count == 1) return py::array_t<T>({py::ssize_t{v.size()}}, {stride}, at, self);
+  return py::array_t<T>({py::ssize_t{v.size()}, count}, {stride, py::ssize_t{sizeof(T)}}, at, self);
+}
+
+// The step's result fields as views, by name (sumodrive/vector.py makes them once).
+py::dict ResultViews(py::object self) {
   py::dict d;
-  d["reward"] = reward;
-  d["terminated"] = term;
-  d["truncated"] = trunc;
-  d["route_completion"] = rc;
-  d["tick"] = tick;
-  d["end"] = ends;
-  d["expert_action"] = expert;
+  d["reward"] = SlotField<float>(self, offsetof(WorkerSlot, reward), 1);
+  d["terminated"] = SlotField<std::int32_t>(self, offsetof(WorkerSlot, terminated), 1);
+  d["truncated"] = SlotField<std::int32_t>(self, offsetof(WorkerSlot, truncated), 1);
+  d["end"] = SlotField<std::int32_t>(self, offsetof(WorkerSlot, end), 1);
+  d["route_completion"] = SlotField<float>(self, offsetof(WorkerSlot, route_completion), 1);
+  d["tick"] = SlotField<std::int64_t>(self, offsetof(WorkerSlot, tick), 1);
+  d["expert_action"] = SlotField<float>(self, offsetof(WorkerSlot, expert_action), 2);
+  d["affected_by_red_light"] = SlotField<std::int32_t>(self, offsetof(WorkerSlot, affected_by_red_light), 1);
+  d["num_events"] = SlotField<std::int32_t>(self, offsetof(WorkerSlot, num_events), 1);
+  d["driving_score"] = SlotField<float>(self, offsetof(WorkerSlot, driving_score), 1);
+  d["infraction_score"] = SlotField<float>(self, offsetof(WorkerSlot, infraction_score), 1);
   return d;
+}
+
+// Per env the list of this step's events, as make()'s info["events"] (dicts of type, t, x, y,
+// actor, value, ego_speed, on_crossing).
+py::list StepEvents(const PyVecEnv& v) {
+  py::list all;
+  for (int i = 0; i < v.size(); ++i) {
+    const WorkerSlot& s = v.slot(i);
+    py::list events;
+    for (int k = 0; k < s.num_events && k < kMaxWorkerEvents; ++k) {
+      const WorkerEvent& e = s.events[k];
+      py::dict d;
+      d["type"] = EventName(static_cast<EventType>(e.type));
+      d["t"] = e.t;
+      d["x"] = e.x;
+      d["y"] = e.y;
+      d["actor"] = e.actor;
+      d["value"] = e.value;
+      d["ego_speed"] = e.ego_speed;
+      d["on_crossing"] = e.on_crossing != 0;
+      events.append(d);
+    }
+    all.append(events);
+  }
+  return all;
+}
+
+py::list EndNames() {
+  py::list names;
+  for (int e = 0; e <= static_cast<int>(EpisodeEnd::NumericalError); ++e)
+    names.append(EpisodeEndName(static_cast<EpisodeEnd>(e)));
+  return names;
 }
 
 py::list Reset(PyVecEnv& v, const std::vector<int>& envs, const std::vector<std::uint64_t>& seeds,
@@ -70,7 +104,7 @@ py::list Reset(PyVecEnv& v, const std::vector<int>& envs, const std::vector<std:
   return ToList(v.Reset(envs, specs));
 }
 
-py::list Step(PyVecEnv& v, py::array_t<float, py::array::forcecast> actions) {
+py::array Step(PyVecEnv& v, py::array_t<float, py::array::forcecast> actions) {
   if (actions.ndim() != 2 || actions.shape(0) != v.size() || actions.shape(1) != 2)
     throw ConfigError("step()", "actions",
                       "expected shape (" + std::to_string(v.size()) + ", 2) (acc, steer per env), got ndim " +
@@ -88,7 +122,9 @@ py::list Step(PyVecEnv& v, py::array_t<float, py::array::forcecast> actions) {
     py::gil_scoped_release release;
     died = v.Step(a);
   }
-  return ToList(died);
+  py::array_t<bool> out(v.size());
+  for (int i = 0; i < v.size(); ++i) out.mutable_at(i) = died[static_cast<std::size_t>(i)];
+  return out;
 }
 
 py::array BatchBev(py::object self) {
@@ -98,6 +134,16 @@ py::array BatchBev(py::object self) {
   const auto stride = static_cast<py::ssize_t>(v.stride());
   return py::array_t<std::uint8_t>({n, c, h, w}, {stride, h * w, w, py::ssize_t{1}}, v.base() + WorkerBevOffset(),
                                    self);
+}
+
+py::array BatchCameras(py::object self) {
+  PyVecEnv& v = self.cast<PyVecEnv&>();
+  const std::array<int, 3> c = v.camera_shape();
+  const py::ssize_t n = v.size(), k = c[0], h = c[1], w = c[2];
+  const auto stride = static_cast<py::ssize_t>(v.stride());
+  return py::array_t<std::uint8_t>({n, k, h, w, py::ssize_t{3}},
+                                   {stride, h * w * 3, w * 3, py::ssize_t{3}, py::ssize_t{1}},
+                                   v.base() + v.camera_offset(), self);
 }
 
 py::array BatchMeasurements(py::object self) {
@@ -126,7 +172,11 @@ void BindVecEnv(py::module_& m) {
       .def("request_expert_actions", [](PyVecEnv& v, bool on) { v.vec().RequestExpertActions(on); })
       .def("reset", &Reset)
       .def("step", &Step)
-      .def("results", &SlotResults)
+      .def_property_readonly("camera_shape", &PyVecEnv::camera_shape)
+      .def("result_views", &ResultViews)
+      .def("step_events", &StepEvents)
+      .def_static("end_names", &EndNames)
+      .def("cameras_view", &BatchCameras)
       .def("bev_view", &BatchBev)
       .def("measurements_view", &BatchMeasurements)
       .def("close", &PyVecEnv::Close);

@@ -16,12 +16,19 @@ WORKER = os.path.join(os.path.dirname(os.path.abspath(__file__)), "env_worker")
 class SumodriveVectorEnv(VectorEnv):
     """``num_envs`` DrivingEnvs in worker processes, stepped in lock-step (see make_vec).
 
-    ``bev`` (N, C, H, W) and ``measurements`` (N, M) are strided numpy views of the workers'
-    shared-memory slots (no copy), valid until the next step/reset (``copy=True``: copies).
+    ``bev`` (N, C, H, W), ``measurements`` (N, M) and, when the config turns cameras on,
+    ``cameras`` (N, K, H, W, 3) are strided numpy views of the workers' shared-memory slots (no
+    copy), valid until the next step/reset (``copy=True``: copies). The step's results are read
+    through views of the same slots, made once.
+    ``info`` (Gymnasium's vector convention: per key an array over the envs and a ``_key`` mask):
+    ``events`` (per env the list of this step's events, as make's), ``route_completion``,
+    ``affected_by_red_light``, ``end``, ``tick``, ``seed``, ``route``; for the envs whose episode
+    ended this step ``driving_score`` and ``infraction_score`` (masked by the end).
     Autoreset: ``metadata["autoreset_mode"]``, next-step (Gymnasium 1.x's default) or
-    same-step (the final observation then in ``info["final_obs"]``). A worker that crashes is
-    restarted: its episode is reported truncated with ``info["worker_restarted"]`` and the
-    reason in ``info["restart_reason"]``, and it starts a new episode.
+    same-step (the final observation and info then in ``info["final_obs"]`` and
+    ``info["final_info"]``). A worker that crashes is restarted: its episode is reported
+    truncated with ``info["worker_restarted"]`` and the reason in ``info["restart_reason"]``, and
+    it starts a new episode.
     Episode k of env i has a seed and a route drawn from env i's generator, seeded by reset.
     """
 
@@ -40,18 +47,24 @@ class SumodriveVectorEnv(VectorEnv):
         self.route_ids = list(c.route_ids)
         self.dt = c.dt  # s per step
         self.metadata = {"autoreset_mode": mode, "render_modes": [], "render_fps": round(1.0 / c.dt)}
-        self.single_observation_space = observation_space(c.channels, c.height, c.width, c.num_measurements)
+        self.single_observation_space = observation_space(c.channels, c.height, c.width, c.num_measurements,
+                                                          tuple(c.camera_shape))
         self.observation_space = batch_space(self.single_observation_space, self.num_envs)
         self.single_action_space = ACTION_SPACE
         self.action_space = batch_space(ACTION_SPACE, self.num_envs)
+        self._views = {"bev": c.bev_view(), "measurements": c.measurements_view()}
+        if "cameras" in self.single_observation_space.spaces:
+            self._views["cameras"] = c.cameras_view()
+        self._r = c.result_views()  # the slots' result fields, (N,) views
+        self._end_names = np.array(c.end_names())
+        self._all = np.ones(self.num_envs, dtype=bool)
         self._autoreset = np.zeros(self.num_envs, dtype=bool)
         self._rngs = [np.random.default_rng(i) for i in range(self.num_envs)]
         self._episode_seed = np.zeros(self.num_envs, dtype=np.int64)
         self._episode_route = np.zeros(self.num_envs, dtype=np.int64)
 
     def _obs(self):
-        obs = {"bev": self._core.bev_view(), "measurements": self._core.measurements_view()}
-        return {k: v.copy() for k, v in obs.items()} if self.copy else obs
+        return {k: v.copy() for k, v in self._views.items()} if self.copy else dict(self._views)
 
     def _new_episodes(self, envs, routes=None, seeds=None):
         """Resets `envs`, each with the next seed and route of its generator (or `seeds`, `routes`)."""
@@ -82,7 +95,7 @@ class SumodriveVectorEnv(VectorEnv):
         """Per-env seeds: ``seed`` an int (env i gets seed + i) or a list; ``options``:
         ``route`` (an id or index, or one per env) and ``reset_mask`` (reset only those)."""
         options = dict(options or {})
-        mask = np.asarray(options.get("reset_mask", np.ones(self.num_envs, dtype=bool)), dtype=bool)
+        mask = np.asarray(options.get("reset_mask", self._all), dtype=bool)
         envs = np.flatnonzero(mask)
         first = None
         if seed is not None:
@@ -94,45 +107,69 @@ class SumodriveVectorEnv(VectorEnv):
             first = [int(seeds[i]) for i in envs]  # the first episodes run the given seeds
         self._new_episodes(envs, self._route_option(options, len(envs)), first)
         self._autoreset[envs] = False
-        return self._obs(), self._info(self._core.results(), mask)
+        return self._obs(), self._info(mask, np.zeros(self.num_envs, dtype=bool))
 
-    def _info(self, r, mask):
-        info = {"route_completion": r["route_completion"], "tick": r["tick"], "end": np.array(r["end"]),
-                "seed": self._episode_seed.copy(), "route": self._episode_route.copy()}
+    def _events(self):
+        events = np.empty(self.num_envs, dtype=object)
+        for i, e in enumerate(self._core.step_events()):
+            events[i] = e
+        return events
+
+    def _info(self, mask, ended):
+        """The vector info of the slots' current state for the envs in `mask`; the episode's
+        scores for those in `ended`."""
+        r = self._r
+        info = {"events": self._events(), "route_completion": r["route_completion"].copy(),
+                "affected_by_red_light": r["affected_by_red_light"] != 0, "end": self._end_names[r["end"]],
+                "tick": r["tick"].copy(), "seed": self._episode_seed.copy(), "route": self._episode_route.copy()}
         if self._expert:
-            info["expert_action"] = r["expert_action"]
+            info["expert_action"] = r["expert_action"].copy()
         for key in list(info):
             info["_" + key] = mask.copy()
+        if ended.any():
+            for key in ("driving_score", "infraction_score"):
+                info[key] = np.where(ended, r[key], 0.0)
+                info["_" + key] = ended.copy()
         return info
 
     def step(self, actions):
-        died = np.asarray(self._core.step(np.asarray(actions, dtype=np.float32)), dtype=bool)
+        died = self._core.step(np.asarray(actions, dtype=np.float32))
         next_step = self.metadata["autoreset_mode"] == AutoresetMode.NEXT_STEP
         # Next-step: envs that ended last step were not moved by this one (a step after the end
         # changes nothing); they start their next episode now.
         pending = self._autoreset & ~died if next_step else np.zeros(self.num_envs, dtype=bool)
-        self._new_episodes(np.flatnonzero(pending | died))
-        r = self._core.results()
+        fresh = pending | died
+        if fresh.any():
+            self._new_episodes(np.flatnonzero(fresh))
+        r = self._r
         rewards = r["reward"].astype(np.float64)
-        terminated, truncated = r["terminated"].copy(), r["truncated"].copy()
-        rewards[pending | died] = 0.0
-        terminated[pending | died] = False
+        terminated, truncated = r["terminated"] != 0, r["truncated"] != 0
+        rewards[fresh] = 0.0
+        terminated[fresh] = False
         truncated[pending] = False
         truncated[died] = True
-        info = self._info(r, np.ones(self.num_envs, dtype=bool))
+        done = (terminated | truncated) & ~died
+        if next_step or not done.any():
+            info = self._info(self._all, done)
+        else:
+            info = self._same_step_reset(done)
         if died.any():
             info["worker_restarted"], info["_worker_restarted"] = died, died.copy()
             info["restart_reason"] = np.where(died, "env worker died or stopped answering; restarted", "")
             info["_restart_reason"] = died.copy()
-        done = (terminated | truncated) & ~died
-        if not next_step and done.any():
-            info["final_obs"] = np.array([None] * self.num_envs, dtype=object)
-            for i in np.flatnonzero(done):
-                info["final_obs"][i] = {k: v[i].copy() for k, v in self._obs().items()}
-            info["_final_obs"] = done.copy()
-            self._new_episodes(np.flatnonzero(done))
         self._autoreset = done if next_step else np.zeros(self.num_envs, dtype=bool)
         return self._obs(), rewards, terminated, truncated, info
+
+    def _same_step_reset(self, done):
+        """Same-step autoreset of the `done` envs: their final observation and info first."""
+        final_obs = np.full(self.num_envs, None, dtype=object)
+        for i in np.flatnonzero(done):
+            final_obs[i] = {k: v[i].copy() for k, v in self._views.items()}
+        final_info = self._info(done, done)
+        self._new_episodes(np.flatnonzero(done))
+        info = self._info(self._all, np.zeros(self.num_envs, dtype=bool))
+        info.update(final_obs=final_obs, _final_obs=done.copy(), final_info=final_info, _final_info=done.copy())
+        return info
 
     @property
     def restarts(self):
