@@ -137,9 +137,13 @@ void VecEnv::Restart(int i, const std::string& why) {
 }
 
 std::vector<char> VecEnv::Exchange(const std::vector<int>& ids, char cmd) {
+  return Exchange(ids, std::vector<char>(ids.size(), cmd));
+}
+
+std::vector<char> VecEnv::Exchange(const std::vector<int>& ids, const std::vector<char>& cmds) {
   std::vector<char> reply(ids.size(), 0);
   for (std::size_t k = 0; k < ids.size(); ++k)
-    if (::write(workers_[ids[k]].control, &cmd, 1) != 1) reply[k] = 'D';
+    if (::write(workers_[ids[k]].control, &cmds[k], 1) != 1) reply[k] = 'D';
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_);
   while (true) {
     std::vector<pollfd> fds;
@@ -191,6 +195,16 @@ void VecEnv::ServePredictors(const std::vector<int>& ids, std::vector<char>& rep
   for (std::size_t k : asked) reply[k] = ::write(workers_[ids[k]].control, &go, 1) == 1 ? 0 : 'D';
 }
 
+void VecEnv::WriteSpec(int i, const EpisodeSpec& spec) {
+  WorkerSlot& s = *workers_[i].slot;
+  s.seed = spec.seed;
+  s.route = spec.route;
+  s.vehicles = spec.vehicles;
+  s.pedestrians = spec.pedestrians;
+  s.start_offset = static_cast<float>(spec.start_offset);
+  s.want_expert = expert_ ? 1 : 0;
+}
+
 std::vector<bool> VecEnv::Reset(const std::vector<int>& envs, const std::vector<EpisodeSpec>& specs) {
   std::vector<bool> restarted(envs.size(), false);
   for (int attempt = 0; attempt < 2; ++attempt) {
@@ -198,13 +212,7 @@ std::vector<bool> VecEnv::Reset(const std::vector<int>& envs, const std::vector<
     std::vector<std::size_t> pos;
     for (std::size_t k = 0; k < envs.size(); ++k) {
       if (attempt == 1 && !restarted[k]) continue;
-      WorkerSlot& s = *workers_[envs[k]].slot;
-      s.seed = specs[k].seed;
-      s.route = specs[k].route;
-      s.vehicles = specs[k].vehicles;
-      s.pedestrians = specs[k].pedestrians;
-      s.start_offset = static_cast<float>(specs[k].start_offset);
-      s.want_expert = expert_ ? 1 : 0;
+      WriteSpec(envs[k], specs[k]);
       todo.push_back(envs[k]);
       pos.push_back(k);
     }
@@ -240,6 +248,33 @@ std::vector<bool> VecEnv::Step(const std::vector<std::array<float, 2>>& actions)
     if (reply[i] == 'E')
       throw std::runtime_error("env worker " + std::to_string(i) + " failed to step: " + workers_[i].slot->message);
     Restart(i, "died or stopped answering during a step");
+    died[i] = true;
+  }
+  return died;
+}
+
+std::vector<bool> VecEnv::StepOrReset(const std::vector<std::array<float, 2>>& actions,
+                                      const std::vector<int>& reset_envs, const std::vector<EpisodeSpec>& specs) {
+  std::vector<int> ids;
+  std::vector<char> cmds(static_cast<std::size_t>(size()), 'S');
+  for (std::size_t k = 0; k < reset_envs.size(); ++k) {
+    WriteSpec(reset_envs[k], specs[k]);
+    cmds[static_cast<std::size_t>(reset_envs[k])] = 'R';
+  }
+  for (int i = 0; i < size(); ++i) {
+    workers_[i].slot->action[0] = actions[i][0];
+    workers_[i].slot->action[1] = actions[i][1];
+    ids.push_back(i);
+  }
+  const std::vector<char> reply = Exchange(ids, cmds);
+  std::vector<bool> died(ids.size(), false);
+  for (int i = 0; i < size(); ++i) {
+    if (reply[i] == 'K') continue;
+    const char* what = cmds[i] == 'R' ? "reset" : "step";
+    if (reply[i] == 'E')
+      throw std::runtime_error("env worker " + std::to_string(i) + " failed to " + what + ": " +
+                               workers_[i].slot->message);
+    Restart(i, std::string("died or stopped answering during a ") + what);
     died[i] = true;
   }
   return died;

@@ -48,6 +48,11 @@ class VecEnv {
   // Steps every env with its action (acc, steer in [-1, 1]). Returns per env true when its
   // worker died during the step and was restarted (its slot then holds no valid result).
   std::vector<bool> Step(const std::vector<std::array<float, 2>>& actions);
+  // Steps every env but those in `reset_envs`, which are reset with `specs` in the same
+  // exchange (their actions are ignored), so the resets overlap the other envs' steps. Returns
+  // per env true when its worker died and was restarted (no valid result; not reset).
+  std::vector<bool> StepOrReset(const std::vector<std::array<float, 2>>& actions, const std::vector<int>& reset_envs,
+                                const std::vector<EpisodeSpec>& specs);
 
   // With `on`, every reset and step also returns the autopilot's action for the new state
   // (WorkerSlot::expert_action); applied from the next Reset on.
@@ -79,6 +84,10 @@ class VecEnv {
   // Sends `cmd` to the listed workers and waits for each answer; returns per listed worker
   // 'K', 'E' (error: message in the slot) or 'D' (died / timed out).
   std::vector<char> Exchange(const std::vector<int>& ids, char cmd);
+  // The same with one command per listed worker.
+  std::vector<char> Exchange(const std::vector<int>& ids, const std::vector<char>& cmds);
+  // Writes `spec` (and the expert flag) to worker i's slot, for an 'R'.
+  void WriteSpec(int i, const EpisodeSpec& spec);
   // Runs the predictor requests of the workers whose reply is 'P' and lets them go on (reply
   // back to 0, waiting); 'D' for those that cannot be answered.
   void ServePredictors(const std::vector<int>& ids, std::vector<char>& reply);

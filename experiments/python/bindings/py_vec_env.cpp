@@ -102,4 +102,15 @@ std::vector<bool> PyVecEnv::Step(const std::vector<std::array<float, 2>>& action
   return died;
 }
 
+std::vector<bool> PyVecEnv::StepOrReset(const std::vector<std::array<float, 2>>& actions,
+                                        const std::vector<int>& reset_envs, const std::vector<EpisodeSpec>& specs) {
+  if (!vec_) throw std::runtime_error("step() on a closed vector env");
+  for (int i : reset_envs)
+    if (i < 0 || i >= size()) throw ConfigError("step()", "env index", "out of range: " + std::to_string(i));
+  std::vector<bool> died = vec_->StepOrReset(actions, reset_envs, specs);
+  for (int i = 0; i < size(); ++i)
+    if (vec_->pid(i) != mapped_pid_[static_cast<std::size_t>(i)]) Remap(i);
+  return died;
+}
+
 }  // namespace sd::python

@@ -43,6 +43,10 @@ class PyVecEnv {
   std::vector<bool> Reset(const std::vector<int>& envs, const std::vector<EpisodeSpec>& specs);
   // Steps every env; per env whether its worker died and was restarted (no valid result).
   std::vector<bool> Step(const std::vector<std::array<float, 2>>& actions);
+  // Steps every env but `reset_envs`, which start the episodes `specs` in the same exchange
+  // (VecEnv::StepOrReset); per env whether its worker died and was restarted.
+  std::vector<bool> StepOrReset(const std::vector<std::array<float, 2>>& actions, const std::vector<int>& reset_envs,
+                                const std::vector<EpisodeSpec>& specs);
   const WorkerSlot& slot(int i) const { return vec_->slot(i); }
   VecEnv& vec() { return *vec_; }
   int restarts() const { return vec_->restarts(); }

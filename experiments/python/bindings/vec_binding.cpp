@@ -89,8 +89,8 @@ py::list EndNames() {
   return names;
 }
 
-py::list Reset(PyVecEnv& v, const std::vector<int>& envs, const std::vector<std::uint64_t>& seeds,
-               const std::vector<int>& routes, const std::vector<double>& offsets) {
+std::vector<EpisodeSpec> Specs(const PyVecEnv& v, const std::vector<int>& envs, const std::vector<std::uint64_t>& seeds,
+                               const std::vector<int>& routes, const std::vector<double>& offsets) {
   if (seeds.size() != envs.size() || routes.size() != envs.size() || offsets.size() != envs.size())
     throw ConfigError("reset()", "seeds", "expected one seed, route and start offset per env");
   std::vector<EpisodeSpec> specs(envs.size());
@@ -101,10 +101,17 @@ py::list Reset(PyVecEnv& v, const std::vector<int>& envs, const std::vector<std:
     specs[k].pedestrians = v.config().env.traffic.pedestrians;
     specs[k].start_offset = offsets[k];
   }
-  return ToList(v.Reset(envs, specs));
+  return specs;
 }
 
-py::array Step(PyVecEnv& v, py::array_t<float, py::array::forcecast> actions) {
+py::list Reset(PyVecEnv& v, const std::vector<int>& envs, const std::vector<std::uint64_t>& seeds,
+               const std::vector<int>& routes, const std::vector<double>& offsets) {
+  return ToList(v.Reset(envs, Specs(v, envs, seeds, routes, offsets)));
+}
+
+// One (acc, steer) row per env, finite; ConfigError naming the shape or the env otherwise.
+std::vector<std::array<float, 2>> ActionRows(const PyVecEnv& v,
+                                             const py::array_t<float, py::array::forcecast>& actions) {
   if (actions.ndim() != 2 || actions.shape(0) != v.size() || actions.shape(1) != 2)
     throw ConfigError("step()", "actions",
                       "expected shape (" + std::to_string(v.size()) + ", 2) (acc, steer per env), got ndim " +
@@ -117,14 +124,37 @@ py::array Step(PyVecEnv& v, py::array_t<float, py::array::forcecast> actions) {
       throw ConfigError("step()", "actions", "env " + std::to_string(i) + "'s action is NaN or infinite",
                         "check the policy's output");
   }
+  return a;
+}
+
+py::array ToArray(const std::vector<bool>& died) {
+  py::array_t<bool> out(static_cast<py::ssize_t>(died.size()));
+  for (std::size_t i = 0; i < died.size(); ++i) out.mutable_at(static_cast<py::ssize_t>(i)) = died[i];
+  return out;
+}
+
+py::array Step(PyVecEnv& v, py::array_t<float, py::array::forcecast> actions) {
+  const std::vector<std::array<float, 2>> a = ActionRows(v, actions);
   std::vector<bool> died;
   {
     py::gil_scoped_release release;
     died = v.Step(a);
   }
-  py::array_t<bool> out(v.size());
-  for (int i = 0; i < v.size(); ++i) out.mutable_at(i) = died[static_cast<std::size_t>(i)];
-  return out;
+  return ToArray(died);
+}
+
+// Steps every env but `envs`, which are reset (seeds, routes, offsets) in the same exchange.
+py::array StepOrReset(PyVecEnv& v, py::array_t<float, py::array::forcecast> actions, const std::vector<int>& envs,
+                      const std::vector<std::uint64_t>& seeds, const std::vector<int>& routes,
+                      const std::vector<double>& offsets) {
+  const std::vector<std::array<float, 2>> a = ActionRows(v, actions);
+  const std::vector<EpisodeSpec> specs = Specs(v, envs, seeds, routes, offsets);
+  std::vector<bool> died;
+  {
+    py::gil_scoped_release release;
+    died = v.StepOrReset(a, envs, specs);
+  }
+  return ToArray(died);
 }
 
 py::array BatchBev(py::object self) {
@@ -172,6 +202,7 @@ void BindVecEnv(py::module_& m) {
       .def("request_expert_actions", [](PyVecEnv& v, bool on) { v.vec().RequestExpertActions(on); })
       .def("reset", &Reset)
       .def("step", &Step)
+      .def("step_or_reset", &StepOrReset)
       .def_property_readonly("camera_shape", &PyVecEnv::camera_shape)
       .def("result_views", &ResultViews)
       .def("step_events", &StepEvents)

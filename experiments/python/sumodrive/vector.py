@@ -24,9 +24,10 @@ class SumodriveVectorEnv(VectorEnv):
     ``events`` (per env the list of this step's events, as make's), ``route_completion``,
     ``affected_by_red_light``, ``end``, ``tick``, ``seed``, ``route``; for the envs whose episode
     ended this step ``driving_score`` and ``infraction_score`` (masked by the end).
-    Autoreset: ``metadata["autoreset_mode"]``, next-step (Gymnasium 1.x's default) or
-    same-step (the final observation and info then in ``info["final_obs"]`` and
-    ``info["final_info"]``). A worker that crashes is restarted: its episode is reported
+    Autoreset: ``metadata["autoreset_mode"]``, next-step (Gymnasium 1.x's default: an env
+    that ended starts its next episode in the next step, its action ignored; its worker resets
+    while the others step) or same-step (the final observation and info then in
+    ``info["final_obs"]`` and ``info["final_info"]``). A worker that crashes is restarted: its episode is reported
     truncated with ``info["worker_restarted"]`` and the reason in ``info["restart_reason"]``, and
     it starts a new episode.
     Episode k of env i has a seed and a route drawn from env i's generator, seeded by reset.
@@ -66,10 +67,9 @@ class SumodriveVectorEnv(VectorEnv):
     def _obs(self):
         return {k: v.copy() for k, v in self._views.items()} if self.copy else dict(self._views)
 
-    def _new_episodes(self, envs, routes=None, seeds=None):
-        """Resets `envs`, each with the next seed and route of its generator (or `seeds`, `routes`)."""
-        if not len(envs):
-            return []
+    def _draw_episodes(self, envs, routes=None, seeds=None):
+        """The next seed and route of each of `envs` from its generator (or `seeds`, `routes`),
+        recorded as their episodes'; returns (seeds, routes)."""
         chosen, seeds = [], list(seeds) if seeds is not None else []
         for k, i in enumerate(envs):
             if len(seeds) <= k:
@@ -78,6 +78,13 @@ class SumodriveVectorEnv(VectorEnv):
             chosen.append(int(route))
         self._episode_seed[envs] = seeds
         self._episode_route[envs] = chosen
+        return seeds, chosen
+
+    def _new_episodes(self, envs, routes=None, seeds=None):
+        """Resets `envs`, each with the next seed and route of its generator (or `seeds`, `routes`)."""
+        if not len(envs):
+            return []
+        seeds, chosen = self._draw_episodes(envs, routes, seeds)
         return self._core.reset(list(map(int, envs)), seeds, chosen, [-1.0] * len(envs))
 
     def _route_option(self, options, n):
@@ -133,14 +140,21 @@ class SumodriveVectorEnv(VectorEnv):
         return info
 
     def step(self, actions):
-        died = self._core.step(np.asarray(actions, dtype=np.float32))
+        actions = np.asarray(actions, dtype=np.float32)
         next_step = self.metadata["autoreset_mode"] == AutoresetMode.NEXT_STEP
-        # Next-step: envs that ended last step were not moved by this one (a step after the end
-        # changes nothing); they start their next episode now.
-        pending = self._autoreset & ~died if next_step else np.zeros(self.num_envs, dtype=bool)
+        # Next-step: envs that ended last step ignore this step's action and start their next
+        # episode, reset in the same exchange as the other envs' steps (so the resets overlap).
+        pending = self._autoreset.copy() if next_step else np.zeros(self.num_envs, dtype=bool)
+        if pending.any():
+            envs = np.flatnonzero(pending)
+            seeds, routes = self._draw_episodes(envs)
+            died = self._core.step_or_reset(actions, list(map(int, envs)), seeds, routes, [-1.0] * len(envs))
+        else:
+            died = self._core.step(actions)
+        pending &= ~died
         fresh = pending | died
-        if fresh.any():
-            self._new_episodes(np.flatnonzero(fresh))
+        if died.any():
+            self._new_episodes(np.flatnonzero(died))
         r = self._r
         rewards = r["reward"].astype(np.float64)
         terminated, truncated = r["terminated"] != 0, r["truncated"] != 0
