@@ -33,12 +33,20 @@ class PyVecEnv {
   void Close() { vec_.reset(); }
   bool closed() const { return !vec_; }
   const ObservationShape& shape() const { return shape_; }
+  // (cameras, height px, width px) of the config's rig ((0, 0, 0) when cameras are off); the
+  // images are at camera_offset() in each slot.
+  std::array<int, 3> camera_shape() const;
+  std::size_t camera_offset() const;
   const ExperimentConfig& config() const { return config_; }
   const std::vector<std::string>& route_ids() const { return route_ids_; }
   // Resets the listed envs; per listed env whether its worker was restarted on the way.
   std::vector<bool> Reset(const std::vector<int>& envs, const std::vector<EpisodeSpec>& specs);
   // Steps every env; per env whether its worker died and was restarted (no valid result).
   std::vector<bool> Step(const std::vector<std::array<float, 2>>& actions);
+  // Steps every env but `reset_envs`, which start the episodes `specs` in the same exchange
+  // (VecEnv::StepOrReset); per env whether its worker died and was restarted.
+  std::vector<bool> StepOrReset(const std::vector<std::array<float, 2>>& actions, const std::vector<int>& reset_envs,
+                                const std::vector<EpisodeSpec>& specs);
   const WorkerSlot& slot(int i) const { return vec_->slot(i); }
   VecEnv& vec() { return *vec_; }
   int restarts() const { return vec_->restarts(); }
