@@ -33,6 +33,11 @@ struct TrafficConfig {
   std::string backend = "libsumo";        // libsumo | libtraci
   bool sumo_warnings = false;             // pass SUMO's warnings through
   double dt = 0.1;                        // s per tick: SUMO's step and action-step length (the env sets it)
+  // A SUMO scenario as the background (scenario.sumocfg, traffic.route_files, ...): its demand
+  // and programmes run with the ego injected; absolute paths, loaded every episode.
+  std::vector<std::string> route_files;       // trips, flows, vTypes (SUMO -r)
+  std::vector<std::string> additional_files;  // TLS programmes, detectors, stops (before ours)
+  double begin = 0;                           // s, SUMO's clock at each episode's start
 };
 
 class TrafficSim {

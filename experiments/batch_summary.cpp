@@ -11,6 +11,7 @@
 #include "core/config_error.hpp"
 #include "core/metrics.hpp"
 #include "experiments/atomic_file.hpp"
+#include "experiments/network_fixes.hpp"
 #include "experiments/run_fingerprint.hpp"
 
 #ifndef SD_SOURCE_DIR
@@ -274,6 +275,7 @@ void BatchSummary::Write() {
                   {"fingerprint", fingerprint_},
                   {"planned_episodes", planned_},
                   {"episodes", json::array()}};
+  if (!config_.network_fixes.changes.empty()) summary["network_fixes"] = NetworkFixesJson(config_, out_);
   for (const auto& e : done_) summary["episodes"].push_back(EpisodeToJson(e));
   summary["aggregate"] = AggregateEpisodes(done_, &per_seed);
   summary["per_seed"] = per_seed;

@@ -14,6 +14,8 @@
 #include "experiments/camera_config_reader.hpp"
 #include "experiments/data_dir.hpp"
 #include "experiments/expect_check.hpp"
+#include "experiments/network_fixes.hpp"
+#include "experiments/scenario_config.hpp"
 #include "experiments/yaml_json.hpp"
 #include "experiments/yaml_reader.hpp"
 #include "perception/json_config.hpp"
@@ -393,13 +395,18 @@ ExperimentConfig ReadExperimentConfig(YamlReader& y) {
   if (y.Read("name", c.name)) CheckRunName(file, c.name);
   std::string network = "town01";
   std::string section;
-  if (!y.Read("network", network) && y.Read("scenario.network", network)) section = "scenario";
+  const std::string scenario_net = ReadScenarioFiles(y, c);  // scenario.sumocfg's net-file, or ""
+  const bool named = y.Read("network", network) || y.Read("scenario.network", network);
+  if (!y.Has("network") && y.Has("scenario.network")) section = "scenario";
   if (y.Has("scenario")) section = "scenario";
-  c.network = ResolveNetwork(network, y.dir(), file);
+  c.network = named || scenario_net.empty() ? ResolveNetwork(network, y.dir(), file)
+                                            : ResolveNetwork(scenario_net, y.dir(), c.sumocfg);
   c.env.net_file = c.network;
+  CheckConfigNetwork(y, c);
   ReadRoutes(y, c.routes, section);
   if (section.empty()) ReadRoutes(y, c.routes, "");
   ReadTraffic(y, c.env.traffic);
+  ScenarioTrafficDefaults(y, c.env.traffic);
   ReadVehicle(y, c.env.vehicle);
   ReadSensors(y, c.env.noise);
   ReadAutopilot(y, c.autopilot);

@@ -60,6 +60,13 @@ struct ExperimentConfig {
   PpoConfig ppo;                            // `ppo:` (sumodrive train)
   TrainEvalConfig train_eval;               // `ppo.eval:`
   std::string device = "cpu";               // `ppo.device`: cpu | cuda
+  // What network_fixes patched (experiments/network_fixes.hpp): the net as given (network then
+  // names the patched copy) and one line per change; empty when the net needed none.
+  struct NetworkFixes {
+    std::string original;
+    std::vector<std::string> changes;
+  } network_fixes;
+  std::string sumocfg;  // `scenario.sumocfg` (resolved path; "" = none): the background's scenario
 };
 
 // Folder of the bundled towns (networks/ of the source tree, or $SUMODRIVE_NETWORKS).

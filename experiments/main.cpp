@@ -19,6 +19,7 @@
 #include "experiments/bench_command.hpp"
 #include "experiments/collect_command.hpp"
 #include "experiments/dataset_info_command.hpp"
+#include "experiments/import_osm_command.hpp"
 #include "experiments/mpi_world.hpp"
 #include "experiments/perception_commands.hpp"
 #include "experiments/render_bev_command.hpp"
@@ -100,6 +101,7 @@ int main(int argc, char** argv) {
   sd::AddEvalPerceptionCommand(app, &status);
   sd::AddExportPerceptionCommand(app, &status);
   sd::AddStudyCommand(app, &status);
+  sd::AddImportOsmCommand(app, &status);
   try {
     // MPI only for batch / train / study started by mpirun (experiments/mpi_world.hpp).
     sd::InitMpiWorld(argc > 1 ? argv[1] : "", &argc, &argv);

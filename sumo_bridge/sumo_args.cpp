@@ -6,6 +6,15 @@
 #include "core/runtime_failure.hpp"
 
 namespace sd {
+namespace {
+
+std::string Joined(const std::vector<std::string>& files) {
+  std::string s;
+  for (const std::string& f : files) s += (s.empty() ? "" : ",") + f;
+  return s;
+}
+
+}  // namespace
 
 SignalState SumoSignalChar(char c) {
   switch (c) {
@@ -64,14 +73,21 @@ std::vector<std::string> SumoArgs(const std::string& net_file, const TrafficConf
                                    "--default.action-step-length",
                                    SumoSeconds(config.dt),
                                    "--begin",
-                                   "0"};
+                                   SumoSeconds(config.begin)};
   if (!config.sumo_warnings) {
     args.push_back("--no-warnings");
     args.push_back("true");
   }
-  if (!additional_file.empty()) {
+  // The scenario's files first: a programme of ours (a signal study) is loaded last and runs.
+  std::string additional = Joined(config.additional_files);
+  if (!additional_file.empty()) additional += (additional.empty() ? "" : ",") + additional_file;
+  if (!additional.empty()) {
     args.push_back("--additional-files");
-    args.push_back(additional_file);
+    args.push_back(additional);
+  }
+  if (!config.route_files.empty()) {
+    args.push_back("--route-files");
+    args.push_back(Joined(config.route_files));
   }
   return args;
 }

@@ -261,8 +261,10 @@ class SumoBackend final : public TrafficSim {
     for (const auto& [id, vars] : results) {
       if (id == kEgo) continue;
       Actor a;
-      // Persons and vehicles share one result map; persons carry the 'p' id prefix we give them.
-      a.kind = id.rfind("sd_p", 0) == 0 ? ActorKind::Pedestrian : ActorKind::Vehicle;
+      // Persons and vehicles share one result map; only vehicles carry a lane (a scenario's
+      // persons have ids of their own, ours the "sd_p" prefix).
+      const bool walker = id.rfind("sd_p", 0) == 0 || !vars.count(libsumo::VAR_LANE_ID);
+      a.kind = walker ? ActorKind::Pedestrian : ActorKind::Vehicle;
       auto get = [&](int var) -> const libsumo::TraCIResult* {
         auto it = vars.find(var);
         return it == vars.end() ? nullptr : it->second.get();
