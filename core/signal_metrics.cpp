@@ -32,11 +32,12 @@ double SignalReport::recall() const {
 }
 double SignalReport::f1() const { return Ratio(2 * precision() * recall(), precision() + recall()); }
 
-SignalMetrics::SignalMetrics(const RoadMap& map, SignalMetricsConfig config) : map_(map), config_(config) {}
+SignalMetrics::SignalMetrics(const RoadMap& map, SignalMetricsConfig config) : map_(map), config_(config), flow_(map) {}
 
 void SignalMetrics::Reset(const Route& route, const WorldState& world) {
   route_ = &route;
   r_ = {};
+  flow_.Reset();
   prev_pos_ = world.ego.pose.position();
   prev_front_s_ = -std::numeric_limits<double>::infinity();
   standing_ = false;
@@ -58,6 +59,7 @@ void SignalMetrics::Update(const WorldState& world, const EpisodeMonitor& monito
   r_.red_runs += red_run;
   TrackStops(world, monitor);
   TrackDilemma(world, monitor, red_run);
+  flow_.Update(world.background, world.dt);
   prev_states_ = world.stop_lines;
 }
 
@@ -123,6 +125,7 @@ void SignalMetrics::AddClassifierTick(bool predicted, bool truth) {
 
 SignalReport SignalMetrics::Report() const {
   SignalReport r = r_;
+  r.traffic = flow_.Report();
   DeriveRates(r);
   if (!overshoots_.empty()) {
     double sum = 0;
@@ -135,7 +138,9 @@ SignalReport SignalMetrics::Report() const {
 SignalReport SumReports(const std::vector<SignalReport>& reports) {
   SignalReport sum;
   double overshoot_sum = 0;
+  std::vector<TrafficFlowReport> flows;
   for (const SignalReport& r : reports) {
+    flows.push_back(r.traffic);
     sum.distance_m += r.distance_m;
     sum.signals_passed += r.signals_passed;
     sum.red_runs += r.red_runs;
@@ -151,6 +156,7 @@ SignalReport SumReports(const std::vector<SignalReport>& reports) {
     sum.classifier_fn += r.classifier_fn, sum.classifier_tn += r.classifier_tn;
     sum.classifier_ran = sum.classifier_ran || r.classifier_ran;
   }
+  sum.traffic = SumFlowReports(flows);
   sum.overshoot_mean_m = Ratio(overshoot_sum, sum.stops_at_red);
   DeriveRates(sum);
   return sum;

@@ -8,7 +8,9 @@
 //     yellow in the net x yellow_scale), and what it then did (stopped, crossed at yellow,
 //     ran the red);
 //   - the stop classifier's online confusion counts against the GT "affected by a red light"
-//     per tick (AddClassifierTick, where the classifier runs).
+//     per tick (AddClassifierTick, where the classifier runs);
+//   - SUMO's side: the background traffic's waiting time, time loss and junction throughput
+//     (core/traffic_flow.hpp), from WorldState::background.
 // Distances in m along the route or driven, times in s, speeds in m/s.
 #pragma once
 
@@ -17,6 +19,7 @@
 #include "core/episode_monitor.hpp"
 #include "core/road_map.hpp"
 #include "core/route.hpp"
+#include "core/traffic_flow.hpp"
 #include "core/world_state.hpp"
 
 namespace sd {
@@ -39,13 +42,15 @@ struct SignalReport {
   int dilemma_stopped = 0, dilemma_cleared = 0, dilemma_ran_red = 0;
   long classifier_tp = 0, classifier_fp = 0, classifier_fn = 0, classifier_tn = 0;  // ticks
   bool classifier_ran = false;
-  double precision() const;  // 0 when undefined
+  TrafficFlowReport traffic;  // the background traffic (SUMO's side)
+  double precision() const;   // 0 when undefined
   double recall() const;
   double f1() const;
 };
 
 // Several episodes' reports as one: counts and times summed, the overshoot mean weighted by the
-// stops at red and its max the largest, the rates derived from the sums as Report() does.
+// stops at red and its max the largest, the rates derived from the sums as Report() does,
+// the traffic side summed by SumFlowReports.
 SignalReport SumReports(const std::vector<SignalReport>& reports);
 
 class SignalMetrics {
@@ -65,6 +70,7 @@ class SignalMetrics {
 
   const RoadMap& map_;
   SignalMetricsConfig config_;
+  TrafficFlow flow_;
   const Route* route_ = nullptr;
   SignalReport r_;
   Vec2 prev_pos_{0, 0};

@@ -30,6 +30,15 @@ struct Actor {
   OrientedBox Box() const { return {center, yaw, 0.5 * length, 0.5 * width}; }
 };
 
+// A background vehicle anywhere in the simulation as SUMO reports it this tick (for the traffic
+// side of a study: core/traffic_flow.hpp), not only the ones near the ego.
+struct BackgroundVehicle {
+  int uid = -1;          // stable per episode (its own numbering, not the Actor uid)
+  double speed = 0;      // m/s
+  double time_loss = 0;  // s, SUMO's time loss since it departed (VAR_TIMELOSS)
+  int lane = -1;         // RoadMap lane it is on (-1 unknown)
+};
+
 enum class SignalState : std::uint8_t { None, Green, Yellow, Red };
 
 // Control input of the ego car, as applied this tick.
@@ -69,7 +78,8 @@ struct WorldState {
   // Actors beyond the sensing radius (TrafficConfig::sense_radius) but close enough to touch
   // the ego: seen only by the monitors (collisions), never by the observation or the agents.
   std::vector<Actor> contact_actors;
-  std::vector<SignalState> stop_lines;  // per RoadMap::stop_lines; None for stop signs
+  std::vector<SignalState> stop_lines;        // per RoadMap::stop_lines; None for stop signs
+  std::vector<BackgroundVehicle> background;  // every background vehicle on the road (TrafficSim::Read)
   Weather weather;
 };
 

@@ -53,7 +53,9 @@ double Metric(const EpisodeResult& r, const std::string& m) {
 
 // The traffic-light metrics over the episodes that recorded them (core's SumReports: rates
 // from the summed counts, overshoot over every stop at red, the classifier's precision,
-// recall and F1 from its summed confusion counts); null when none did.
+// recall and F1 from its summed confusion counts, the background traffic's mean waiting time
+// and time loss per vehicle (s) and vehicles per signalised junction and hour from the summed
+// traffic counts); null when none did.
 json AggregateSignals(const std::vector<EpisodeResult>& eps) {
   std::vector<SignalReport> reports;
   for (const auto& e : eps)
@@ -70,6 +72,11 @@ json AggregateSignals(const std::vector<EpisodeResult>& eps) {
             {"dilemma_stopped", static_cast<double>(r.dilemma_stopped)},
             {"dilemma_cleared", static_cast<double>(r.dilemma_cleared)},
             {"dilemma_ran_red", static_cast<double>(r.dilemma_ran_red)}};
+  if (r.traffic.ran) {  // SUMO's side: per background vehicle, and per signalised junction and hour
+    a["traffic_waiting_s"] = r.traffic.mean_waiting_s();
+    a["traffic_time_loss_s"] = r.traffic.mean_time_loss_s();
+    a["traffic_junction_vehicles_per_h"] = r.traffic.passes_per_junction_hour();
+  }
   if (r.classifier_ran) {
     a["classifier_precision"] = r.precision();
     a["classifier_recall"] = r.recall();

@@ -115,6 +115,13 @@ nlohmann::json SignalsToJson(const SignalReport& r) {
                       {"dilemma_stopped", r.dilemma_stopped},
                       {"dilemma_cleared", r.dilemma_cleared},
                       {"dilemma_ran_red", r.dilemma_ran_red}};
+  if (r.traffic.ran)
+    j["traffic"] = {{"vehicles", r.traffic.vehicles},
+                    {"duration_s", r.traffic.duration_s},
+                    {"waiting_s", r.traffic.waiting_s},
+                    {"time_loss_s", r.traffic.time_loss_s},
+                    {"junction_passes", r.traffic.junction_passes},
+                    {"signalised_junctions", r.traffic.signalised_junctions}};
   if (r.classifier_ran)
     j["classifier"] = {
         {"tp", r.classifier_tp}, {"fp", r.classifier_fp}, {"fn", r.classifier_fn}, {"tn", r.classifier_tn}};
@@ -134,6 +141,14 @@ SignalReport SignalsFromJson(const nlohmann::json& j) {
   r.dilemma_stopped = j.at("dilemma_stopped").get<int>();
   r.dilemma_cleared = j.at("dilemma_cleared").get<int>();
   r.dilemma_ran_red = j.at("dilemma_ran_red").get<int>();
+  if (j.contains("traffic")) {
+    const nlohmann::json& t = j["traffic"];
+    r.traffic.ran = true;
+    r.traffic.vehicles = t.at("vehicles").get<long>(), r.traffic.duration_s = t.at("duration_s").get<double>();
+    r.traffic.waiting_s = t.at("waiting_s").get<double>(), r.traffic.time_loss_s = t.at("time_loss_s").get<double>();
+    r.traffic.junction_passes = t.at("junction_passes").get<long>();
+    r.traffic.signalised_junctions = t.at("signalised_junctions").get<int>();
+  }
   if (j.contains("classifier")) {
     const nlohmann::json& c = j["classifier"];
     r.classifier_ran = true;

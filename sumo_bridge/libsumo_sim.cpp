@@ -14,6 +14,9 @@ std::atomic<bool> g_libsumo_claimed{false};  // one libsumo simulation per proce
 
 struct LibsumoApi {
   static constexpr const char* kName = "libsumo";
+  // Background vehicles by direct getters each tick (in process they are cheaper than
+  // variable subscriptions, whose results libsumo wraps and copies per vehicle and variable).
+  static constexpr bool kDirectReads = true;
   using Simulation = libsumo::Simulation;
   using Vehicle = libsumo::Vehicle;
   using VehicleType = libsumo::VehicleType;

@@ -5,7 +5,9 @@
 //
 // Tick phases (called by the env in this order): SetEgo (moveToXY + setSpeed), Step
 // (SUMO's simulationStep, background respawn), Read (context subscription around the ego,
-// signal states by subscription).
+// signal states by subscription, and once a second every background vehicle's speed, time
+// loss and lane: WorldState::background, by getters with libsumo, by the variable subscription
+// each vehicle gets when it is added with libtraci).
 #pragma once
 
 #include <algorithm>
@@ -83,6 +85,7 @@ class SumoBackend final : public TrafficSim {
   void DoReset(std::uint64_t seed, const Route& route, const EgoState& ego) {
     rng_.seed(seed);
     uid_.clear();
+    background_uid_.clear();
     sizes_.clear();
     next_uid_ = 0;
     spawned_ = 0;
@@ -173,6 +176,13 @@ class SumoBackend final : public TrafficSim {
     world.actors.clear();
     world.contact_actors.clear();
     ReadContext(Api::Vehicle::getContextSubscriptionResults(kEgo), world);
+    world.background.clear();  // sampled once a second (every respawn_every_ ticks), else empty
+    if (tick_ % respawn_every_ == 0) {
+      if constexpr (Api::kDirectReads)
+        ReadBackgroundDirect(world);
+      else
+        ReadBackground(Api::Vehicle::getAllSubscriptionResults(), world);
+    }
     world.stop_lines.assign(map_.stop_lines.size(), SignalState::None);
     const libsumo::SubscriptionResults tls = Api::TrafficLight::getAllSubscriptionResults();
     tls_state_.resize(map_.traffic_lights.size());
@@ -301,6 +311,53 @@ class SumoBackend final : public TrafficSim {
     }
   }
 
+  // Every background vehicle on the road (its variable subscription: SubscribeBackground).
+  void ReadBackground(const libsumo::SubscriptionResults& results, WorldState& world) {
+    for (const auto& [id, vars] : results) {
+      if (id == kEgo) continue;
+      BackgroundVehicle v;
+      v.speed = -1;
+      for (const auto& [var, value] : vars) {
+        if (const auto* d = dynamic_cast<const libsumo::TraCIDouble*>(value.get()))
+          (var == libsumo::VAR_SPEED ? v.speed : v.time_loss) = d->value;
+        else if (const auto* lane = dynamic_cast<const libsumo::TraCIString*>(value.get()))
+          v.lane = lane->value.empty() ? -1 : map_.FindLane(lane->value);
+      }
+      if (v.lane < 0 || v.speed < 0) continue;  // not on the road (yet)
+      v.uid = BackgroundUid(id);
+      world.background.push_back(v);
+    }
+  }
+
+  // The same by getters (Api::kDirectReads): every vehicle SUMO has on the road.
+  void ReadBackgroundDirect(WorldState& world) {
+    for (const std::string& id : Api::Vehicle::getIDList()) {
+      if (id == kEgo) continue;
+      BackgroundVehicle v;
+      v.lane = map_.FindLane(Api::Vehicle::getLaneID(id));
+      if (v.lane < 0) continue;
+      v.speed = Api::Vehicle::getSpeed(id);
+      v.time_loss = Api::Vehicle::getTimeLoss(id);
+      v.uid = BackgroundUid(id);
+      world.background.push_back(v);
+    }
+  }
+
+  // Background uids are their own (an Actor's uid stays as the context subscription meets it).
+  int BackgroundUid(const std::string& id) {
+    auto [it, inserted] = background_uid_.try_emplace(id, static_cast<int>(background_uid_.size()));
+    return it->second;
+  }
+
+  void SubscribeBackground(const std::string& id) {
+    if constexpr (Api::kDirectReads) return;
+    try {
+      Api::Vehicle::subscribe(id, {libsumo::VAR_SPEED, libsumo::VAR_TIMELOSS, libsumo::VAR_LANE_ID});
+    } catch (const libsumo::TraCIException&) {
+      // Not known to SUMO: it is not in WorldState::background.
+    }
+  }
+
   int PickEdge(const std::vector<int>& pool) {
     std::uniform_int_distribution<std::size_t> pick(0, pool.size() - 1);
     return pool[pick(rng_)];
@@ -331,6 +388,7 @@ class SumoBackend final : public TrafficSim {
       } catch (const libsumo::TraCIException&) {
         continue;
       }
+      SubscribeBackground(id);
       return;
     }
   }
@@ -372,6 +430,7 @@ class SumoBackend final : public TrafficSim {
   std::vector<int> car_edges_, walk_edges_;
   std::mt19937_64 rng_;
   std::unordered_map<std::string, int> uid_;
+  std::unordered_map<std::string, int> background_uid_;  // WorldState::background uids
   int next_uid_ = 0;
   long spawned_ = 0;
   std::int64_t tick_ = 0;

@@ -16,6 +16,9 @@ namespace {
 
 struct TraciApi {
   static constexpr const char* kName = "libtraci";
+  // Background vehicles by variable subscriptions (they come with the step's reply, one
+  // message, where direct getters would be a round trip each).
+  static constexpr bool kDirectReads = false;
   using Simulation = libtraci::Simulation;
   using Vehicle = libtraci::Vehicle;
   using VehicleType = libtraci::VehicleType;

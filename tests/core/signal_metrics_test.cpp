@@ -114,5 +114,23 @@ TEST(SignalMetrics, ClassifierConfusionCounts) {
   EXPECT_NEAR(r.f1(), 0.4, 1e-12);
 }
 
+// SUMO's side rides along: the background vehicles of each tick reach TrafficFlow.
+TEST(SignalMetrics, BackgroundTrafficFromTheWorldIsInTheReport) {
+  Drive d;
+  d.Reset(10, 0);
+  d.world.background = {{0, 0.0, 1.0, d.t.a}, {1, 6.0, 0.0, d.t.a}};
+  d.Step(10, 0);
+  d.world.background = {{0, 0.0, 1.1, d.t.a}, {1, 6.0, 0.2, d.t.via_straight}};
+  d.Step(10, 0);
+  const SignalReport r = d.metrics->Report();
+  EXPECT_TRUE(r.traffic.ran);
+  EXPECT_EQ(r.traffic.vehicles, 2);
+  EXPECT_NEAR(r.traffic.waiting_s, 0.2, 1e-9);    // uid 0 stood both ticks
+  EXPECT_NEAR(r.traffic.time_loss_s, 1.3, 1e-9);  // 1.1 + 0.2
+  EXPECT_EQ(r.traffic.junction_passes, 1);        // uid 1 entered J1
+  d.metrics->Reset(d.route, d.world);
+  EXPECT_FALSE(d.metrics->Report().traffic.ran);
+}
+
 }  // namespace
 }  // namespace sd

@@ -168,6 +168,8 @@ TEST(BatchSummary, SignalMetricsAggregateFromTheEpisodesCounts) {
   b.distance_m = 500, b.signals_passed = 1, b.red_runs = 1, b.stops_at_red = 3, b.overshoot_mean_m = 0.2;
   b.overshoot_max_m = 0.4, b.stopped_at_red_s = 10, b.dilemma_events = 1, b.dilemma_ran_red = 1;
   b.classifier_ran = true, b.classifier_fn = 8;
+  a.traffic = {true, 30, 900.0, 60.0, 90.0, 10, 2};  // 30 vehicles, 900 s, 10 passes of 2 junctions
+  b.traffic = {true, 10, 900.0, 20.0, 30.0, 6, 2};
   EpisodeResult ea = Episode("a", 0, 1.0), eb = Episode("b", 0, 1.0);
   ea.signals = SignalsToJson(a);
   eb.signals = SignalsToJson(b);
@@ -181,8 +183,11 @@ TEST(BatchSummary, SignalMetricsAggregateFromTheEpisodesCounts) {
   EXPECT_DOUBLE_EQ(g["overshoot_max_m"].get<double>(), 0.6);
   EXPECT_DOUBLE_EQ(g["stopped_at_red_s_per_episode"].get<double>(), 15.0);
   EXPECT_EQ(g["dilemma_ran_red"].get<double>(), 1);
-  EXPECT_DOUBLE_EQ(g["classifier_precision"].get<double>(), 0.8);  // 8 / (8 + 2)
-  EXPECT_DOUBLE_EQ(g["classifier_recall"].get<double>(), 0.5);     // 8 / (8 + 8)
+  EXPECT_DOUBLE_EQ(g["classifier_precision"].get<double>(), 0.8);              // 8 / (8 + 2)
+  EXPECT_DOUBLE_EQ(g["classifier_recall"].get<double>(), 0.5);                 // 8 / (8 + 8)
+  EXPECT_DOUBLE_EQ(g["traffic_waiting_s"].get<double>(), 2.0);                 // 80 s / 40 vehicles
+  EXPECT_DOUBLE_EQ(g["traffic_time_loss_s"].get<double>(), 3.0);               // 120 s / 40 vehicles
+  EXPECT_DOUBLE_EQ(g["traffic_junction_vehicles_per_h"].get<double>(), 16.0);  // 16 / (2 x 0.5 h)
   // Read back from the folder (resume), the episodes keep their metrics.
   BatchSummary again(config, "autopilot", d.path().string(), 3);
   again.Start(true);

@@ -1,8 +1,10 @@
 // Integration tests of the SUMO backends on the bundled town01 (real SUMO).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
 
 #include "core/config_error.hpp"
 #include "core/route_builder.hpp"
@@ -94,6 +96,71 @@ TEST(SumoBackend, LibsumoAndLibtraciGiveTheSameEpisode) {
   EXPECT_EQ(a.max_pedestrians, b.max_pedestrians);
   EXPECT_EQ(a.red, b.red);
   EXPECT_EQ(a.max_vehicles, b.max_vehicles);
+}
+
+// What WorldState::background held over an episode (SUMO's side of the study metrics).
+struct BackgroundTrace {
+  int samples = 0, vehicles_matched = 0;
+  double time_loss_sum = 0;  // s, last value per uid summed
+  int halted = 0;            // vehicle-ticks at <= 0.1 m/s
+  std::map<int, double> last_loss;
+};
+
+BackgroundTrace RunBackground(TrafficSim& sim, int ticks) {
+  Route route = BuildRoute(sim.map(), kRouteEdges, "t");
+  EgoState ego;
+  const auto& w0 = route.waypoints[5];
+  ego.pose = {w0.position.x(), w0.position.y(), w0.yaw};
+  sim.Reset(7, route, ego);
+  WorldState world;
+  BackgroundTrace trace;
+  for (int t = 0; t < ticks; ++t) {
+    sim.SetEgo(ego, 5);  // the ego stands: traffic queues and waits behind it
+    sim.Step();
+    sim.Read(world);
+    if (world.background.empty()) continue;  // sampled once a second
+    ++trace.samples;
+    int vehicles = 0, pedestrians = 0;
+    sim.Population(&vehicles, &pedestrians);
+    EXPECT_LE(static_cast<int>(world.background.size()), vehicles);
+    EXPECT_GE(static_cast<int>(world.background.size()), vehicles - 5) << "tick " << t;  // a few wait to depart
+    for (const BackgroundVehicle& v : world.background) {
+      EXPECT_GE(v.lane, 0);
+      EXPECT_GE(v.time_loss, trace.last_loss[v.uid] - 1e-9) << "SUMO's time loss only grows";
+      trace.last_loss[v.uid] = v.time_loss;
+      trace.halted += v.speed <= 0.1;
+    }
+    for (const Actor& a : world.actors) {  // every vehicle near the ego is in the background too
+      if (a.kind != ActorKind::Vehicle) continue;
+      const bool found = std::any_of(world.background.begin(), world.background.end(), [&](const BackgroundVehicle& v) {
+        return v.lane == a.lane && v.speed == a.speed;
+      });
+      EXPECT_TRUE(found) << "tick " << t << ": actor " << a.uid << " is not in the background";
+      ++trace.vehicles_matched;
+    }
+  }
+  for (const auto& [uid, loss] : trace.last_loss) trace.time_loss_sum += loss;
+  return trace;
+}
+
+TEST(SumoBackend, BackgroundHoldsEveryVehicleOnTheRoadWithSumosTimeLoss) {
+  BackgroundTrace a, b;
+  {
+    auto sim = MakeTrafficSim(kTown01, Busy("libsumo"));
+    a = RunBackground(*sim, 300);
+  }
+  {
+    auto sim = MakeTrafficSim(kTown01, Busy("libtraci"));
+    b = RunBackground(*sim, 300);
+  }
+  EXPECT_EQ(a.samples, 30);  // 300 ticks of 0.1 s: once a second
+  EXPECT_EQ(b.samples, 30);
+  EXPECT_GT(a.vehicles_matched, 0);
+  EXPECT_GT(a.halted, 0);
+  EXPECT_GT(a.time_loss_sum, 1.0);
+  EXPECT_GT(a.last_loss.size(), 40u);  // respawned vehicles count too
+  EXPECT_NEAR(a.time_loss_sum, b.time_loss_sum, 1e-6);
+  EXPECT_EQ(a.halted, b.halted);
 }
 
 // SUMO's clock advances by the configured tick, and the densities are still held once a second.
