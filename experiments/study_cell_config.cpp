@@ -55,20 +55,28 @@ YAML::Node LoadYaml(const std::string& file) {
   return root;
 }
 
-// `base` with `point`'s values, the agent's observation overrides and the study's seeds.
-YAML::Node Derive(const StudyConfig& s, const YAML::Node& base, const StudyAgent& agent, const AxisPoint& point,
-                  bool seeds) {
+// The study key of axis `key` in `grid` (axes.<key> or the grid's), `key` when none.
+std::string StudyKey(const StudyGrid& grid, const std::string& key) {
+  for (const auto& g : grid.groups)
+    for (const auto& a : g.axes)
+      if (a.key == key) return a.study_key;
+  return key;
+}
+
+// `base` with the study's and the grid's `set:`, `point`'s values, the agent's observation
+// overrides and the grid's (else the study's) seeds.
+YAML::Node Derive(const StudyConfig& s, const StudyGrid& grid, const YAML::Node& base, const StudyAgent& agent,
+                  const AxisPoint& point, bool seeds) {
   YAML::Node c = YAML::Clone(base);
   for (const auto& [key, value] : s.set) SetKeyPath(c, key, value, s.file, "set." + key);
-  for (const auto& [key, value] : point) {
-    const StudyAxis* axis = s.FindAxis(key);
-    SetKeyPath(c, key, value, s.file, axis ? axis->study_key : key);
-  }
+  for (const auto& [key, value] : grid.set) SetKeyPath(c, key, value, s.file, grid.prefix + "set." + key);
+  for (const auto& [key, value] : point) SetKeyPath(c, key, value, s.file, StudyKey(grid, key));
   MakePathsAbsolute(c, fs::absolute(s.file).parent_path().string());
   if (agent.observation.IsMap())
     for (const auto& kv : agent.observation)
       SetKeyPath(c, "observation." + kv.first.as<std::string>(), kv.second, s.file, agent.name + ".observation");
-  if (seeds && !s.seeds.empty()) c["seeds"] = s.seeds;
+  const std::vector<int>& chosen = grid.seeds.empty() ? s.seeds : grid.seeds;
+  if (seeds && !chosen.empty()) c["seeds"] = chosen;
   return c;
 }
 
@@ -83,23 +91,34 @@ void CheckAs(const YAML::Node& config, const StudyConfig& s, const std::string& 
   }
 }
 
-// Each axis value alone, then each agent's overrides alone: errors name the axis or agent.
+// Each `set:` value alone, each axis value alone, then each agent's overrides alone: errors
+// name the value's key in the study file, the axis or the agent.
 void CheckEachValue(const StudyConfig& s, const YAML::Node& base) {
   const StudyAgent plain{"", "autopilot", YAML::Node(), ""};
+  StudyConfig bare = s;
+  bare.set.clear();
   for (const auto& item : s.set) {
-    StudyConfig one = s;  // this value alone
-    one.set.clear();      // (not `one.set = {item}`: assigning a YAML::Node rewrites the node it shares)
+    StudyGrid one;  // this value alone (push_back, not `= {item}`: assigning a YAML::Node rewrites the node it shares)
     one.set.push_back(item);
-    CheckAs(Derive(one, base, plain, {}, true), s, "set." + item.first, "value '" + AxisValueText(item.second) + "'");
+    CheckAs(Derive(bare, one, base, plain, {}, true), s, "set." + item.first,
+            "value '" + AxisValueText(item.second) + "'");
   }
-  for (const auto& g : s.groups)
-    for (const auto& a : g.axes)
-      for (const YAML::Node& v : a.values)
-        CheckAs(Derive(s, base, plain, {{a.key, v}}, true), s, a.study_key, "value '" + AxisValueText(v) + "'");
-  for (std::size_t i = 0; i < s.agents.size(); ++i)
-    if (s.agents[i].observation.IsMap())
-      CheckAs(Derive(s, base, s.agents[i], {}, true), s, "agents[" + std::to_string(i) + "].observation",
-              "the observation override");
+  for (const StudyGrid& grid : StudyGrids(s)) {
+    for (const auto& item : grid.set) {
+      StudyGrid one;
+      one.set.push_back(item);
+      CheckAs(Derive(s, one, base, plain, {}, true), s, grid.prefix + "set." + item.first,
+              "value '" + AxisValueText(item.second) + "'");
+    }
+    for (const auto& g : grid.groups)
+      for (const auto& a : g.axes)
+        for (const YAML::Node& v : a.values)
+          CheckAs(Derive(s, grid, base, plain, {{a.key, v}}, true), s, a.study_key, "value '" + AxisValueText(v) + "'");
+    for (std::size_t j = 0; j < grid.agents.size(); ++j)
+      if (s.agents[grid.agents[j]].observation.IsMap())
+        CheckAs(Derive(s, grid, base, s.agents[grid.agents[j]], {}, true), s,
+                grid.prefix + "agents[" + std::to_string(j) + "].observation", "the observation override");
+  }
 }
 
 }  // namespace
@@ -121,12 +140,14 @@ std::vector<PreparedCell> PrepareStudyCells(const StudyConfig& s) {
   const YAML::Node base = LoadYaml(s.base_config);
   CheckEachValue(s, base);
   std::vector<PreparedCell> cells;
+  const std::vector<StudyGrid> grids = StudyGrids(s);
   for (const StudyCell& cell : ExpandStudy(s)) {
     const StudyAgent& agent = s.agents[cell.agent];
-    PreparedCell p{cell, Derive(s, base, agent, cell.point, true), YAML::Node()};
+    const StudyGrid& grid = grids[cell.grid];
+    PreparedCell p{cell, Derive(s, grid, base, agent, cell.point, true), YAML::Node()};
     CheckAs(p.config, s, "axes", "cell " + cell.name);
     if (!agent.train_config.empty()) {
-      p.train_config = Derive(s, LoadYaml(agent.train_config), agent, cell.point, false);
+      p.train_config = Derive(s, grid, LoadYaml(agent.train_config), agent, cell.point, false);
       CheckAs(p.train_config, s, "agents[" + std::to_string(cell.agent) + "].train", "training config of " + cell.name);
     }
     cells.push_back(std::move(p));

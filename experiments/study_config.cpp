@@ -1,5 +1,7 @@
 #include "experiments/study_config.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <set>
 
@@ -11,7 +13,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::set<std::string> kStudyKeys = {"name", "base", "set", "axes", "zip", "agents", "seeds", "heatmap", "plots"};
+const std::set<std::string> kStudyKeys = {"name",   "base",  "set",     "axes",  "zip",
+                                          "agents", "seeds", "heatmap", "plots", "grids"};
+const std::set<std::string> kGridKeys = {"name", "set", "axes", "zip", "agents", "seeds"};
 const std::set<std::string> kAgentKeys = {"name", "agent", "observation", "train"};
 
 std::string Dir(const std::string& file) { return fs::absolute(file).parent_path().string(); }
@@ -47,40 +51,45 @@ StudyAxis ReadAxis(const std::string& file, const std::string& study_key, const 
   return axis;
 }
 
-void ReadSet(const YAML::Node& root, StudyConfig& s) {
+// `set:` of `root` (the study or a grid, its keys prefixed with `prefix`).
+void ReadSet(const std::string& file, const YAML::Node& root, const std::string& prefix,
+             std::vector<std::pair<std::string, YAML::Node>>& out) {
   const YAML::Node set = root["set"];
-  if (set && !set.IsMap()) throw ConfigError(s.file, "set", "expected a map of config key paths to values");
-  for (const auto& kv : set) s.set.emplace_back(kv.first.as<std::string>(), YAML::Clone(kv.second));
+  if (set && !set.IsMap()) throw ConfigError(file, prefix + "set", "expected a map of config key paths to values");
+  for (const auto& kv : set) out.emplace_back(kv.first.as<std::string>(), YAML::Clone(kv.second));
 }
 
-void ReadAxes(const YAML::Node& root, StudyConfig& s) {
+void ReadAxes(const std::string& file, const YAML::Node& root, const std::string& prefix,
+              std::vector<StudyAxisGroup>& groups) {
   const YAML::Node axes = root["axes"];
-  if (axes && !axes.IsMap()) throw ConfigError(s.file, "axes", "expected a map of config key paths to value lists");
+  if (axes && !axes.IsMap())
+    throw ConfigError(file, prefix + "axes", "expected a map of config key paths to value lists");
   for (const auto& kv : axes) {
     const std::string key = kv.first.as<std::string>();
-    s.groups.push_back({{ReadAxis(s.file, "axes." + key, key, kv.second)}, false});
+    groups.push_back({{ReadAxis(file, prefix + "axes." + key, key, kv.second)}, false});
   }
   const YAML::Node zip = root["zip"];
-  if (zip && !zip.IsSequence()) throw ConfigError(s.file, "zip", "expected a list of groups (maps of key: values)");
+  if (zip && !zip.IsSequence())
+    throw ConfigError(file, prefix + "zip", "expected a list of groups (maps of key: values)");
   for (std::size_t g = 0; zip && g < zip.size(); ++g) {
-    const std::string gkey = "zip[" + std::to_string(g) + "]";
-    if (!zip[g].IsMap() || zip[g].size() == 0) throw ConfigError(s.file, gkey, "expected a map of key: [values]");
+    const std::string gkey = prefix + "zip[" + std::to_string(g) + "]";
+    if (!zip[g].IsMap() || zip[g].size() == 0) throw ConfigError(file, gkey, "expected a map of key: [values]");
     StudyAxisGroup group{{}, true};
     for (const auto& kv : zip[g]) {
       const std::string key = kv.first.as<std::string>();
-      group.axes.push_back(ReadAxis(s.file, gkey + "." + key, key, kv.second));
+      group.axes.push_back(ReadAxis(file, gkey + "." + key, key, kv.second));
       if (group.axes.back().values.size() != group.axes.front().values.size())
-        throw ConfigError(s.file, gkey + "." + key,
+        throw ConfigError(file, gkey + "." + key,
                           "has " + std::to_string(group.axes.back().values.size()) + " values but " +
                               group.axes.front().key + " has " + std::to_string(group.axes.front().values.size()),
                           "values of a zip group go together: give each key as many");
     }
-    s.groups.push_back(group);
+    groups.push_back(group);
   }
   std::set<std::string> keys;
-  for (const auto& g : s.groups)
+  for (const auto& g : groups)
     for (const auto& a : g.axes)
-      if (!keys.insert(a.key).second) throw ConfigError(s.file, a.study_key, "this key path is an axis twice");
+      if (!keys.insert(a.key).second) throw ConfigError(file, a.study_key, "this key path is an axis twice");
 }
 
 // ppo:CKPT with CKPT relative to the study file's folder, the working folder or the data folder.
@@ -140,22 +149,116 @@ StudyAgent ReadAgent(const StudyConfig& s, const YAML::Node& node, const std::st
   return a;
 }
 
-void ReadAgents(const YAML::Node& root, StudyConfig& s) {
+bool SameAgent(const StudyAgent& a, const StudyAgent& b) {
+  return a.spec == b.spec && a.train_config == b.train_config && YAML::Dump(a.observation) == YAML::Dump(b.observation);
+}
+
+// Appends `a` to s.agents, or finds the same agent of another grid (one name, one agent);
+// its index goes to `indices`.
+void AddAgent(StudyConfig& s, StudyAgent a, const std::string& key, std::vector<std::size_t>& indices) {
+  std::size_t i = 0;
+  while (i < s.agents.size() && s.agents[i].name != a.name) ++i;
+  const bool in_grid = std::find(indices.begin(), indices.end(), i) != indices.end();
+  if (i < s.agents.size() && (in_grid || !SameAgent(s.agents[i], a)))
+    throw ConfigError(s.file, key + ".name", "agent name '" + a.name + "' is used twice",
+                      in_grid ? "give each agent its own name:"
+                              : "an agent name in several grids must name the same agent and observation");
+  if (i == s.agents.size()) s.agents.push_back(std::move(a));
+  indices.push_back(i);
+}
+
+// The agents of `root` (the study or a grid) added to s.agents, their indices to `indices`.
+void ReadAgents(const YAML::Node& root, const std::string& prefix, StudyConfig& s, std::vector<std::size_t>& indices) {
   const YAML::Node agents = root["agents"];
   if (!agents) {
-    s.agents.push_back({"autopilot", "autopilot", YAML::Node(), ""});
+    AddAgent(s, {"autopilot", "autopilot", YAML::Node(), ""}, prefix + "agents", indices);
     return;
   }
   if (!agents.IsSequence() || agents.size() == 0)
-    throw ConfigError(s.file, "agents", "expected a non-empty list", "e.g. agents: [autopilot]");
-  std::set<std::string> names;
+    throw ConfigError(s.file, prefix + "agents", "expected a non-empty list", "e.g. agents: [autopilot]");
   for (std::size_t i = 0; i < agents.size(); ++i) {
-    const std::string key = "agents[" + std::to_string(i) + "]";
-    s.agents.push_back(ReadAgent(s, agents[i], key));
-    if (!names.insert(s.agents.back().name).second)
-      throw ConfigError(s.file, key + ".name", "agent name '" + s.agents.back().name + "' is used twice",
-                        "give each agent its own name:");
+    const std::string key = prefix + "agents[" + std::to_string(i) + "]";
+    AddAgent(s, ReadAgent(s, agents[i], key), key, indices);
   }
+}
+
+std::vector<int> ReadSeeds(const std::string& file, const YAML::Node& root, const std::string& prefix) {
+  std::vector<int> seeds;
+  if (!root["seeds"]) return seeds;
+  try {
+    seeds = root["seeds"].as<std::vector<int>>();
+  } catch (const YAML::Exception&) {
+    throw ConfigError(file, prefix + "seeds", "expected a list of integers", "e.g. seeds: [0, 1, 2]");
+  }
+  if (seeds.empty()) throw ConfigError(file, prefix + "seeds", "expected at least one seed");
+  return seeds;
+}
+
+// Adds `grid`'s axes to the study's union of axes (values merged, in order of appearance).
+void MergeAxes(StudyConfig& s, const StudyGrid& grid) {
+  for (const StudyAxisGroup& g : grid.groups)
+    for (const StudyAxis& a : g.axes) {
+      StudyAxis* known = nullptr;
+      for (auto& sg : s.groups)
+        for (auto& sa : sg.axes)
+          if (sa.key == a.key) known = &sa;
+      if (!known) {
+        s.groups.push_back({{a}, false});
+        continue;
+      }
+      for (const YAML::Node& v : a.values) {
+        bool seen = false;
+        for (const YAML::Node& k : known->values) seen = seen || YAML::Dump(k) == YAML::Dump(v);
+        if (!seen) known->values.push_back(v);
+      }
+    }
+}
+
+// A grid name: letters, digits, . _ - only (it starts its cells' folder names).
+std::string SanitizeGridName(const std::string& file, const std::string& key, const std::string& name) {
+  for (char c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '_' && c != '-')
+      throw ConfigError(file, key, "grid name '" + name + "' has a character other than letters, digits, . _ -");
+  if (name.empty()) throw ConfigError(file, key, "a grid name cannot be empty");
+  return name;
+}
+
+// `grids:`: each a map of name, set, axes, zip, agents, seeds; the top level is a grid too when
+// it has axes or agents.
+void ReadGrids(const YAML::Node& root, StudyConfig& s) {
+  const YAML::Node grids = root["grids"];
+  if (!grids.IsSequence() || grids.size() == 0)
+    throw ConfigError(s.file, "grids", "expected a non-empty list of {name, set, axes, zip, agents, seeds}");
+  if (root["axes"] || root["zip"] || root["agents"]) {
+    StudyGrid top;
+    top.groups = s.groups;
+    for (std::size_t i = 0; i < s.agents.size(); ++i) top.agents.push_back(i);
+    s.grids.push_back(top);
+  } else {
+    s.agents.clear();  // the implicit autopilot of a file without agents:
+  }
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < grids.size(); ++i) {
+    const std::string prefix = "grids[" + std::to_string(i) + "].";
+    const YAML::Node g = grids[i];
+    if (!g.IsMap() || !g["name"]) throw ConfigError(s.file, prefix + "name", "each grid needs a name:");
+    for (const auto& kv : g)
+      if (!kGridKeys.count(kv.first.as<std::string>()))
+        throw ConfigError(s.file, prefix + kv.first.as<std::string>(), "unknown grid key",
+                          "use name, set, axes, zip, agents, seeds");
+    StudyGrid grid;
+    grid.prefix = prefix;
+    grid.name =
+        SanitizeGridName(s.file, prefix + "name", As<std::string>(s.file, prefix + "name", g["name"], "a name"));
+    if (!names.insert(grid.name).second) throw ConfigError(s.file, prefix + "name", "grid name used twice");
+    ReadSet(s.file, g, prefix, grid.set);
+    ReadAxes(s.file, g, prefix, grid.groups);
+    ReadAgents(g, prefix, s, grid.agents);
+    grid.seeds = ReadSeeds(s.file, g, prefix);
+    s.grids.push_back(std::move(grid));
+  }
+  s.groups.clear();
+  for (const StudyGrid& grid : s.grids) MergeAxes(s, grid);
 }
 
 // `value` (named by `key`) is one of the study's axes.
@@ -215,11 +318,19 @@ YAML::Node LoadRoot(const std::string& file) {
   for (const auto& kv : root)
     if (!kStudyKeys.count(kv.first.as<std::string>()))
       throw ConfigError(file, kv.first.as<std::string>(), "unknown study key",
-                        "use name, base, set, axes, zip, agents, seeds, heatmap, plots");
+                        "use name, base, set, axes, zip, agents, seeds, heatmap, plots, grids");
   return root;
 }
 
 }  // namespace
+
+std::vector<StudyGrid> StudyGrids(const StudyConfig& study) {
+  if (!study.grids.empty()) return study.grids;
+  StudyGrid all;
+  all.groups = study.groups;
+  for (std::size_t i = 0; i < study.agents.size(); ++i) all.agents.push_back(i);
+  return {all};
+}
 
 const StudyAxis* StudyConfig::FindAxis(const std::string& key) const {
   for (const auto& g : groups)
@@ -239,17 +350,12 @@ StudyConfig LoadStudyConfig(const std::string& file) {
   if (!fs::is_regular_file(s.base_config))
     throw ConfigError(file, "base", "experiment config '" + s.base_config + "' does not exist",
                       "paths are relative to the study file's folder");
-  ReadSet(root, s);
-  ReadAxes(root, s);
-  ReadAgents(root, s);
-  if (root["seeds"]) {
-    try {
-      s.seeds = root["seeds"].as<std::vector<int>>();
-    } catch (const YAML::Exception&) {
-      throw ConfigError(file, "seeds", "expected a list of integers", "e.g. seeds: [0, 1, 2]");
-    }
-    if (s.seeds.empty()) throw ConfigError(file, "seeds", "expected at least one seed");
-  }
+  ReadSet(file, root, "", s.set);
+  ReadAxes(file, root, "", s.groups);
+  std::vector<std::size_t> top_agents;
+  ReadAgents(root, "", s, top_agents);
+  s.seeds = ReadSeeds(file, root, "");
+  if (root["grids"]) ReadGrids(root, s);
   ReadPlots(root, s);
   return s;
 }

@@ -1,6 +1,7 @@
 // StudyConfig: a `sumodrive study` file as read: the base experiment config, fixed overrides
 // (`set:`), the axes (config key
-// paths with lists of values; crossed, or zipped in `zip:` groups), the agents (autopilot, ppo:CKPT
+// paths with lists of values; crossed, or zipped in `zip:` groups), optional sub-grids
+// (`grids:`, each with its own set, axes, agents and seeds), the agents (autopilot, ppo:CKPT
 // or a training config, each with optional observation overrides), the episode seeds and the
 // plots of study.md. Every path is resolved when read; LoadStudyConfig throws ConfigError naming
 // the study file and the key on anything it cannot use.
@@ -43,6 +44,18 @@ struct StudyPlot {
   std::string x, metric;  // a numeric axis key path and a metric
 };
 
+// A sub-grid of a study (`grids:`): its own fixed overrides, axes, agents and seeds, on top of
+// the study's `set:`; its cells are named <grid>__<agent>__... (the top level's cells have no
+// prefix). Lets a study run costly rows (e.g. the cameras) on fewer cells than the rest.
+struct StudyGrid {
+  std::string name;                                     // "" for the study's top level
+  std::vector<std::pair<std::string, YAML::Node>> set;  // after the study's set
+  std::vector<StudyAxisGroup> groups;
+  std::vector<std::size_t> agents;  // indices into StudyConfig::agents
+  std::vector<int> seeds;           // empty: the study's
+  std::string prefix;               // its keys in the study file: "grids[i]." ("" for the top level)
+};
+
 struct StudyConfig {
   std::string file;         // the study file
   std::string name;         // `name:` or the file stem
@@ -54,10 +67,16 @@ struct StudyConfig {
   bool has_heatmap = false;
   StudyHeatmap heatmap;
   std::vector<StudyPlot> plots;
+  // The sub-grids when the file has `grids:` (empty: one grid of `groups` and every agent).
+  // With grids, `groups` is the union of their axes (values merged), for plots and study.json.
+  std::vector<StudyGrid> grids;
 
   // The axis with key path `key`, or nullptr.
   const StudyAxis* FindAxis(const std::string& key) const;
 };
+
+// The study's grids: `grids`, or the one implicit grid of `groups` and every agent.
+std::vector<StudyGrid> StudyGrids(const StudyConfig& study);
 
 // Reads and checks `file` (keys, types, empty axes, zip lengths, checkpoints, plot axes). The
 // values themselves are checked against the experiment config reader by PrepareStudyCells.

@@ -42,13 +42,13 @@ std::string SanitizeName(const std::string& text) {
 namespace {
 
 // The short name of each axis: its last key component, or the whole path when two axes share it.
-std::map<std::string, std::string> ShortNames(const StudyConfig& study) {
+std::map<std::string, std::string> ShortNames(const std::vector<StudyAxisGroup>& groups) {
   std::map<std::string, int> count;
   std::map<std::string, std::string> names;
   auto last = [](const std::string& key) { return key.substr(key.rfind('.') + 1); };
-  for (const auto& g : study.groups)
+  for (const auto& g : groups)
     for (const auto& a : g.axes) ++count[last(a.key)];
-  for (const auto& g : study.groups)
+  for (const auto& g : groups)
     for (const auto& a : g.axes) names[a.key] = count[last(a.key)] > 1 ? a.key : last(a.key);
   return names;
 }
@@ -56,20 +56,23 @@ std::map<std::string, std::string> ShortNames(const StudyConfig& study) {
 }  // namespace
 
 std::vector<StudyCell> ExpandStudy(const StudyConfig& study) {
-  const std::vector<AxisPoint> points = ExpandAxes(study.groups);
-  const std::map<std::string, std::string> short_names = ShortNames(study);
+  const std::vector<StudyGrid> grids = StudyGrids(study);
   std::vector<StudyCell> cells;
   std::map<std::string, std::size_t> seen;
-  for (std::size_t a = 0; a < study.agents.size(); ++a) {
-    for (const AxisPoint& p : points) {
-      std::string name = study.agents[a].name;
-      for (const auto& [key, value] : p) name += "__" + short_names.at(key) + "=" + AxisValueText(value);
-      name = SanitizeName(name);
-      if (seen.count(name))
-        throw ConfigError(study.file, "axes", "two cells would both be named '" + name + "'",
-                          "use values that differ in letters, digits or . _ = -");
-      seen[name] = cells.size();
-      cells.push_back({name, a, p});
+  for (std::size_t g = 0; g < grids.size(); ++g) {
+    const std::vector<AxisPoint> points = ExpandAxes(grids[g].groups);
+    const std::map<std::string, std::string> short_names = ShortNames(grids[g].groups);
+    for (std::size_t a : grids[g].agents) {
+      for (const AxisPoint& p : points) {
+        std::string name = (grids[g].name.empty() ? "" : grids[g].name + "__") + study.agents[a].name;
+        for (const auto& [key, value] : p) name += "__" + short_names.at(key) + "=" + AxisValueText(value);
+        name = SanitizeName(name);
+        if (seen.count(name))
+          throw ConfigError(study.file, "axes", "two cells would both be named '" + name + "'",
+                            "use values that differ in letters, digits or . _ = -");
+        seen[name] = cells.size();
+        cells.push_back({name, a, p, g});
+      }
     }
   }
   return cells;

@@ -89,6 +89,13 @@ cv::Mat Heatmap(const json& study, const std::string& agent, const json& h) {
   return img;
 }
 
+// Whether some cell of `agent` has both axes `x` and `y` in its point.
+bool HasPointsOn(const json& study, const json& agent, const std::string& x, const std::string& y) {
+  for (const json& c : study["cells"])
+    if (c["agent"] == agent && c["point"].contains(x) && c["point"].contains(y)) return true;
+  return false;
+}
+
 // The metric against x, one line per agent, with the value axis spanning the data.
 cv::Mat LinePlot(const json& study, const std::string& x, const std::string& metric) {
   const std::vector<double> xs = AxisValues(study, x);
@@ -119,6 +126,7 @@ cv::Mat LinePlot(const json& study, const std::string& x, const std::string& met
     std::vector<cv::Point> pts;
     for (std::size_t i = 0; i < xs.size(); ++i)
       if (std::isfinite(lines[a][i])) pts.push_back(px(xs[i], lines[a][i]));
+    if (pts.empty()) continue;  // an agent of another grid
     if (pts.size() >= 2) cv::polylines(img, pts, false, color, 2, cv::LINE_AA);
     for (const auto& p : pts) cv::circle(img, p, 4, color, -1);
     cv::putText(img, study["agents"][a]["name"].get<std::string>(),
@@ -158,6 +166,7 @@ std::vector<std::string> WriteStudyPlots(const std::string& out_dir, const json&
   std::vector<std::string> names;
   if (study["heatmap"].is_object()) {
     for (const json& a : study["agents"]) {
+      if (!HasPointsOn(study, a["name"], study["heatmap"]["x"], study["heatmap"]["y"])) continue;  // another grid
       const std::string name = SanitizeName("heatmap_" + a["name"].get<std::string>() + ".png");
       WritePng((fs::path(out_dir) / name).string(), Heatmap(study, a["name"], study["heatmap"]));
       names.push_back(name);

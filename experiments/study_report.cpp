@@ -61,12 +61,18 @@ json Axes(const StudyConfig& s) {
 }
 
 json Agents(const StudyConfig& s) {
+  std::vector<std::vector<std::string>> grids_of(s.agents.size());  // the grids each agent drives in
+  for (const StudyGrid& g : s.grids)
+    for (std::size_t i : g.agents) grids_of[i].push_back(g.name);
   json agents = json::array();
-  for (const StudyAgent& a : s.agents)
+  for (std::size_t i = 0; i < s.agents.size(); ++i) {
+    const StudyAgent& a = s.agents[i];
     agents.push_back({{"name", a.name},
                       {"agent", a.spec},
                       {"train", a.train_config},
                       {"observation", a.observation.IsMap() ? YamlToJson(a.observation) : json()}});
+    if (grids_of[i].size() == 1 && !grids_of[i][0].empty()) agents.back()["grid"] = grids_of[i][0];
+  }
   return agents;
 }
 
@@ -148,18 +154,35 @@ std::string MetricCell(const json& cell, const std::string& m) {
   return s;
 }
 
-void AgentTable(std::ostringstream& md, const json& study, const std::string& agent) {
-  const std::vector<std::string> cols = MetricColumns(study, agent);
-  md << "## " << agent << "\n\n|";
-  for (const json& a : study["axes"]) md << " " << a["key"].get<std::string>() << " |";
+// The axes `agent`'s cells vary (with grids, an agent's grid may have fewer than the study).
+std::vector<std::string> AxisColumns(const json& study, const std::string& agent) {
+  std::vector<std::string> keys;
+  for (const json& a : study["axes"]) {
+    const std::string key = a["key"];
+    for (const json& c : study["cells"])
+      if (c["agent"] == agent && c["point"].contains(key)) {
+        keys.push_back(key);
+        break;
+      }
+  }
+  return keys;
+}
+
+void AgentTable(std::ostringstream& md, const json& study, const json& agent_json) {
+  const std::string agent = agent_json["name"];
+  const std::vector<std::string> cols = MetricColumns(study, agent), axes = AxisColumns(study, agent);
+  md << "## " << agent;
+  if (agent_json.contains("grid")) md << " (grid " << agent_json["grid"].get<std::string>() << ")";
+  md << "\n\n|";
+  for (const std::string& a : axes) md << " " << a << " |";
   for (const std::string& c : cols) md << " " << c << " |";
   md << " status |\n|";
-  for (std::size_t i = 0; i < study["axes"].size() + cols.size() + 1; ++i) md << "---|";
+  for (std::size_t i = 0; i < axes.size() + cols.size() + 1; ++i) md << "---|";
   md << "\n";
   for (const json& c : study["cells"]) {
     if (c["agent"] != agent) continue;
     md << "|";
-    for (const json& a : study["axes"]) md << " " << ValueText(c["point"][a["key"].get<std::string>()]) << " |";
+    for (const std::string& a : axes) md << " " << ValueText(c["point"].value(a, json("-"))) << " |";
     for (const std::string& m : cols) md << " " << MetricCell(c, m) << " |";
     md << " " << c["status"].get<std::string>() << " |\n";
   }
@@ -176,7 +199,7 @@ std::string StudyMarkdown(const json& study, const std::vector<std::string>& ima
      << "\n- base config: " << study["base"].get<std::string>() << "\n- cells: " << p["done"] << " done, "
      << p["failed"] << " failed, of " << p["cells"]
      << "\n- scores are means over all episodes of a cell, ± the std over seeds\n\n";
-  for (const json& a : study["agents"]) AgentTable(md, study, a["name"].get<std::string>());
+  for (const json& a : study["agents"]) AgentTable(md, study, a);
   for (const std::string& img : images) md << "![" << img << "](" << img << ")\n\n";
   return md.str();
 }

@@ -61,6 +61,72 @@ TEST_F(StudyConfigTest, ZipGroupsCrossWithTheOtherAxes) {
   EXPECT_EQ(cells[5].cell.name, "autopilot__signal_mode=actuated__cycle_scale=4.0__yellow_scale=2.0");
 }
 
+// grids: each its own set, axes, agents and seeds on top of the study's set; cells prefixed.
+TEST_F(StudyConfigTest, GridsRunTheirOwnAxesAgentsAndSeedsOnTopOfTheStudysSet) {
+  const sd::StudyConfig study =
+      sd::LoadStudyConfig(Study("set: {traffic.signal_mode: scaled}\naxes:\n  traffic.yellow_scale: [1.0, 0.5]\n"
+                                "agents: [autopilot]\nseeds: [3]\n"
+                                "grids:\n  - name: cycle\n    set: {traffic.vehicles: 7}\n"
+                                "    axes: {traffic.cycle_scale: [0.5, 2.0], traffic.yellow_scale: [2.0]}\n"
+                                "    agents: [{name: slow, agent: autopilot}]\n    seeds: [5]\n"
+                                "plots: [{x: traffic.cycle_scale, metric: driving_score}]\n"));
+  ASSERT_EQ(study.grids.size(), 2u);
+  ASSERT_NE(study.FindAxis("traffic.yellow_scale"), nullptr);
+  EXPECT_EQ(study.FindAxis("traffic.yellow_scale")->values.size(), 3u);  // 1.0, 0.5 and the grid's 2.0
+  const auto cells = sd::PrepareStudyCells(study);
+  ASSERT_EQ(cells.size(), 4u);
+  EXPECT_EQ(cells[0].cell.name, "autopilot__yellow_scale=1.0");
+  EXPECT_EQ(cells[3].cell.name, "cycle__slow__cycle_scale=2.0__yellow_scale=2.0");
+  EXPECT_EQ(cells[3].cell.grid, 1u);
+  EXPECT_EQ(cells[0].config["seeds"].as<std::vector<int>>(), (std::vector<int>{3}));
+  EXPECT_NE(cells[0].config["traffic"]["vehicles"].as<int>(-1), 7);  // the grid's set stays in its grid
+  EXPECT_FALSE(cells[0].config["traffic"]["cycle_scale"]);
+  const YAML::Node t = cells[3].config["traffic"];
+  EXPECT_EQ(t["signal_mode"].as<std::string>(), "scaled");
+  EXPECT_EQ(t["vehicles"].as<int>(), 7);
+  EXPECT_DOUBLE_EQ(t["cycle_scale"].as<double>(), 2.0);
+  EXPECT_EQ(cells[3].config["seeds"].as<std::vector<int>>(), (std::vector<int>{5}));
+}
+
+TEST_F(StudyConfigTest, GridsWithoutATopLevelGridHaveOnlyTheirCells) {
+  const auto cells = sd::PrepareStudyCells(
+      sd::LoadStudyConfig(Study("grids:\n  - {name: a, axes: {traffic.cycle_scale: [1.0, 2.0]}}\n"
+                                "  - {name: b, agents: [{name: b_autopilot, agent: autopilot}]}\n")));
+  ASSERT_EQ(cells.size(), 3u);
+  EXPECT_EQ(cells[0].cell.name, "a__autopilot__cycle_scale=1.0");
+  EXPECT_EQ(cells[2].cell.name, "b__b_autopilot");
+}
+
+TEST_F(StudyConfigTest, OneAgentInTwoGridsIsOneAgentWithTheCellsOfBoth) {
+  const sd::StudyConfig study = sd::LoadStudyConfig(
+      Study("axes: {traffic.yellow_scale: [1.0]}\nagents: [autopilot]\n"
+            "grids:\n  - {name: cycle, axes: {traffic.cycle_scale: [0.5, 2.0]}, agents: [autopilot]}\n"));
+  ASSERT_EQ(study.agents.size(), 1u);
+  const auto cells = sd::ExpandStudy(study);
+  ASSERT_EQ(cells.size(), 3u);
+  EXPECT_EQ(cells[2].agent, 0u);
+  EXPECT_EQ(cells[2].name, "cycle__autopilot__cycle_scale=2.0");
+}
+
+TEST_F(StudyConfigTest, BadGridsNameTheGridAndTheKey) {
+  EXPECT_EQ(ErrorOf(Study("grids:\n  - {name: a, axis: {traffic.cycle_scale: [1.0]}}\n")).key(), "grids[0].axis");
+  EXPECT_EQ(ErrorOf(Study("grids:\n  - {axes: {traffic.cycle_scale: [1.0]}}\n")).key(), "grids[0].name");
+  EXPECT_EQ(ErrorOf(Study("grids:\n  - {name: a, axes: {traffic.cycle_scale: [fast]}}\n")).key(),
+            "grids[0].axes.traffic.cycle_scale");
+  EXPECT_EQ(ErrorOf(Study("grids:\n  - {name: a, axes: {traffic.cycle_scale: []}}\n")).key(),
+            "grids[0].axes.traffic.cycle_scale");
+  EXPECT_EQ(ErrorOf(Study("grids:\n  - {name: a, set: {traffic.signal_mode: blinking}}\n")).key(),
+            "grids[0].set.traffic.signal_mode");
+  const sd::ConfigError twice =
+      ErrorOf(Study("agents: [autopilot]\ngrids:\n  - {name: a, agents: [{name: autopilot, agent: ppo:" +
+                    std::string(SD_SOURCE_DIR) + "/experiments/models/agent_ppo.pt}]}\n"));
+  EXPECT_EQ(twice.key(), "grids[0].agents[0].name");  // one name, two agents
+  EXPECT_NE(twice.problem().find("used twice"), std::string::npos) << twice.what();
+  EXPECT_EQ(ErrorOf(Study("agents: [autopilot, autopilot]\n")).key(), "agents[1].name");
+  EXPECT_EQ(ErrorOf(Study("grids:\n  - {name: a b}\n")).key(), "grids[0].name");
+  EXPECT_EQ(ErrorOf(Study("grids: []\n")).key(), "grids");
+}
+
 TEST_F(StudyConfigTest, UnknownAxisKeyPathNamesTheFileAndTheAxis) {
   const std::string file = Study("axes:\n  traffic.yelow_scale: [1.0, 0.5]\n");
   const sd::ConfigError e = ErrorOf(file);

@@ -63,4 +63,31 @@ TEST(StudyReport, MarkdownHasOneTablePerAgentWithTheNewMetricColumn) {
   EXPECT_NE(md.find("![heatmap_expert.png](heatmap_expert.png)"), std::string::npos) << md;
 }
 
+// With grids, an agent's table has the axes its own grid varies, and says which grid it is.
+TEST(StudyReport, AGridAgentsTableHasItsOwnAxes) {
+  sd::StudyConfig study;
+  study.file = "s.yaml";
+  study.name = "s";
+  sd::StudyAxis yellow{"traffic.yellow_scale", {YAML::Load("1.0"), YAML::Load("0.5")}, "axes.traffic.yellow_scale"};
+  sd::StudyAxis lights{"cameras.lights", {YAML::Load("near_side"), YAML::Load("far_side")}, "grids[0].axes.x"};
+  study.agents = {{"autopilot", "autopilot", YAML::Node(), ""}, {"cam", "autopilot", YAML::Node(), ""}};
+  study.grids = {{"", {}, {{{yellow}, false}}, {0}, {}, ""},
+                 {"cameras", {}, {{{lights}, false}}, {1}, {}, "grids[0]."}};
+  study.groups = {{{yellow}, false}, {{lights}, false}};
+  std::vector<sd::PreparedCell> cells;
+  for (const sd::StudyCell& c : sd::ExpandStudy(study)) cells.push_back({c, YAML::Node(), YAML::Node()});
+  ASSERT_EQ(cells.size(), 4u);
+  EXPECT_EQ(cells[2].cell.name, "cameras__cam__lights=near_side");
+  const json sj = sd::StudyJson(study, cells, std::vector<sd::CellState>(cells.size()), "abc", json::object());
+  EXPECT_EQ(sj["agents"][1]["grid"], "cameras");
+  const std::string md = sd::StudyMarkdown(sj, {});
+  const std::size_t cam = md.find("## cam (grid cameras)");
+  ASSERT_NE(cam, std::string::npos) << md;
+  const std::string cam_table = md.substr(cam), top_table = md.substr(0, cam);
+  EXPECT_NE(cam_table.find("| cameras.lights | driving_score"), std::string::npos) << md;
+  EXPECT_EQ(cam_table.find("traffic.yellow_scale"), std::string::npos) << md;
+  EXPECT_NE(top_table.find("| traffic.yellow_scale | driving_score"), std::string::npos) << md;
+  EXPECT_EQ(top_table.find("cameras.lights"), std::string::npos) << md;
+}
+
 }  // namespace
