@@ -6,9 +6,8 @@
 #     and the expert (DS, red-light runs and the background's time loss against cycle scale);
 #   - cameras: head placement (cameras.lights near_side | far_side) x both towns for the expert
 #     with the camera-based stop classifier (stop_zone: predicted_binary, experiments/models/stop.pt,
-#     front camera only); cameras cost an episode ~10x, so this grid is 4 cells of one seed
-#     and two routes.
-# Three seeds, three test routes per town (the cameras grid: one seed, two routes)
+#     front camera only); cameras cost an episode ~8x, so this grid is 4 cells of two routes.
+# Three seeds, three test routes per town (the cameras grid: two)
 # (experiments/configs/traffic_lights.yaml).
 #   build/sumodrive study --config experiments/studies/traffic_lights.yaml --out runs/tl --jobs 2
 name: traffic_lights
@@ -42,7 +41,6 @@ grids:
       cameras.lights: [near_side, far_side]
     agents:
       - {name: expert_stop_predicted, agent: "ppo:../models/agent_ppo.pt", observation: {stop_zone: predicted_binary}}
-    seeds: [0]  # 2 episodes a cell: a camera episode runs slower than real time on 2 cores
 heatmap: {x: traffic.yellow_scale, y: traffic.signal_mode, metric: signals.red_runs_per_km}
 plots:
   - {x: traffic.yellow_scale, metric: driving_score}
