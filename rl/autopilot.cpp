@@ -56,6 +56,25 @@ double PathAt(const Route& route, const Polyline& crossing, double s) {
   return ProjectOntoPolyline(crossing, p).s;
 }
 
+// Whether a pedestrian at (along, across) in a crossing's frame, walking straight on at
+// (v_along, v_across) m/s, is inside the passage |along - centre| < reach, |across| < half
+// at some time within `horizon` s (the slab test of a ray against a box).
+bool WalksInto(Vec2 at, Vec2 vel, double centre, double reach, double half, double horizon) {
+  double lo = 0, hi = horizon;
+  const auto slab = [&](double x, double vx, double a, double b) {
+    if (std::abs(vx) < 1e-9) {
+      if (x <= a || x >= b) hi = -1;
+      return;
+    }
+    const double t1 = (a - x) / vx, t2 = (b - x) / vx;
+    lo = std::max(lo, std::min(t1, t2));
+    hi = std::min(hi, std::max(t1, t2));
+  };
+  slab(at.x(), vel.x(), centre - reach, centre + reach);
+  slab(at.y(), vel.y(), -half, half);
+  return lo < hi;
+}
+
 // Time (s) to drive d metres from speed v, accelerating at a (m/s^2).
 double TimeToDrive(double d, double v, double a) { return d <= 0 ? 0.0 : (std::sqrt(v * v + 2 * a * d) - v) / a; }
 
@@ -191,6 +210,24 @@ struct Autopilot::Tick {
     for (const RouteStop& stop : route.stops)
       if (stop.s >= before && stop.s <= wps[k].s) return stop.s;
     return before;
+  }
+  // m the driven path lies left of the route's centreline at route s `s` (rounded corners).
+  double PathOffset(double s) const {
+    const auto it = std::lower_bound(wps.begin(), wps.end(), s, [](const RouteWaypoint& w, double x) { return w.s < x; });
+    const int k = std::clamp(static_cast<int>(it - wps.begin()), 0, n - 1);
+    const RouteWaypoint& c = route.waypoints[std::min<std::size_t>(k, route.waypoints.size() - 1)];
+    return (wps[k].position - c.position).dot(Vec2(-std::sin(c.yaw), std::cos(c.yaw)));
+  }
+  // m/s: the lowest speed the lane limits and the curvature allow from the front to route s `s`.
+  double SlowestTo(double s) const {
+    double slowest = config.max_speed;
+    for (int k = front_k; k < n && wps[k].s <= s; ++k) {
+      slowest = std::min(slowest, wps[k].speed_limit * config.speed_factor);
+      if (k < 2 || k + 2 >= n) continue;
+      const double kappa = std::abs(WrapAngle(wps[k + 2].yaw - wps[k - 2].yaw)) / 4.0;
+      if (kappa > 1e-3) slowest = std::min(slowest, std::sqrt(config.max_lateral_accel / kappa));
+    }
+    return slowest;
   }
   void LimitBy(double v_allowed, const char* why) {
     if (v_allowed < vmax) {
@@ -340,7 +377,10 @@ void Autopilot::LimitToCrossings(Tick& t) const {
   t.ForEachCrossingAhead([&](const RouteCrossing& c) {
     const bool at_entry = t.junction_in >= 0 && t.junction_in - t.front_s < 15.0 && c.s_in <= t.junction_out + 3.0;
     const CrossingUse use = Pedestrians(c, t, at_entry ? config_.kerb_watch : 1.0);
-    if (use == CrossingUse::On || (use == CrossingUse::Nearing && !t.in_junction))
+    // Inside, a pedestrian about to step on holds the ego only while it can still stop
+    // comfortably before the crossing.
+    const bool early = t.v * t.v / (2 * config_.comfort_decel) < c.s_in - 2.0 - config_.stop_margin - t.front_s;
+    if (use == CrossingUse::On || (use == CrossingUse::Nearing && (!t.in_junction || early)))
       t.YieldBefore(c.s_in, 2.0, "crossing", use != CrossingUse::On);
   });
 }
@@ -348,16 +388,24 @@ void Autopilot::LimitToCrossings(Tick& t) const {
 Autopilot::CrossingUse Autopilot::Pedestrians(const RouteCrossing& c, const Tick& t, double kerb) const {
   const double len = (c.b - c.a).norm();
   if (len < 1e-6) return CrossingUse::None;
-  const Vec2 u = (c.b - c.a) / len;
+  const Vec2 u = (c.b - c.a) / len, across_dir(-u.y(), u.x());
   // The ego's passage: its width and a metre each side, around where the route crosses.
   const double reach = 0.5 * t.ego.width + 1.0;
-  // Time until the ego's rear has left the crossing, accelerating at 2 m/s^2, plus half a second.
-  const double t_clear = TimeToDrive(c.foot_out + t.ego.length - t.front_s, t.v, 2.0) + 0.5;
+  // Time until the ego's rear has left the crossing, accelerating at 2 m/s^2 but no faster
+  // than the bends on the way allow (a right turn onto the crossing), plus half a second.
+  const double clear_s = c.foot_out + t.ego.length;
+  const double t_clear =
+      std::max(TimeToDrive(clear_s - t.front_s, t.v, 2.0), (clear_s - t.front_s) / std::max(1.0, t.SlowestTo(clear_s))) +
+      0.5;
   CrossingUse use = CrossingUse::None;
   for (const Actor& a : t.world.actors) {
     if (a.kind != ActorKind::Pedestrian || (a.center - c.a).norm() > len + 40.0) continue;
-    const Vec2 rel = a.center - c.a;
-    const double along = rel.dot(u), across = std::abs(u.x() * rel.y() - u.y() * rel.x());
+    const Vec2 rel = a.center - c.a, vel = Vec2(std::cos(a.yaw), std::sin(a.yaw)) * a.speed;
+    const Vec2 at(rel.dot(u), rel.dot(across_dir));  // along the crossing, across it
+    const double along = at.x(), across = std::abs(at.y());
+    // Walking straight into the passage before the ego has cleared it (along a kerb, say).
+    if (a.speed > 0.2 && WalksInto(at, Vec2(vel.dot(u), vel.dot(across_dir)), c.path_at, reach, c.half_width, t_clear))
+      use = CrossingUse::Nearing;
     if (across > c.half_width + kerb || along < -kerb || along > len + kerb) continue;
     const double gap = std::abs(along - c.path_at) - reach;  // m along the crossing to the passage
     if (gap <= 0) {
@@ -365,7 +413,7 @@ Autopilot::CrossingUse Autopilot::Pedestrians(const RouteCrossing& c, const Tick
       if (a.speed > 0.05) use = CrossingUse::Nearing;  // stepping off the kerb where the ego passes
       continue;
     }
-    const double v_along = a.speed * (std::cos(a.yaw) * u.x() + std::sin(a.yaw) * u.y());
+    const double v_along = vel.dot(u);
     const bool towards = (c.path_at - along) * v_along > 0;
     if (towards && gap / std::abs(v_along) < t_clear) use = CrossingUse::Nearing;
   }
@@ -424,7 +472,7 @@ bool Autopilot::InPathAhead(Tick& t, const Actor& a, const Polyline& path, doubl
   // Standing pedestrians beside the path (kerbs, corners) are passed closely.
   const double corridor = Corridor(t, a);
   if (!(pr.distance() < corridor && ahead > 0 && pr.s > 1e-3 && pr.s < path_length - 1e-3)) return false;
-  if (ped && a.speed < 0.2 && PassBeside(t, pr.lateral)) return false;
+  if (ped && a.speed < 0.2 && PassBeside(t, pr.lateral, t.PathOffset(t.ego_s + ahead))) return false;
   const double gap = ahead - t.half - a_half;
   const double lead_v = (!ped && yaw_diff < 0.8) ? a.speed : 0.0;
   const double desired = config_.min_gap + t.v * config_.time_gap;
@@ -440,14 +488,17 @@ bool Autopilot::InPathAhead(Tick& t, const Actor& a, const Polyline& path, doubl
 }
 
 // A standing pedestrian `lateral` m beside the path (+ = left) is passed when the ego keeps
-// config.pass_margin to it, shifting its line by at most config.max_nudge to the other side
-// (a shift the other way, for another pedestrian, makes it an obstacle).
-bool Autopilot::PassBeside(Tick& t, double lateral) const {
+// config.pass_margin to it, shifting its line by at most config.max_nudge from the lane's
+// centre to the other side (`path_offset`: where a rounded corner has moved the path from the
+// centre, + = left; moving back is free). A shift the other way, for another pedestrian,
+// makes it an obstacle.
+bool Autopilot::PassBeside(Tick& t, double lateral, double path_offset) const {
   const double need = 0.5 * t.ego.width + 0.25 + config_.pass_margin;  // 0.25: a pedestrian's half size
   const double deficit = need - std::abs(lateral);
   if (deficit <= 0) return true;
-  if (deficit > config_.max_nudge || std::abs(lateral) < 0.5 * t.ego.width) return false;
   const double shift = lateral > 0 ? -deficit : deficit;
+  const double back_to_centre = std::max(0.0, shift > 0 ? -path_offset : path_offset);
+  if (deficit > config_.max_nudge + back_to_centre || std::abs(lateral) < 0.5 * t.ego.width) return false;
   if (t.nudge * shift < 0) return false;
   if (std::abs(shift) > std::abs(t.nudge)) t.nudge = shift;
   return true;

@@ -65,7 +65,7 @@ class Autopilot final : public Agent {
   bool InPathAhead(Tick& t, const Actor& a, const Polyline& path, double path_length) const;
   void YieldToPredicted(Tick& t, const Actor& a, const Polyline& path, double path_length) const;
   double Corridor(const Tick& t, const Actor& a) const;
-  bool PassBeside(Tick& t, double lateral) const;
+  bool PassBeside(Tick& t, double lateral, double path_offset) const;
   bool BlocksPath(Tick& t, const Actor& a) const;
   void KeepZonesClear(Tick& t) const;
   double SpeedControl(double target, double v) const;

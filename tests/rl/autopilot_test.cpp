@@ -61,6 +61,35 @@ TEST(Autopilot, AtRoachDensityHitsNoPedestrianAndKeepsOffCrossings) {
   EXPECT_LT(standing, 50) << "ticks stopped on a crossing";
 }
 
+// town01_test_02 with seed 1: a pedestrian stands on the corner of its second right turn,
+// 1.0 m beside the rounded path (1.2 m beside the lane's centre). Held at the line for it,
+// the autopilot stood through every green until the episode ended blocked at 281 s; moving
+// its line back towards the centre it passes.
+TEST(Autopilot, PassesAPedestrianStandingOnTheCornerOfARoundedRightTurn) {
+  EnvConfig c = DenseTown01();
+  c.traffic.backend = "libsumo";
+  DrivingEnv env(c);
+  const Route route = BuildRoute(env.map(), {"D2D3", "D3C3", "C3C2", "C2B2", "B2A2", "A2A3"}, "town01_test_02");
+  const Drive d = DriveOnce(env, route, 1);
+  EXPECT_EQ(d.end, EpisodeEnd::Completed);
+  EXPECT_EQ(d.pedestrian_collisions, 0);
+}
+
+// town03_test_01 with seed 1: at its first right turn a pedestrian walks along the kerb of the
+// exit towards the corner the ego passes 0.7 m from. Watched only once within a metre or
+// 3.5 m of the crossing, it reached the ego's side after the ego had slowed for the bend, and
+// walked into it as it stood on the crossing (at 19 s).
+TEST(Autopilot, YieldsToAPedestrianWalkingAlongTheKerbIntoItsTurn) {
+  EnvConfig c = DenseTown01();
+  c.net_file = std::string(SD_SOURCE_DIR) + "/networks/town03/town03.net.xml";
+  c.traffic.backend = "libsumo";
+  DrivingEnv env(c);
+  const Route route = BuildRoute(env.map(), {"D2D3", "D3E3", "E3E2", "E2D2"}, "town03_test_01");
+  const Drive d = DriveOnce(env, route, 1);
+  EXPECT_EQ(d.pedestrian_collisions, 0);
+  EXPECT_EQ(d.end, EpisodeEnd::Completed);
+}
+
 TEST(Autopilot, StopsAtRedLightsAndRunsNone) {
   DrivingEnv env(test::Town01Config());
   const Route route = BuildRoute(env.map(), test::kTown01Loop, "r");

@@ -6,6 +6,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include "core/infraction.hpp"
 #include "rl/observation.hpp"
 
 namespace sd::py_bind {
@@ -21,5 +22,21 @@ pybind11::array BevView(const Observation& obs, pybind11::handle owner);
 pybind11::array MeasurementsView(const Observation& obs, pybind11::handle owner);
 // (cameras, height, width, 3) uint8 RGB; shape (0, 0, 0, 3) when the cameras are off.
 pybind11::array CamerasView(const Observation& obs, pybind11::handle owner);
+
+// One event as the dict `info["events"]` holds: type, t (s), x/y (m, map frame), actor,
+// value, ego_speed (m/s), on_crossing. E: core's Event or the workers' WorkerEvent.
+template <class E>
+pybind11::dict EventDict(const E& e) {
+  pybind11::dict d;
+  d["type"] = EventName(static_cast<EventType>(e.type));
+  d["t"] = e.t;
+  d["x"] = e.x;
+  d["y"] = e.y;
+  d["actor"] = e.actor;
+  d["value"] = e.value;
+  d["ego_speed"] = e.ego_speed;
+  d["on_crossing"] = static_cast<bool>(e.on_crossing);
+  return d;
+}
 
 }  // namespace sd::py_bind

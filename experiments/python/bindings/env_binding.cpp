@@ -21,19 +21,6 @@ namespace {
 
 using sd::python::PyEnv;
 
-py::dict EventToDict(const Event& e) {
-  py::dict d;
-  d["type"] = EventName(e.type);
-  d["t"] = e.t;
-  d["x"] = e.x;
-  d["y"] = e.y;
-  d["actor"] = e.actor;
-  d["value"] = e.value;
-  d["ego_speed"] = e.ego_speed;
-  d["on_crossing"] = e.on_crossing;
-  return d;
-}
-
 py::dict ScoreToDict(const RouteScore& s) {
   py::dict d;
   d["driving_score"] = s.driving_score;
@@ -47,7 +34,7 @@ py::dict ScoreToDict(const RouteScore& s) {
 py::dict StepInfo(PyEnv& e, const StepResult& r) {
   py::dict info;
   py::list events;
-  for (const Event& ev : r.info.events) events.append(EventToDict(ev));
+  for (const Event& ev : r.info.events) events.append(EventDict(ev));
   info["events"] = events;
   info["route_completion"] = r.info.route_completion;
   info["affected_by_red_light"] = r.info.affected_by_red_light;

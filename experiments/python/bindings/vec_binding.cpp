@@ -65,17 +65,7 @@ py::list StepEvents(const PyVecEnv& v) {
     const WorkerSlot& s = v.slot(i);
     py::list events;
     for (int k = 0; k < s.num_events && k < kMaxWorkerEvents; ++k) {
-      const WorkerEvent& e = s.events[k];
-      py::dict d;
-      d["type"] = EventName(static_cast<EventType>(e.type));
-      d["t"] = e.t;
-      d["x"] = e.x;
-      d["y"] = e.y;
-      d["actor"] = e.actor;
-      d["value"] = e.value;
-      d["ego_speed"] = e.ego_speed;
-      d["on_crossing"] = e.on_crossing != 0;
-      events.append(d);
+      events.append(EventDict(s.events[k]));
     }
     all.append(events);
   }
