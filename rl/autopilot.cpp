@@ -213,7 +213,8 @@ struct Autopilot::Tick {
   }
   // m the driven path lies left of the route's centreline at route s `s` (rounded corners).
   double PathOffset(double s) const {
-    const auto it = std::lower_bound(wps.begin(), wps.end(), s, [](const RouteWaypoint& w, double x) { return w.s < x; });
+    const auto it =
+        std::lower_bound(wps.begin(), wps.end(), s, [](const RouteWaypoint& w, double x) { return w.s < x; });
     const int k = std::clamp(static_cast<int>(it - wps.begin()), 0, n - 1);
     const RouteWaypoint& c = route.waypoints[std::min<std::size_t>(k, route.waypoints.size() - 1)];
     return (wps[k].position - c.position).dot(Vec2(-std::sin(c.yaw), std::cos(c.yaw)));
@@ -394,9 +395,9 @@ Autopilot::CrossingUse Autopilot::Pedestrians(const RouteCrossing& c, const Tick
   // Time until the ego's rear has left the crossing, accelerating at 2 m/s^2 but no faster
   // than the bends on the way allow (a right turn onto the crossing), plus half a second.
   const double clear_s = c.foot_out + t.ego.length;
-  const double t_clear =
-      std::max(TimeToDrive(clear_s - t.front_s, t.v, 2.0), (clear_s - t.front_s) / std::max(1.0, t.SlowestTo(clear_s))) +
-      0.5;
+  const double t_clear = std::max(TimeToDrive(clear_s - t.front_s, t.v, 2.0),
+                                  (clear_s - t.front_s) / std::max(1.0, t.SlowestTo(clear_s))) +
+                         0.5;
   CrossingUse use = CrossingUse::None;
   for (const Actor& a : t.world.actors) {
     if (a.kind != ActorKind::Pedestrian || (a.center - c.a).norm() > len + 40.0) continue;
