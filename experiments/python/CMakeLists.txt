@@ -23,7 +23,7 @@ list(REMOVE_ITEM SD_PY_BINDINGS ${CMAKE_CURRENT_SOURCE_DIR}/bindings/env_worker_
 # The config reading of experiments/ that the module uses, compiled into it (the rest of
 # sd_experiments, the program's commands, stays out).
 set(SD_PY_EXPERIMENTS experiment_config route_set yaml_reader yaml_json camera_config_reader data_dir
-    run_fingerprint expect_check)
+    run_fingerprint expect_check scenario_config network_fixes)
 list(TRANSFORM SD_PY_EXPERIMENTS PREPEND ${SD_ROOT}/experiments/)
 list(TRANSFORM SD_PY_EXPERIMENTS APPEND .cpp)
 pybind11_add_module(sd_python_core MODULE ${SD_PY_BINDINGS} ${SD_PY_EXPERIMENTS})
