@@ -454,21 +454,22 @@ TEST(Cli, SetupErrorLeavesNoOutFolder) {
   EXPECT_FALSE(fs::exists(d / "out"));
 }
 
-// A network SUMO 1.15 refuses (a vehicle class it does not know) is bad input: exit 2 naming
-// the file, before the --out folder exists.
+// A network SUMO 1.15 refuses (a lane speed that is not a number; the classes it does not know
+// are caught before SUMO sees the net, network_fixes_test) is bad input: exit 2 naming the
+// file, before the --out folder exists.
 TEST(Cli, NetworkSumoRefusesExitsTwoNamingIt) {
   const fs::path d = UniqueTempDir("sumo_refuses");
   std::ifstream in(kSource + "/networks/town01/town01.net.xml");
   std::string net((std::istreambuf_iterator<char>(in)), {});
-  const std::size_t at = net.find("disallow=\"");
+  const std::size_t at = net.find(" speed=\"");
   ASSERT_NE(at, std::string::npos);
-  net.insert(at + 10, "scooter ");  // a class newer than SUMO 1.15
-  Write(d / "new_classes.net.xml", net);
-  const fs::path cfg = Write(d / "c.yaml", "network: new_classes.net.xml\nrandom_routes: {count: 1}\n");
+  net.replace(at, net.find('"', at + 8) + 1 - at, " speed=\"fast\"");
+  Write(d / "bad_speed.net.xml", net);
+  const fs::path cfg = Write(d / "c.yaml", "network: bad_speed.net.xml\nrandom_routes: {count: 1}\n");
   const RunResult r = Sumodrive("batch --config " + cfg.string() + " --out " + (d / "out").string());
   EXPECT_EQ(r.status, 2) << r.output;
-  EXPECT_NE(r.output.find("new_classes.net.xml: 'network': SUMO could not load it"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("Unknown vehicle class 'scooter'"), std::string::npos) << r.output;  // SUMO's reason
+  EXPECT_NE(r.output.find("bad_speed.net.xml: 'network': SUMO could not load it"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("Invalid Number Format (double) fast"), std::string::npos) << r.output;  // SUMO's reason
   EXPECT_FALSE(fs::exists(d / "out"));
 }
 

@@ -14,14 +14,17 @@ using namespace sd_test;
 using nlohmann::json;
 
 // One cell per entry of `vehicles` (traffic.vehicles, e.g. "2, 4, 6") of the autopilot on one
-// 150-300 m town01 route: ~1 s of driving a cell.
-fs::path TinyStudy(const fs::path& dir, const std::string& vehicles = "2, 4, 6") {
+// town01 route of `route_m` (min, max length; 150-300 m: ~1 s of driving an episode), one
+// episode per entry of `seeds`.
+fs::path TinyStudy(const fs::path& dir, const std::string& vehicles = "2, 4, 6",
+                   const std::string& route_m = "min_length: 150, max_length: 300", const std::string& seeds = "0") {
   Write(dir / "tiny.yaml", "scenario:\n  network: " + std::string(SD_SOURCE_DIR) +
-                               "/networks/town01/town01.net.xml\n  random_routes: {count: 1, min_length: 150, "
-                               "max_length: 300, seed: 3}\ntraffic:\n  vehicles: 5\n  pedestrians: 5\nseeds: [0]\n");
+                               "/networks/town01/town01.net.xml\n  random_routes: {count: 1, " + route_m +
+                               ", seed: 3}\ntraffic:\n  vehicles: 5\n  pedestrians: 5\nseeds: [0]\n");
   return Write(dir / "study.yaml", "name: mpi_tiny\nbase: tiny.yaml\naxes:\n  traffic.vehicles: [" + vehicles +
                                        "]\nagents:\n  - autopilot\n"
-                                       "seeds: [0]\n");
+                                       "seeds: [" +
+                                       seeds + "]\n");
 }
 
 // study.json without what differs between two runs of the same cells.
@@ -111,7 +114,10 @@ TEST(MpiStudy, KilledRankEndsTheJobAndOneProcessResumeRunsEachCellOnce) {
 TEST(MpiStudy, TheLockHoldsAndSigintToMpirunStopsTheCellsOfEveryRank) {
   if (const std::string why = MpiMissing(); !why.empty()) GTEST_SKIP() << why;
   const fs::path d = TempDir("mpi_study_sigint");
-  const fs::path study = TinyStudy(d), out = d / "out";
+  // Ten 800-1500 m episodes a cell: the cells must outlast the second study's start and lock
+  // check (one short episode did not, on a quiet machine).
+  const fs::path study = TinyStudy(d, "2, 4, 6", "min_length: 800, max_length: 1500", "0, 1, 2, 3, 4, 5, 6, 7, 8, 9");
+  const fs::path out = d / "out";
   const RunResult r =
       Shell("(" + MpirunLine(2, StudyArgs(study, out)) + " & m=$!; n=0; while [ \"$(ls " + (out / "cells").string() +
             " 2>/dev/null | wc -l)\" -lt 2 ] && [ $n -lt 600 ]; do sleep 0.05; n=$((n+1)); done; " +
@@ -126,7 +132,7 @@ TEST(MpiStudy, TheLockHoldsAndSigintToMpirunStopsTheCellsOfEveryRank) {
   int interrupted = 0;
   for (const json& c : s["cells"]) {
     EXPECT_NE(c["status"], "running") << c.dump();
-    EXPECT_NE(c["status"], "done") << c.dump();  // stopped within the first cells' ~1 s of driving
+    EXPECT_NE(c["status"], "done") << c.dump();  // stopped within the first cells' driving
     if (c["status"] == "interrupted") {
       ++interrupted;
       EXPECT_EQ(c["exit"], 143) << c.dump();  // its batch ran to the signal and stopped cleanly
