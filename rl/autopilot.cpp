@@ -222,13 +222,17 @@ struct Autopilot::Tick {
   // m/s: the lowest speed the lane limits and the curvature allow from the front to route s `s`.
   double SlowestTo(double s) const {
     double slowest = config.max_speed;
-    for (int k = front_k; k < n && wps[k].s <= s; ++k) {
-      slowest = std::min(slowest, wps[k].speed_limit * config.speed_factor);
-      if (k < 2 || k + 2 >= n) continue;
-      const double kappa = std::abs(WrapAngle(wps[k + 2].yaw - wps[k - 2].yaw)) / 4.0;
-      if (kappa > 1e-3) slowest = std::min(slowest, std::sqrt(config.max_lateral_accel / kappa));
-    }
+    for (int k = front_k; k < n && wps[k].s <= s; ++k) slowest = std::min(slowest, LimitAt(k));
     return slowest;
+  }
+  // m/s at waypoint k: its lane's limit and the curvature (heading change over 4 m) allow.
+  double LimitAt(int k) const {
+    double limit = wps[k].speed_limit * config.speed_factor;
+    if (k > 1 && k + 2 < n) {
+      const double kappa = std::abs(WrapAngle(wps[k + 2].yaw - wps[k - 2].yaw)) / 4.0;
+      if (kappa > 1e-3) limit = std::min(limit, std::sqrt(config.max_lateral_accel / kappa));
+    }
+    return limit;
   }
   void LimitBy(double v_allowed, const char* why) {
     if (v_allowed < vmax) {
@@ -341,12 +345,7 @@ void Autopilot::LimitToRoad(Tick& t) const {
   const double horizon = std::max(20.0, t.v * t.v / (2 * config_.comfort_decel) + 15.0);
   for (int k = t.idx; k < t.n && t.wps[k].s - t.ego_s < horizon; ++k) {
     const double d = std::max(0.0, t.wps[k].s - t.ego_s - 2.0);
-    double limit = t.wps[k].speed_limit * config_.speed_factor;
-    if (k > 1 && k + 2 < t.n) {  // curvature from the heading change over 4 m
-      const double dyaw = std::abs(WrapAngle(t.wps[k + 2].yaw - t.wps[k - 2].yaw));
-      const double kappa = dyaw / 4.0;
-      if (kappa > 1e-3) limit = std::min(limit, std::sqrt(config_.max_lateral_accel / kappa));
-    }
+    const double limit = t.LimitAt(k);
     t.LimitBy(std::sqrt(limit * limit + 2 * config_.comfort_decel * d), "speed_limit");
   }
 }
