@@ -254,6 +254,22 @@ void ReadRoutes(YamlReader& y, RouteSource& r, const std::string& section) {
     throw ConfigError(y.file(), pre + "random_routes.max_length", "expected min_length <= max_length (m)");
 }
 
+// ppo.towns: names or paths, each resolved like `network`; not with a .sumocfg background.
+void ReadTrainTowns(YamlReader& y, ExperimentConfig& c) {
+  std::vector<std::string> towns;
+  if (!y.Read("ppo.towns", towns)) return;
+  if (towns.empty())
+    throw ConfigError(y.file(), "ppo.towns", "expected at least one town", "e.g. ppo.towns: [town01, town02, town03]");
+  if (!c.sumocfg.empty())
+    throw ConfigError(y.file(), "ppo.towns", "a .sumocfg scenario has one net; training towns cannot replace it",
+                      "drop ppo.towns or scenario.sumocfg");
+  for (const std::string& t : towns) try {
+      c.train_towns.push_back(ResolveNetwork(t, y.dir(), y.file()));
+    } catch (const ConfigError& e) {
+      throw ConfigError(y.file(), "ppo.towns", e.problem(), e.hint());
+    }
+}
+
 void ReadPpo(YamlReader& y, ExperimentConfig& c) {
   PpoConfig& p = c.ppo;
   ReadNumbers(y, "ppo",
@@ -297,6 +313,7 @@ void ReadPpo(YamlReader& y, ExperimentConfig& c) {
   ReadRange(y, "ppo.pedestrians", p.pedestrians);
   ReadRange(y, "ppo.start_offset", p.start_offset);
   y.Read("ppo.device", c.device);
+  ReadTrainTowns(y, c);
   y.Read("ppo.eval.routes", c.train_eval.split);
   ReadInt(y, "ppo.eval.limit", c.train_eval.limit, 1, kMaxRoutes, "routes");
   if (y.Read("ppo.eval.seeds", c.train_eval.seeds)) CheckSeeds(y.file(), "ppo.eval.seeds", c.train_eval.seeds);

@@ -60,6 +60,9 @@ struct ExperimentConfig {
   PpoConfig ppo;                            // `ppo:` (sumodrive train)
   TrainEvalConfig train_eval;               // `ppo.eval:`
   std::string device = "cpu";               // `ppo.device`: cpu | cuda
+  // `ppo.towns`: the training workers' nets (resolved .net.xml paths); worker i drives
+  // towns[i mod N], as ROACH gives each env its own town. Empty: every worker drives `network`.
+  std::vector<std::string> train_towns;
   // What network_fixes patched (experiments/network_fixes.hpp): the net as given (network then
   // names the patched copy) and one line per change; empty when the net needed none.
   struct NetworkFixes {

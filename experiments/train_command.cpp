@@ -79,6 +79,15 @@ std::string SelfExe() {
   return p.string();
 }
 
+// The nets the workers drive, by file stem (worker i: entry i mod N).
+nlohmann::json TownNames(const ExperimentConfig& config) {
+  nlohmann::json names = nlohmann::json::array();
+  for (const std::string& t :
+       config.train_towns.empty() ? std::vector<std::string>{config.network} : config.train_towns)
+    names.push_back(fs::path(t).stem().stem().string());
+  return names;
+}
+
 }  // namespace
 
 int RunTrain(const TrainOptions& opt) {
@@ -123,10 +132,13 @@ int RunTrain(const TrainOptions& opt) {
   s.quiet = opt.quiet;
   s.num_routes = static_cast<int>(train_routes.size());
   s.predictors = MakePredictorServer(TrainingEnvConfig(config));  // the workers' predictors, batched here
-  s.worker_argv = {SelfExe(), "ppo-worker", "--config", fs::absolute(opt.config_file).string()};
+  s.worker_argv = {SelfExe(),  "ppo-worker",
+                   "--config", fs::absolute(opt.config_file).string(),
+                   "--routes", std::to_string(s.num_routes)};
   s.meta = {{"observation", ObservationMeta(config.env)},
             {"config", {{"file", fs::absolute(opt.config_file).string()}, {"name", config.name}}},
-            {"training_routes", static_cast<int>(train_routes.size())}};
+            {"training_routes", static_cast<int>(train_routes.size())},
+            {"towns", TownNames(config)}};
   if (!eval_routes.empty())
     s.evaluate = [&](RoachPolicy& policy) {
       LivePolicyAgent agent(policy);
@@ -148,9 +160,9 @@ int RunTrain(const TrainOptions& opt) {
     };
   s.after_update = [](const std::string& dir) { PlotTrainingCurves(dir); };
   if (!opt.quiet)
-    std::fprintf(stderr, "sumodrive train: %s, %d training routes, %d eval routes, %d workers, %s, %s\n",
-                 config.name.c_str(), s.num_routes, static_cast<int>(eval_routes.size()), s.ppo.n_envs,
-                 s.shape.Describe().c_str(), device.str().c_str());
+    std::fprintf(stderr, "sumodrive train: %s, towns %s, %d training routes, %d eval routes, %d workers, %s, %s\n",
+                 config.name.c_str(), TownNames(config).dump().c_str(), s.num_routes,
+                 static_cast<int>(eval_routes.size()), s.ppo.n_envs, s.shape.Describe().c_str(), device.str().c_str());
   std::optional<DdppoRank> ddppo;  // under mpirun -np N > 1 (experiments/mpi_train.hpp)
   if (MpiWorld::Get().distributed()) ddppo.emplace(MpiWorld::Get(), &s);
   const int status = TrainPpo(s);
@@ -164,11 +176,30 @@ int RunExportPolicy(const std::string& in, const std::string& out) {
   return 0;
 }
 
+ExperimentConfig WorkerTownConfig(ExperimentConfig config, int slot) {
+  if (config.train_towns.empty()) return config;
+  config.network = config.train_towns[static_cast<std::size_t>(slot) % config.train_towns.size()];
+  config.env.net_file = config.network;
+  return config;
+}
+
+std::vector<Route> CycleRoutes(const std::vector<Route>& routes, int count) {
+  std::vector<Route> out;
+  if (routes.empty()) return out;
+  for (int k = 0; k < count; ++k) out.push_back(routes[static_cast<std::size_t>(k) % routes.size()]);
+  return out;
+}
+
 int RunPpoWorker(const WorkerOptions& opt) {
-  const ExperimentConfig config = LoadExperimentConfig(opt.config_file);
+  const ExperimentConfig config = WorkerTownConfig(LoadExperimentConfig(opt.config_file), opt.slot);
   const EnvConfig env = TrainingEnvConfig(config);
   return RunEnvWorker(
-      env, [&](TrafficSim& sim) { return TrainingRoutes(config, sim); }, opt.control_fd, opt.shm_fd);
+      env,
+      [&](TrafficSim& sim) {
+        const std::vector<Route> own = TrainingRoutes(config, sim);
+        return opt.routes > 0 ? CycleRoutes(own, opt.routes) : own;
+      },
+      opt.control_fd, opt.shm_fd);
 }
 
 void AddTrainCommand(CLI::App& app, int* exit_status) {
@@ -210,6 +241,7 @@ void AddPpoWorkerCommand(CLI::App& app, int* exit_status) {
   wk->add_option("--control-fd", worker->control_fd)->required();
   wk->add_option("--shm-fd", worker->shm_fd)->required();
   wk->add_option("--slot", worker->slot);
+  wk->add_option("--routes", worker->routes);
   wk->callback([worker, exit_status] { *exit_status = RunPpoWorker(*worker); });
 }
 

@@ -32,8 +32,14 @@ int RunExportPolicy(const std::string& in, const std::string& out);
 struct WorkerOptions {
   std::string config_file;
   int control_fd = -1, shm_fd = -1, slot = 0;
+  int routes = 0;  // the learner's route count: the worker's own routes, cycled to this many (0: as planned)
 };
 int RunPpoWorker(const WorkerOptions& options);
+// The config a training worker in `slot` runs: with `ppo.towns`, its net is towns[slot mod N].
+ExperimentConfig WorkerTownConfig(ExperimentConfig config, int slot);
+// `routes` repeated in order up to `count` (the learner draws an index below its own count;
+// another town's worker may have planned more or fewer). Empty when `routes` is.
+std::vector<Route> CycleRoutes(const std::vector<Route>& routes, int count);
 
 // Add `train`, `export-policy` and the internal `ppo-worker` (hidden from --help) to `app`.
 // When the command line names one, it runs after parsing and stores its exit status in

@@ -115,6 +115,26 @@ TEST(ExperimentConfig, BadValuesAreNamed) {
   EXPECT_EQ(error_of("network: town01\nexpect: {episode: {crashes: {max: 0}}}\n"), "expect.episode.crashes");
 }
 
+// ppo.towns: each name resolves like `network`; an empty list, an unknown town and a .sumocfg
+// background are refused under the key.
+TEST(ExperimentConfig, TrainingTownsResolveAndBadOnesAreNamed) {
+  const ExperimentConfig c =
+      LoadExperimentConfig(WriteConfig("towns.yaml", "network: town01\nppo: {towns: [town02, town03]}\n").string());
+  ASSERT_EQ(c.train_towns.size(), 2u);
+  EXPECT_EQ(fs::path(c.train_towns[0]).filename(), "town02.net.xml");
+  EXPECT_EQ(fs::path(c.train_towns[1]).filename(), "town03.net.xml");
+  EXPECT_TRUE(fs::exists(c.train_towns[1]));
+  EXPECT_TRUE(LoadExperimentConfig(WriteConfig("one.yaml", "network: town01\n").string()).train_towns.empty());
+  for (const char* bad : {"ppo: {towns: []}\n", "ppo: {towns: [town09]}\n"}) {
+    try {
+      LoadExperimentConfig(WriteConfig("bad_towns.yaml", std::string("network: town01\n") + bad).string());
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key(), "ppo.towns") << bad;
+    }
+  }
+}
+
 // Channel keys and sources are checked against the one table, with the file and key named.
 TEST(ExperimentConfig, ObservationSourcesAreCheckedWhereTheyAreRead) {
   auto message_of = [](const std::string& text) {

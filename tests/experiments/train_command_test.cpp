@@ -1,8 +1,13 @@
 // The flags of `sumodrive train` that are checked before training starts.
+#include "experiments/train_command.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli_run.hpp"
 #include "temp_folder.hpp"
@@ -47,6 +52,41 @@ TEST(TrainCommand, TimeBudgetExitsZeroAndSigtermExits143WithTheCheckpoint) {
                      "done; kill -TERM $p; wait $p; echo status=$?)");
   EXPECT_NE(r.output.find("status=143"), std::string::npos) << r.output;
   EXPECT_TRUE(std::filesystem::exists(run + "/last.pt")) << r.output;
+}
+
+// With ppo.towns, worker i drives towns[i mod N], and its own routes are cycled to the
+// learner's count (the learner draws route indices below its own town's count).
+TEST(TrainCommand, WorkersDriveTheirTownWithTheLearnersRouteCount) {
+  sd::ExperimentConfig c;
+  c.network = "town01.net.xml";
+  EXPECT_EQ(sd::WorkerTownConfig(c, 3).network, "town01.net.xml");  // no towns: the config's net
+  c.train_towns = {"a.net.xml", "b.net.xml"};
+  EXPECT_EQ(sd::WorkerTownConfig(c, 0).network, "a.net.xml");
+  EXPECT_EQ(sd::WorkerTownConfig(c, 1).env.net_file, "b.net.xml");
+  EXPECT_EQ(sd::WorkerTownConfig(c, 2).network, "a.net.xml");
+  std::vector<sd::Route> own(3);
+  for (int k = 0; k < 3; ++k) own[static_cast<std::size_t>(k)].edges = {"e" + std::to_string(k)};
+  const std::vector<sd::Route> cycled = sd::CycleRoutes(own, 5);
+  ASSERT_EQ(cycled.size(), 5u);
+  EXPECT_EQ(cycled[3].edges, own[0].edges);
+  EXPECT_EQ(cycled[4].edges, own[1].edges);
+  EXPECT_EQ(sd::CycleRoutes(own, 2).size(), 2u);
+  EXPECT_TRUE(sd::CycleRoutes({}, 4).empty());
+}
+
+// A run whose workers drive two other towns than the learner's trains an update.
+TEST(TrainCommand, TrainingTownsOtherThanTheLearnersTrain) {
+  sd_test::TempFolder d("train_towns");
+  std::ifstream in(kTiny);
+  std::stringstream text;
+  text << in.rdbuf() << "  towns: [town02, town03]\n";
+  const std::filesystem::path cfg = d.path() / "towns.yaml";
+  std::ofstream(cfg) << text.str();
+  const RunResult r =
+      Sumodrive("train --config " + cfg.string() + " --out " + (d.path() / "run").string() + " --updates 1");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("towns [\"town02\",\"town03\"]"), std::string::npos) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(d.path() / "run" / "last.pt")) << r.output;
 }
 
 }  // namespace
