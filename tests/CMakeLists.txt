@@ -15,7 +15,8 @@ function(sd_test name)
     target_link_libraries(test_${name} PRIVATE ${ARGN} GTest::gtest_main)
     target_include_directories(test_${name} PRIVATE ${SD_ROOT})  # tests may include any folder
     target_compile_definitions(test_${name} PRIVATE SD_SOURCE_DIR="${SD_ROOT}" SD_BINARY_DIR="${CMAKE_BINARY_DIR}")
-    gtest_discover_tests(test_${name} WORKING_DIRECTORY ${SD_TEST_CWD} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+    gtest_discover_tests(test_${name} WORKING_DIRECTORY ${SD_TEST_CWD} DISCOVERY_TIMEOUT 60
+                         PROPERTIES TIMEOUT 300 ${SD_TEST_PROPERTIES_${name}})
   endif()
 endfunction()
 sd_test(core sd_core)
@@ -23,6 +24,11 @@ sd_test(sumo_bridge sd_sumo_bridge SUMO::libsumocpp)  # libsumo: tests read SUMO
 sd_test(render sd_render sd_camera)
 sd_test(perception sd_perception)
 sd_test(rl sd_rl)
+# `train`, `train-perception` and `eval-perception` restart themselves once to set
+# OMP_WAIT_POLICY=PASSIVE (experiments/main.cpp); given here, the tests' many runs of them skip
+# that second start (~0.5 s of LibTorch loading each). TrainCommand.NonPositiveUpdates... runs
+# one without it, so the restart stays tested.
+set(SD_TEST_PROPERTIES_experiments ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 sd_test(experiments sd_experiments)
 add_dependencies(test_experiments sumodrive)
 target_compile_definitions(test_experiments PRIVATE SD_CMAKE_COMMAND="${CMAKE_COMMAND}")

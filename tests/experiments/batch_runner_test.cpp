@@ -21,7 +21,7 @@ TEST(BatchRunner, EpisodesRunInTheWorkerEqualTheSameEpisodesRunInProcess) {
   sd_test::TempFolder d("batch_in_process");
   const std::string config = std::string(SD_SOURCE_DIR) + "/experiments/configs/smoke.yaml";
   const sd_test::RunResult r =
-      sd_test::Sumodrive("batch --quiet --seeds 0,1 --config " + config + " --out " + (d.path() / "out").string());
+      sd_test::Sumodrive("batch --quiet --seeds 1 --config " + config + " --out " + (d.path() / "out").string());
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream in(d.path() / "out" / "summary.json");
   nlohmann::json batch = nlohmann::json::parse(in)["episodes"];
@@ -29,13 +29,13 @@ TEST(BatchRunner, EpisodesRunInTheWorkerEqualTheSameEpisodesRunInProcess) {
   nlohmann::json here = nlohmann::json::array();
   {
     std::unique_ptr<BatchScene> scene = MakeBatchScene(config, "autopilot");
-    for (int seed : {0, 1})
-      for (const Route& route : scene->routes)
-        here.push_back(EpisodeToJson(RunEpisode(*scene->env, *scene->agent, route, seed)));
+    // Seed 1, not smoke.yaml's 0: a worker that dropped --seeds would drive other episodes.
+    for (const Route& route : scene->routes)
+      here.push_back(EpisodeToJson(RunEpisode(*scene->env, *scene->agent, route, 1)));
   }
   for (auto* list : {&batch, &here})
     for (auto& e : *list) e.erase("wall_seconds");
-  ASSERT_EQ(batch.size(), 4u);
+  ASSERT_EQ(batch.size(), 2u);
   EXPECT_EQ(batch, here);
 }
 

@@ -60,17 +60,22 @@ TEST(Cli, SmokeScenarioDrivesWithoutCollision) {
 }
 
 // dt reaches SUMO: at 0.05 s SUMO's own clock and the env's both read steps x 0.05, and the
-// smoke scenario still meets its expect: bound.
+// smoke scenario (on its shorter route) still meets its expect: bound.
 TEST(Cli, SmokeScenarioAtAShorterTickRunsSumoAtThatTick) {
   const fs::path d = TempDir("smoke_dt");
   std::ifstream in(kSource + "/experiments/configs/smoke.yaml");
-  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  // Its shorter route only (town01_test_00 is 1836 ticks at 0.1 s, 3672 at 0.05 s).
+  const std::string routes = "routes: [town01_test_00, town01_test_01]";
+  const std::size_t at = text.find(routes);
+  ASSERT_NE(at, std::string::npos) << text;
+  text.replace(at, routes.size(), "routes: [town01_test_01]");
   const fs::path cfg = Write(d / "smoke_dt.yaml", text + "dt: 0.05\n");
   const RunResult r = Sumodrive("batch --quiet --config " + cfg.string() + " --out " + (d / "out").string());
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream sin(d / "out" / "summary.json");
   const nlohmann::json s = nlohmann::json::parse(sin);
-  ASSERT_EQ(s["episodes"].size(), 2u);
+  ASSERT_EQ(s["episodes"].size(), 1u);
   for (const auto& e : s["episodes"]) {
     const double want = e["steps"].get<long>() * 0.05;
     EXPECT_NEAR(e["sim_seconds"].get<double>(), want, 1e-6) << e.dump();
@@ -299,6 +304,17 @@ nlohmann::json Comparable(nlohmann::json s) {
 
 const std::string kSmoke = kSource + "/experiments/configs/smoke.yaml";
 
+// The smoke scenario (its traffic and expect: bound) on two town01 routes of 150-300 m (random,
+// fixed seed; ~45 s of driving each, against 135 and 184 s on smoke.yaml's routes), written
+// into `dir`: for the tests of stopping and resuming a batch, which need two episodes, not
+// their driving.
+std::string ShortBatch(const fs::path& dir) {
+  return Write(dir / "short.yaml",
+               "scenario:\n  network: town01\n  random_routes: {count: 2, min_length: 150, max_length: 300, seed: 3}\n"
+               "traffic: {vehicles: 30, pedestrians: 30}\nseeds: [0]\nexpect:\n  driving_score: {min: 0.9}\n")
+      .string();
+}
+
 // A segfault in the process running an episode (as when SUMO crashes inside libsumo) costs
 // that episode only: recorded crashed with the signal and the process's last stderr lines,
 // scored DS 0 and IS 0, listed apart in summary.md; the batch runs the rest by itself, and
@@ -375,9 +391,9 @@ TEST(Cli, SumoServerKilledMidEpisodeIsRecordedCrashedAndTheBatchGoesOn) {
 // The shell lines that start a batch into OUT in the background, wait until episodes.jsonl
 // holds `lines` lines (header included) and send it `signal`; they print "status=N" (all
 // output, the batch's stderr included, is captured).
-std::string InterruptedBatch(const fs::path& out, int lines, const std::string& signal) {
+std::string InterruptedBatch(const std::string& config, const fs::path& out, int lines, const std::string& signal) {
   const std::string log = (out / "episodes.jsonl").string();
-  return "(" + std::string(SD_BINARY_DIR) + "/sumodrive batch --config " + kSmoke + " --out " + out.string() +
+  return "(" + std::string(SD_BINARY_DIR) + "/sumodrive batch --config " + config + " --out " + out.string() +
          " & p=$!; n=0; while [ \"$(cat " + log + " 2>/dev/null | wc -l)\" -lt " + std::to_string(lines) +
          " ] && [ $n -lt 600 ]; do sleep 0.05; n=$((n+1)); done; kill -" + signal + " $p; wait $p; echo status=$?)";
 }
@@ -387,19 +403,20 @@ std::string InterruptedBatch(const fs::path& out, int lines, const std::string& 
 // never interrupted. SIGTERM exits 143 the same way.
 TEST(Cli, InterruptedBatchExits130AndResumesToTheUninterruptedSummary) {
   const fs::path d = UniqueTempDir("interrupt");
-  ASSERT_EQ(Sumodrive("batch --quiet --config " + kSmoke + " --out " + (d / "whole").string()).status, 0);
-  const RunResult r = sd_test::Shell(InterruptedBatch(d / "cut", 2, "INT"));
+  const std::string config = ShortBatch(d);
+  ASSERT_EQ(Sumodrive("batch --quiet --config " + config + " --out " + (d / "whole").string()).status, 0);
+  const RunResult r = sd_test::Shell(InterruptedBatch(config, d / "cut", 2, "INT"));
   EXPECT_NE(r.output.find("status=130"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("stopped by SIGINT"), std::string::npos) << r.output;
   const nlohmann::json cut = ReadJson(d / "cut" / "summary.json");
   ASSERT_EQ(cut["episodes"].size(), 1u) << cut.dump();
   EXPECT_EQ(cut["episodes"][0]["end"], "completed");
-  const RunResult resumed = Sumodrive("batch --resume --config " + kSmoke + " --out " + (d / "cut").string());
+  const RunResult resumed = Sumodrive("batch --resume --config " + config + " --out " + (d / "cut").string());
   ASSERT_EQ(resumed.status, 0) << resumed.output;
   EXPECT_NE(resumed.output.find("[2/2]"), std::string::npos) << resumed.output;
   EXPECT_EQ(Comparable(ReadJson(d / "cut" / "summary.json")), Comparable(ReadJson(d / "whole" / "summary.json")));
 
-  const RunResult term = sd_test::Shell(InterruptedBatch(d / "term", 1, "TERM"));
+  const RunResult term = sd_test::Shell(InterruptedBatch(config, d / "term", 1, "TERM"));
   EXPECT_NE(term.output.find("status=143"), std::string::npos) << term.output;
   EXPECT_EQ(ReadJson(d / "term" / "summary.json")["episodes"].size(), 0u);
 }
@@ -408,7 +425,8 @@ TEST(Cli, InterruptedBatchExits130AndResumesToTheUninterruptedSummary) {
 // --resume ignores it and runs that episode again.
 TEST(Cli, ResumeIgnoresATornLastLine) {
   const fs::path d = UniqueTempDir("torn");
-  ASSERT_EQ(Sumodrive("batch --quiet --config " + kSmoke + " --out " + (d / "out").string()).status, 0);
+  const std::string config = ShortBatch(d);
+  ASSERT_EQ(Sumodrive("batch --quiet --config " + config + " --out " + (d / "out").string()).status, 0);
   const nlohmann::json whole = ReadJson(d / "out" / "summary.json");
   const fs::path log = d / "out" / "episodes.jsonl";
   std::ifstream in(log);
@@ -416,7 +434,7 @@ TEST(Cli, ResumeIgnoresATornLastLine) {
   in.close();
   text.resize(text.rfind('\n', text.size() - 2) + 40);  // the last line cut after 39 characters
   sd_test::Write(log, text);
-  const RunResult r = Sumodrive("batch --resume --config " + kSmoke + " --out " + (d / "out").string());
+  const RunResult r = Sumodrive("batch --resume --config " + config + " --out " + (d / "out").string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("torn last line"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("[2/2]"), std::string::npos) << r.output;

@@ -1,6 +1,7 @@
 // `sumodrive study` end to end on the real stack: the smoke study (2 x 2 cells of town01 with
-// the autopilot), and a study killed with kill -9 mid-cell that --resume finishes with the
-// same study.json as an uninterrupted run, no cell lost or run twice.
+// the autopilot), and a study of the same cells on shorter routes killed with kill -9 mid-cell
+// that --resume finishes with the same study.json as an uninterrupted run, no cell lost or run
+// twice.
 #include "experiments/study_runner.hpp"
 
 #include <gtest/gtest.h>
@@ -34,8 +35,23 @@ json WithoutTiming(json s) {
   return s;
 }
 
-std::string StudyCommand(const fs::path& out, const std::string& extra) {
-  return "study --config " + sd_test::SmokeStudy() + " --out " + out.string() + " " + extra;
+std::string StudyCommand(const fs::path& out, const std::string& extra,
+                         const std::string& study = sd_test::SmokeStudy()) {
+  return "study --config " + study + " --out " + out.string() + " " + extra;
+}
+
+// The smoke study's 2 x 2 cells, each on two town01 routes of 150-300 m (random, fixed seed;
+// ~46 s of driving an episode, against 135-184 s on the smoke study's routes) with 5 vehicles
+// and 5 pedestrians: for the tests of interrupting and resuming, which need cells, not driving.
+std::string ShortStudy(const fs::path& dir) {
+  std::ofstream(dir / "short_base.yaml")
+      << "scenario:\n  network: town01\n  random_routes: {count: 2, min_length: 150, max_length: 300, seed: 3}\n"
+      << "traffic: {vehicles: 5, pedestrians: 5, signal_mode: scaled}\nseeds: [0]\n";
+  std::ofstream(dir / "short_study.yaml")
+      << "name: traffic_lights_short\nbase: short_base.yaml\n"
+      << "axes:\n  traffic.cycle_scale: [1.0, 0.5]\n  traffic.yellow_scale: [1.0, 0.5]\n"
+      << "agents:\n  - autopilot\nseeds: [0]\n";
+  return (dir / "short_study.yaml").string();
 }
 
 class StudyRunnerTest : public ::testing::Test {
@@ -76,10 +92,9 @@ TEST_F(StudyRunnerTest, SmokeStudyRunsEveryCellAndWritesTablesAndPlots) {
   EXPECT_NE(again.output.find("4 cells, 0 to run"), std::string::npos) << again.output;
 }
 
-// Starts the smoke study with `jobs` cells at a time in the background (stderr to `log`).
-pid_t StartSmokeStudy(const fs::path& out, const char* jobs, const fs::path& log) {
+// Starts `study` with `jobs` cells at a time in the background (stderr to `log`).
+pid_t StartStudy(const std::string& study, const fs::path& out, const char* jobs, const fs::path& log) {
   const std::string bin = std::string(SD_BINARY_DIR) + "/sumodrive";
-  const std::string study = sd_test::SmokeStudy();
   const pid_t pid = fork();
   if (pid == 0) {
     if (!freopen(log.c_str(), "w", stderr)) _exit(126);
@@ -104,10 +119,10 @@ bool WaitForRunningCell(const fs::path& out, int done) {
   return false;
 }
 
-// Starts the smoke study (one cell at a time) and kills it with SIGKILL once a cell is done
-// and the next one has run a while; the pid is reaped.
-void RunAndKillMidCell(const fs::path& out) {
-  const pid_t pid = StartSmokeStudy(out, "1", out.parent_path() / "killed.log");
+// Starts `study` (one cell at a time) and kills it with SIGKILL once a cell is done and the
+// next one has run a while; the pid is reaped.
+void RunAndKillMidCell(const std::string& study, const fs::path& out) {
+  const pid_t pid = StartStudy(study, out, "1", out.parent_path() / "killed.log");
   ASSERT_GT(pid, 0);
   const bool mid_cell = WaitForRunningCell(out, 1);
   if (mid_cell) std::this_thread::sleep_for(std::chrono::milliseconds(300));
@@ -120,9 +135,10 @@ void RunAndKillMidCell(const fs::path& out) {
 
 TEST_F(StudyRunnerTest, KillNineMidCellThenResumeEqualsAnUninterruptedRun) {
   const fs::path ref = dir_ / "ref", out = dir_ / "killed";
-  const sd_test::RunResult full = sd_test::Sumodrive(StudyCommand(ref, "--jobs 2"));
+  const std::string study = ShortStudy(dir_);
+  const sd_test::RunResult full = sd_test::Sumodrive(StudyCommand(ref, "--jobs 2", study));
   ASSERT_EQ(full.status, 0) << full.output;
-  RunAndKillMidCell(out);
+  RunAndKillMidCell(study, out);
   // The cells finished before the kill, with their exit.json as written then.
   std::map<std::string, std::string> finished;
   const json killed = ReadJson(out / "study.json");
@@ -133,7 +149,7 @@ TEST_F(StudyRunnerTest, KillNineMidCellThenResumeEqualsAnUninterruptedRun) {
   }
   ASSERT_GE(finished.size(), 1u);
   ASSERT_LT(finished.size(), 4u);
-  const sd_test::RunResult resumed = sd_test::Sumodrive(StudyCommand(out, "--resume --jobs 2"));
+  const sd_test::RunResult resumed = sd_test::Sumodrive(StudyCommand(out, "--resume --jobs 2", study));
   ASSERT_EQ(resumed.status, 0) << resumed.output;
   const std::string to_run = std::to_string(4 - finished.size()) + " to run";
   EXPECT_NE(resumed.output.find(to_run), std::string::npos) << resumed.output;
@@ -156,7 +172,8 @@ namespace {
 
 TEST_F(StudyRunnerTest, SigtermStopsTheRunningCellsWritesStudyJsonAndExits143) {
   const fs::path out = dir_ / "term", log = dir_ / "term.log";
-  const pid_t pid = StartSmokeStudy(out, "2", log);
+  const std::string study = ShortStudy(dir_);
+  const pid_t pid = StartStudy(study, out, "2", log);
   ASSERT_GT(pid, 0);
   const bool running = WaitForRunningCell(out, 0);
   kill(pid, SIGTERM);
@@ -175,7 +192,7 @@ TEST_F(StudyRunnerTest, SigtermStopsTheRunningCellsWritesStudyJsonAndExits143) {
     interrupted += c["status"] == "interrupted";
   }
   EXPECT_GE(interrupted, 1) << s.dump(1);
-  const sd_test::RunResult resumed = sd_test::Sumodrive(StudyCommand(out, "--resume --jobs 2"));
+  const sd_test::RunResult resumed = sd_test::Sumodrive(StudyCommand(out, "--resume --jobs 2", study));
   ASSERT_EQ(resumed.status, 0) << resumed.output;
   EXPECT_EQ(ReadJson(out / "study.json")["progress"]["done"], 4);
 }
@@ -183,7 +200,10 @@ TEST_F(StudyRunnerTest, SigtermStopsTheRunningCellsWritesStudyJsonAndExits143) {
 TEST_F(StudyRunnerTest, ATrainingRowTrainsThenScoresItsCheckpoint) {
   const std::string tiny = std::string(SD_SOURCE_DIR) + "/tests/rl/data/ppo_tiny.yaml";
   const fs::path study = dir_ / "train_study.yaml";
-  std::ofstream(study) << "base: " << tiny << "\nset:\n  ppo.total_steps: 32\n  scenario.routes: [town01_train_00]\n"
+  // dt 0.5: the policy of one update stands until its episode ends blocked after 180 s, 360
+  // steps instead of 1800.
+  std::ofstream(study) << "base: " << tiny
+                       << "\nset:\n  ppo.total_steps: 32\n  scenario.routes: [town01_train_00]\n  dt: 0.5\n"
                        << "agents:\n  - {name: tiny, train: " << tiny << "}\n";
   const fs::path out = dir_ / "trained";
   const sd_test::RunResult r = sd_test::Sumodrive("study --config " + study.string() + " --out " + out.string());

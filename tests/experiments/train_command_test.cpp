@@ -15,9 +15,11 @@ using sd_test::Sumodrive;
 const std::string kTiny = std::string(SD_SOURCE_DIR) + "/tests/rl/data/ppo_tiny.yaml";
 
 // Negative or zero update counts and time budgets are refused naming the flag and the valid
-// range, in a short message.
+// range, in a short message. The first run goes without OMP_WAIT_POLICY (CTest gives the other
+// tests PASSIVE): train restarts itself to set it, with its flags intact.
 TEST(TrainCommand, NonPositiveUpdatesOrTimeBudgetExitTwoNamingTheRange) {
-  RunResult r = Sumodrive("train --config " + kTiny + " --out /nonexistent/run --updates -5");
+  RunResult r = sd_test::Shell("env -u OMP_WAIT_POLICY " + std::string(SD_BINARY_DIR) + "/sumodrive train --config " +
+                               kTiny + " --out /nonexistent/run --updates -5");
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("--updates"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("1 to 1000000000"), std::string::npos) << r.output;

@@ -20,6 +20,12 @@ using sd_test::Write;
 
 const std::string kTiny = std::string(SD_SOURCE_DIR) + "/tests/rl/data/ppo_tiny.yaml";
 
+// One episode of a policy trained for one update: it stands until the monitor ends the episode
+// blocked after 180 s, which at 0.5 s ticks is 360 steps (1800 at the default 0.1 s).
+const std::string kUntrainedEval =
+    "scenario: {network: town01, routes: test, route_limit: 1}\n"
+    "traffic: {vehicles: 5, pedestrians: 5}\nseeds: [0]\ndt: 0.5\n";
+
 std::vector<std::vector<std::string>> ReadCsv(const fs::path& p) {
   std::vector<std::vector<std::string>> rows;
   std::ifstream in(p);
@@ -92,16 +98,13 @@ TEST(Train, MeasurementBinaryTrainsEvaluatesAndRefusesAnotherWidth) {
   std::ifstream meta_in(d / "run" / "last.pt", std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(meta_in)), {});
   EXPECT_NE(bytes.find("measurement_binary"), std::string::npos);  // the checkpoint records the source
-  const std::string eval =
-      "scenario: {network: town01, routes: test, route_limit: 1}\n"
-      "traffic: {vehicles: 5, pedestrians: 5}\nseeds: [0]\n";
-  const fs::path ok = Write(d / "eval.yaml", eval);
+  const fs::path ok = Write(d / "eval.yaml", kUntrainedEval);
   const std::string agent = " --agent ppo:" + (d / "run" / "last.pt").string();
   r = Sumodrive("batch --quiet --config " + ok.string() + agent + " --out " + (d / "eval").string());
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream sin(d / "eval" / "summary.json");
   EXPECT_GT(nlohmann::json::parse(sin)["episodes"][0]["steps"].get<long>(), 0);
-  const fs::path other = Write(d / "other.yaml", eval + "observation: {stop_zone: gt_binary}\n");
+  const fs::path other = Write(d / "other.yaml", kUntrainedEval + "observation: {stop_zone: gt_binary}\n");
   r = Sumodrive("batch --quiet --config " + other.string() + agent + " --out " + (d / "eval2").string());
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_NE(r.output.find("observation.stop_zone"), std::string::npos) << r.output;
@@ -137,10 +140,7 @@ TEST(Train, BatchEvaluatesAPpoCheckpointWithItsObservation) {
   const fs::path d = TempDir("train_batch");
   auto r = Sumodrive("train --quiet --config " + kTiny + " --out " + (d / "run").string() + " --updates 1");
   ASSERT_EQ(r.status, 0) << r.output;
-  // A short route and a low timeout keep the untrained policy's episode short.
-  const fs::path cfg = Write(d / "eval.yaml",
-                             "scenario: {network: town01, routes: test, route_limit: 1}\n"
-                             "traffic: {vehicles: 5, pedestrians: 5}\nseeds: [0]\n");
+  const fs::path cfg = Write(d / "eval.yaml", kUntrainedEval);
   r = Sumodrive("batch --quiet --config " + cfg.string() + " --agent ppo:" + (d / "run" / "last.pt").string() +
                 " --out " + (d / "eval").string());
   ASSERT_EQ(r.status, 0) << r.output;
