@@ -33,6 +33,9 @@ sd_test(experiments sd_experiments)
 add_dependencies(test_experiments sumodrive)
 target_compile_definitions(test_experiments PRIVATE SD_CMAKE_COMMAND="${CMAKE_COMMAND}")
 add_subdirectory(python)  # the Python package's tests (tests/python/CMakeLists.txt)
+# The opt-in label `long` on a few GoogleTest cases (tests/long_tests.cmake, read by CTest
+# after the lists above).
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/long_tests.cmake)
 
 # Soak (opt-in, label soak): 1 M env steps through `batch`, memory flat (tests/soak/).
 if(SUMODRIVE_SOAK)

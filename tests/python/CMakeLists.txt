@@ -1,7 +1,9 @@
 # The Python package's tests (experiments/python/): each *_test.py is one CTest test run by
 # Debian's interpreter with PYTHONPATH = build/python plus the shared Gymnasium copy. Without
 # Gymnasium (no `import gymnasium`, no ../shared copy) a test exits 77 and CTest marks it
-# skipped, with the reason in its output. The example tests carry the label python_examples.
+# skipped, with the reason in its output. The examples' test (examples/examples_test.py, ~12 s)
+# also carries the opt-in label `long` (tests/long_tests.cmake): env_test, vector_test and
+# policy_test cover the API the examples use.
 if(NOT TARGET sd_python_core)
   return()
 endif()
@@ -18,5 +20,9 @@ foreach(_t ${_py_tests})
            SUMODRIVE_SOURCE_DIR=${SD_ROOT} OMP_NUM_THREADS=1 PYTHONPYCACHEPREFIX=${CMAKE_BINARY_DIR}/pycache
            ${Python3_EXECUTABLE} ${_t}
            WORKING_DIRECTORY ${SD_TEST_CWD})
-  set_tests_properties(Python.${_name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS python)
+  set(_labels python)
+  if(_name STREQUAL "examples_test")
+    list(APPEND _labels long)
+  endif()
+  set_tests_properties(Python.${_name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS "${_labels}")
 endforeach()
