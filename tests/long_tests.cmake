@@ -14,4 +14,8 @@ set_tests_properties(
   # MpiStudy.KilledRankEndsTheJobAndOneProcessResumeRunsEachCellOnce: the same kill -9 of rank
   # 1, the job's bounded end and one process's resume, for a study instead of a batch.
   MpiBatch.KilledRankEndsTheJobAndResumeWithOneRankCompletesEachEpisodeOnce
+  # MpiTrain.TwoRanksTrainOnePolicyAndOneProcessResumesTheirCheckpoint (one process resumes a
+  # two-rank checkpoint), Train.SigintFinishesTheUpdateSavesAndResumes (last.pt intact after a
+  # stop), the MpiStudy kill -9 test (the job's bounded end).
+  MpiTrain.KilledRankEndsTheJobWithTheLastCheckpointIntactAndOneProcessResumes
   PROPERTIES LABELS long)
