@@ -22,6 +22,7 @@
 #include "experiments/junit_report.hpp"
 #include "experiments/mpi_world.hpp"
 #include "experiments/network_fixes.hpp"
+#include "experiments/route_set.hpp"
 #include "experiments/run_fingerprint.hpp"
 #include "experiments/run_lock.hpp"
 #include "experiments/stop_signal.hpp"
@@ -292,6 +293,7 @@ int RunBatch(const BatchOptions& opt) {
         PrepareOutFolder(opt.out_dir.empty() ? (fs::path("runs") / config.name).string() : opt.out_dir);
     lock.emplace(out);
     RecordNetworkFixes(config, out);  // the patched net beside the run, the changes on stderr
+    ReportRouteSkips(config.route_check);
     summary.emplace(config, opt.agent, out, static_cast<int>(routes.size() * seeds.size()));
     summary->Start(opt.resume);
     plan = Pending(routes, seeds, *summary);

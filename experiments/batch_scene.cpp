@@ -18,7 +18,7 @@ namespace {
 void BuildEnvAndRoutes(BatchScene& scene) {
   try {
     scene.env = std::make_unique<DrivingEnv>(scene.config.env);
-    scene.routes = PlanRoutes(scene.config, scene.env->traffic());
+    scene.routes = PlanRoutes(scene.config, scene.env->traffic(), &scene.config.route_check);
     if (!scene.routes.empty() && !scene.routes.front().edges.empty()) {
       const std::string& edge = scene.routes.front().edges.front();
       scene.env->traffic().FindRoute(edge, edge);

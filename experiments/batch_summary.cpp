@@ -283,6 +283,11 @@ void BatchSummary::Write() {
                   {"planned_episodes", planned_},
                   {"episodes", json::array()}};
   if (!config_.network_fixes.changes.empty()) summary["network_fixes"] = NetworkFixesJson(config_, out_);
+  if (config_.routes.random_count > 0)
+    summary["route_check"] = {{"checked", config_.route_check.checked},
+                              {"skipped", config_.route_check.total()},
+                              {"skipped_by_kind", config_.route_check.skipped},
+                              {"examples", config_.route_check.examples}};
   for (const auto& e : done_) summary["episodes"].push_back(EpisodeToJson(e));
   summary["aggregate"] = AggregateEpisodes(done_, &per_seed);
   summary["per_seed"] = per_seed;

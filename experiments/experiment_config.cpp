@@ -40,7 +40,11 @@ std::string ResolveNetwork(const std::string& value, const std::string& base_dir
   }
   if (!fs::exists(p))
     throw ConfigError(config_file, "network", "network '" + value + "' not found (looked for " + p.string() + ")",
-                      "name a bundled town (town01, town02, town03) or a path to a .net.xml");
+                      value.find("real-networks/") != std::string::npos
+                          ? "the real networks are not in the repository: put the real-networks folder at "
+                            "../shared/real-networks beside the checkout (README, \"Real cities\"), or point "
+                            "`network:` at your copy"
+                          : "name a bundled town (town01, town02, town03) or a path to a .net.xml");
   if (!fs::is_regular_file(p))
     throw ConfigError(config_file, "network", "'" + value + "' is " + (fs::is_directory(p) ? "a folder" : "not a file"),
                       "give the .net.xml inside it, or a bundled town's name");
@@ -250,6 +254,7 @@ void ReadRoutes(YamlReader& y, RouteSource& r, const std::string& section) {
               {{"min_length", &r.random_min_length, 0, 1e6, "m", true},
                {"max_length", &r.random_max_length, 0, 1e6, "m", true}});
   y.Read(pre + "random_routes.seed", r.random_seed);
+  y.Read(pre + "allow_turnarounds", r.allow_turnarounds);
   if (r.random_max_length < r.random_min_length)
     throw ConfigError(y.file(), pre + "random_routes.max_length", "expected min_length <= max_length (m)");
 }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/route_check.hpp"
 #include "rl/autopilot.hpp"
 #include "rl/driving_env.hpp"
 #include "rl/ppo_config.hpp"
@@ -27,6 +28,9 @@ struct RouteSource {
   double random_min_length = 300, random_max_length = 1500;  // m
   int random_seed = 0;
   int limit = -1;  // keep at most this many routes (-1 all)
+  // `scenario.allow_turnarounds`: routes may use turnaround links whose turning circle the ego
+  // fits (core/route_check.hpp); off: no U-turns at all.
+  bool allow_turnarounds = false;
 };
 
 struct ExpectBound {
@@ -66,6 +70,8 @@ struct ExperimentConfig {
     std::string original;
     std::vector<std::string> changes;
   } network_fixes;
+  // Random routes the route check skipped (filled by the batch's PlanRoutes; for the summary).
+  RouteCheckTally route_check;
   std::string sumocfg;  // `scenario.sumocfg` (resolved path; "" = none): the background's scenario
 };
 

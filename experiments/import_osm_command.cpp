@@ -15,6 +15,7 @@
 
 #include "core/config_error.hpp"
 #include "core/runtime_failure.hpp"
+#include "core/vehicle_dynamics.hpp"
 #include "experiments/atomic_file.hpp"
 #include "experiments/route_set.hpp"
 #include "sumo_bridge/network_check.hpp"
@@ -89,14 +90,22 @@ std::string RoutesYaml(const std::string& name, const std::vector<Route>& routes
 }
 
 // Train and test routes by SUMO's router (RandomRoutes: connected, no repeated edge, built on
-// the town's lanes); fewer than asked when the extract is small, at least one of each.
+// the town's lanes, and drivable by the default ego: the route check skips U-turns, edges
+// cars may not use and lane changes too short to make); fewer than asked when the extract is
+// small, at least one of each.
 void PlanRouteSets(const ImportOsmOptions& o, const std::string& name, const fs::path& net, const fs::path& out) {
   TrafficConfig t;
   t.vehicles = t.pedestrians = 0;
   std::vector<Route> routes;
   {
     const std::unique_ptr<TrafficSim> sim = MakeTrafficSim(net.string(), t);
-    routes = RandomRoutes(*sim, o.train_routes + o.test_routes, o.min_length, o.max_length, o.seed, name + "_");
+    RouteCheckOptions check;
+    const VehicleParams ego = DefaultSedan();
+    check.min_turn_radius = MinTurnRadius(ego.wheelbase, ego.max_steer);
+    RouteCheckTally tally;
+    routes = RandomRoutes(*sim, o.train_routes + o.test_routes, o.min_length, o.max_length, o.seed, name + "_", check,
+                          &tally);
+    ReportRouteSkips(tally);
   }
   if (routes.size() < 2)
     throw ConfigError(o.osm_file, "routes",

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <random>
 #include <set>
@@ -55,9 +56,9 @@ std::vector<RouteSpec> ReadRouteFile(const std::string& file) {
   return out;
 }
 
-std::vector<Route> RandomRoutes(TrafficSim& sim, int count, double min_length, double max_length, int seed,
-                                const std::string& prefix) {
-  const RoadMap& map = sim.map();
+namespace {
+// Edges of passenger-car lanes long enough to start or end a route on.
+std::vector<int> RouteEndEdges(const RoadMap& map) {
   std::vector<int> edges;
   for (std::size_t e = 0; e < map.edges.size(); ++e) {
     const Edge& edge = map.edges[e];
@@ -68,6 +69,25 @@ std::vector<Route> RandomRoutes(TrafficSim& sim, int count, double min_length, d
   }
   if (edges.size() < 2)
     throw ConfigError(map.source_file, "random_routes", "the network has fewer than two edges for cars");
+  return edges;
+}
+
+double EdgesLength(const RoadMap& map, const std::vector<std::string>& ids) {
+  double length = 0;
+  for (const std::string& id : ids) length += map.edges[map.FindEdge(id)].length;
+  return length;
+}
+
+std::string SkipNote(const RouteCheckTally* tally) {
+  if (!tally || tally->total() == 0) return "";
+  return " (the route check turned down " + std::to_string(tally->total()) + " more the ego cannot drive)";
+}
+}  // namespace
+
+std::vector<Route> RandomRoutes(TrafficSim& sim, int count, double min_length, double max_length, int seed,
+                                const std::string& prefix, const RouteCheckOptions& check, RouteCheckTally* tally) {
+  const RoadMap& map = sim.map();
+  const std::vector<int> edges = RouteEndEdges(map);
   std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
   std::uniform_int_distribution<std::size_t> pick(0, edges.size() - 1);
   std::vector<Route> out;
@@ -79,9 +99,15 @@ std::vector<Route> RandomRoutes(TrafficSim& sim, int count, double min_length, d
     if (ids.size() < 2) continue;
     std::set<std::string> unique(ids.begin(), ids.end());
     if (unique.size() != ids.size()) continue;
+    if (const auto defect = CheckRoute(map, ids, check)) {
+      const double length = EdgesLength(map, ids);  // count only routes the length would keep
+      if (tally && length >= min_length && length <= max_length) ++tally->checked, tally->Add(*defect);
+      continue;
+    }
     try {
       Route r = BuildRoute(map, ids, prefix + std::to_string(out.size()));
       if (r.length < min_length || r.length > max_length) continue;
+      if (tally) ++tally->checked;
       out.push_back(std::move(r));
     } catch (const ConfigError&) {
       continue;
@@ -91,9 +117,26 @@ std::vector<Route> RandomRoutes(TrafficSim& sim, int count, double min_length, d
     throw ConfigError(map.source_file, "random_routes",
                       "found only " + std::to_string(out.size()) + " of " + std::to_string(count) + " routes of " +
                           std::to_string(static_cast<int>(min_length)) + "-" +
-                          std::to_string(static_cast<int>(max_length)) + " m",
+                          std::to_string(static_cast<int>(max_length)) + " m" + SkipNote(tally),
                       "widen the length range or ask for fewer routes");
   return out;
+}
+
+void ReportRouteSkips(const RouteCheckTally& tally) {
+  if (tally.total() == 0) return;
+  std::string kinds;
+  for (const auto& [kind, n] : tally.skipped) kinds += (kinds.empty() ? "" : ", ") + kind + ": " + std::to_string(n);
+  std::fprintf(stderr, "sumodrive: random_routes: skipped %d of %d planned routes the ego cannot drive (%s)\n",
+               tally.total(), tally.checked, kinds.c_str());
+  for (const std::string& e : tally.examples) std::fprintf(stderr, "  %s\n", e.c_str());
+}
+
+RouteCheckOptions RouteCheckOf(const ExperimentConfig& config) {
+  RouteCheckOptions o;
+  o.allow_turnarounds = config.routes.allow_turnarounds;
+  o.min_turn_radius = MinTurnRadius(config.env.vehicle.wheelbase, config.env.vehicle.max_steer);
+  o.lane_change_length = RouteBuildOptions{}.lane_change_min;
+  return o;
 }
 
 std::string RouteFileOf(const ExperimentConfig& config) {
@@ -112,16 +155,20 @@ std::vector<RouteSpec> SelectedRouteSpecs(const ExperimentConfig& config) {
   return out;
 }
 
-std::vector<Route> PlanRoutes(const ExperimentConfig& config, TrafficSim& sim) {
+std::vector<Route> PlanRoutes(const ExperimentConfig& config, TrafficSim& sim, RouteCheckTally* tally) {
   const RouteSource& src = config.routes;
+  const RouteCheckOptions check = RouteCheckOf(config);
   std::vector<Route> routes;
   if (src.random_count > 0) {
     routes = RandomRoutes(sim, src.random_count, src.random_min_length, src.random_max_length, src.random_seed,
-                          fs::path(config.network).stem().stem().string() + "_random_");
+                          fs::path(config.network).stem().stem().string() + "_random_", check, tally);
   } else {
     const std::string file = RouteFileOf(config);
-    for (const RouteSpec& spec : SelectedRouteSpecs(config))
+    for (const RouteSpec& spec : SelectedRouteSpecs(config)) {
+      if (const auto defect = CheckRoute(sim.map(), spec.edges, check))
+        throw ConfigError(file, "route " + spec.id + " (" + defect->where + ")", defect->problem, defect->hint);
       routes.push_back(BuildRoute(sim.map(), spec.edges, spec.id, {}, file));
+    }
     for (const std::string& id : src.ids) {
       bool found = false;
       for (const Route& r : routes) found = found || r.name == id;
