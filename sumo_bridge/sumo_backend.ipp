@@ -3,7 +3,8 @@
 // start and stop a simulation. Included only by libsumo_sim.cpp and traci_sim.cpp, which
 // each include one of SUMO's two headers (they cannot share a translation unit).
 //
-// Tick phases (called by the env in this order): SetEgo (moveToXY + setSpeed), Step
+// Tick phases (called by the env in this order): SetEgo (moveTo where SUMO has the ego, then
+// moveToXY + setSpeed: RefreshEgoLanes says why), Step
 // (SUMO's simulationStep, background respawn), Read (context subscription around the ego,
 // signal states by subscription, and once a second every background vehicle's speed, time
 // loss and lane: WorldState::background, by getters with libsumo, by the variable subscription
@@ -90,6 +91,7 @@ class SumoBackend final : public TrafficSim {
     next_uid_ = 0;
     spawned_ = 0;
     route_ = &route;
+    ego_lane_.clear();  // not on the road until the first step
     const std::vector<std::string> args = SumoArgs(net_file_, config_, seed, additional_);
     if (!conn_.running) {
       Api::Start(args, conn_);
@@ -142,20 +144,41 @@ class SumoBackend final : public TrafficSim {
     Api::Activate(conn_);
     const Vec2 front = ego.pose.position() + ego.pose.forward() * (0.5 * ego.length);
     ego_front_ = front;
+    RefreshEgoLanes();
+    // The route's edge under the ego's front is a hint (the route may pass a place twice); the
+    // lane is SUMO's choice from x, y (laneIndex -1): a lane hint wins over x, y in SUMO 1.15
+    // (eclipse-sumo/sumo#6870), so in a blended lane change SUMO would put the ego on the route's
+    // exit lane while it still drives on the entry lane, a lane width or more away.
     std::string edge;
-    int lane = -1;
     if (route_ && !route_->waypoints.empty()) {
       const Lane& l = map_.lanes[WaypointAt(route_s + 0.5 * ego.length).lane];
-      if (!l.internal) {
-        edge = map_.edges[l.edge].id;
-        lane = l.index_in_edge;
-      }
+      if (!l.internal) edge = map_.edges[l.edge].id;
     }
     try {
-      Api::Vehicle::moveToXY(kEgo, edge, lane, front.x(), front.y(), YawToSumoAngle(ego.pose.yaw), 1);
+      Api::Vehicle::moveToXY(kEgo, edge, -1, front.x(), front.y(), YawToSumoAngle(ego.pose.yaw), 1);
       Api::Vehicle::setSpeed(kEgo, std::max(0.0, ego.vx));
     } catch (const libsumo::TraCIException&) {
       // The ego left SUMO (arrived at its route end); the episode is about to end.
+    }
+  }
+
+  // SUMO keeps the lanes a vehicle's back still covers (its "further lanes", each of which
+  // counts the vehicle as a partial occupant) and a follower on one of them asks for the
+  // vehicle's back there. For the moved ego that list can go stale: while the ego stays on
+  // one lane, moveToXY only sets its position (MSVehicle::Influencer::postProcessRemoteControl,
+  // keepLane), so behind a chain of lanes shorter than the ego (Bologna's 0.24 m edges and
+  // short internal lanes) a lane it has left may still hold it. SUMO then warns `Request
+  // backPos of vehicle 'ego' for invalid lane` and aborts in MSVehicle::getBackPositionOnLane
+  // (bologna_acosta_peds, random_routes seed 5, --seeds 0, route 6 at t = 107 s, every time).
+  // So each tick, before moveToXY, the ego is put back where SUMO has it (moveTo: off its lane
+  // and on again at the same lane and position), which rebuilds that list from the ego's
+  // length; with it the same episode drives to the end.
+  void RefreshEgoLanes() {
+    if (ego_lane_.empty()) return;
+    try {
+      Api::Vehicle::moveTo(kEgo, ego_lane_, ego_lane_pos_);
+    } catch (const libsumo::TraCIException&) {
+      // Not on the road (arrived); moveToXY below tells the same.
     }
   }
 
@@ -268,8 +291,12 @@ class SumoBackend final : public TrafficSim {
   }
 
   void ReadContext(const libsumo::SubscriptionResults& results, WorldState& world) {
+    ego_lane_.clear();
     for (const auto& [id, vars] : results) {
-      if (id == kEgo) continue;
+      if (id == kEgo) {
+        ReadEgoLane(vars);
+        continue;
+      }
       Actor a;
       // Persons and vehicles share one result map; only vehicles carry a lane (a scenario's
       // persons have ids of their own, ours the "sd_p" prefix).
@@ -311,6 +338,17 @@ class SumoBackend final : public TrafficSim {
       const bool sensed = read_radius_ <= config_.sense_radius || (front - ego_front_).norm() <= config_.sense_radius;
       (sensed ? world.actors : world.contact_actors).push_back(a);
     }
+  }
+
+  // Where SUMO has the ego (its context subscription holds it too): lane id and front position.
+  void ReadEgoLane(const libsumo::TraCIResults& vars) {
+    const auto lane = vars.find(libsumo::VAR_LANE_ID), pos = vars.find(libsumo::VAR_LANEPOSITION);
+    if (lane == vars.end() || pos == vars.end()) return;
+    const auto* l = dynamic_cast<const libsumo::TraCIString*>(lane->second.get());
+    const auto* p = dynamic_cast<const libsumo::TraCIDouble*>(pos->second.get());
+    if (!l || !p || l->value.empty()) return;
+    ego_lane_ = l->value;
+    ego_lane_pos_ = p->value;
   }
 
   // Every background vehicle on the road (its variable subscription: SubscribeBackground).
@@ -440,6 +478,8 @@ class SumoBackend final : public TrafficSim {
   double reset_time_ = 0;            // s, SUMO's clock at the end of Reset
   double read_radius_ = 0;           // m, context subscription: max(sense_radius, ContactReach)
   Vec2 ego_front_{0, 0};             // m, map frame: the ego's SUMO position, as last set
+  std::string ego_lane_;             // SUMO's lane of the ego after the last step ("" none)
+  double ego_lane_pos_ = 0;          // m, its front's position on that lane
   typename Api::Connection conn_;    // this backend's simulation (and server, for libtraci)
   const Route* route_ = nullptr;
   std::vector<std::string> tls_state_;

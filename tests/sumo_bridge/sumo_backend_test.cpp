@@ -1,5 +1,6 @@
 // Integration tests of the SUMO backends on the bundled town01 (real SUMO).
 #include <gtest/gtest.h>
+#include <libsumo/libsumo.h>
 
 #include <algorithm>
 #include <cmath>
@@ -9,6 +10,8 @@
 #include "core/config_error.hpp"
 #include "core/route_builder.hpp"
 #include "sumo_bridge/sumo_sim.hpp"
+#include "tests/temp_dir.hpp"
+#include "tests/test_networks.hpp"
 
 namespace sd {
 namespace {
@@ -330,6 +333,77 @@ TEST(SumoBackend, SmallSenseRadiusStillSeesEveryContact) {
   ASSERT_FALSE(wide.empty()) << "the replay never touched an actor: the test scene is wrong";
   EXPECT_EQ(narrow, wide);
   EXPECT_LT(sensed_narrow * 20, sensed_wide) << "a 1 m radius should sense almost nothing";
+}
+
+}  // namespace
+}  // namespace sd
+
+namespace sd {
+namespace {
+
+// A one-way street Z - A - T1 - T2 - B whose T1 and T2 are 0.3 m long (real nets have such
+// edges: Bologna's 87[1][1] is 0.24 m), so the ego (4.6 m) spans five lanes when it enters B.
+std::filesystem::path TinyEdgeNet() {
+  const std::filesystem::path dir = sd_test::TestTempRootPath() / "tiny_edges";
+  std::filesystem::create_directories(dir);
+  sd_test::WriteText(dir / "t.nod.xml",
+                     "<nodes>\n  <node id=\"n0\" x=\"-300\" y=\"0\"/>\n  <node id=\"n1\" x=\"-100\" y=\"0\"/>\n"
+                     "  <node id=\"n2\" x=\"0\" y=\"0\"/>\n  <node id=\"n3\" x=\"0.3\" y=\"0\"/>\n"
+                     "  <node id=\"n4\" x=\"0.6\" y=\"0\"/>\n  <node id=\"n5\" x=\"200\" y=\"0\"/>\n</nodes>\n");
+  sd_test::WriteText(dir / "t.edg.xml",
+                     "<edges>\n  <edge id=\"Z\" from=\"n0\" to=\"n1\" speed=\"13.89\"/>\n"
+                     "  <edge id=\"A\" from=\"n1\" to=\"n2\" speed=\"13.89\"/>\n"
+                     "  <edge id=\"T1\" from=\"n2\" to=\"n3\" speed=\"13.89\"/>\n"
+                     "  <edge id=\"T2\" from=\"n3\" to=\"n4\" speed=\"13.89\"/>\n"
+                     "  <edge id=\"B\" from=\"n4\" to=\"n5\" speed=\"13.89\"/>\n</edges>\n");
+  const std::filesystem::path net = dir / "tiny.net.xml";
+  const std::string cmd = "netconvert --no-turnarounds true --no-warnings true --xml-validation never -n " +
+                          (dir / "t.nod.xml").string() + " -e " + (dir / "t.edg.xml").string() + " -o " + net.string() +
+                          " >/dev/null 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  return net;
+}
+
+// The ego driven slowly over the two 0.3 m edges with cars queued behind it, then standing:
+// at every tick SUMO has it on a lane of its route (internal lanes included), at the place we
+// put it, and never teleports it.
+TEST(SumoBackend, EgoStaysOnItsRouteLanesOverEdgesShorterThanItself) {
+  TrafficConfig c;
+  c.vehicles = 4;  // they enter on Z (never on the ego's first edge) and queue behind the ego
+  c.pedestrians = 0;
+  auto sim = MakeTrafficSim(TinyEdgeNet().string(), c);
+  const Route route = BuildRoute(sim->map(), {"A", "T1", "T2", "B"}, "tiny");
+  Polyline line;
+  for (const RouteWaypoint& w : route.waypoints) line.push_back(w.position);
+  EgoState ego;
+  double s = 60;  // m along the route: the ego's centre
+  auto place = [&] {
+    ego.pose = PoseAtArcLength(line, s);
+    ego.vx = 2.0;
+  };
+  place();
+  sim->Reset(1, route, ego);
+  WorldState world;
+  int followers = 0;
+  for (int t = 0; t < 400; ++t) {  // 40 s at 2 m/s: s from 60 m on A over T1, T2 to 12 m on B
+    s += 0.2;
+    place();
+    sim->SetEgo(ego, s);
+    sim->Step();
+    sim->Read(world);
+    const std::string lane = libsumo::Vehicle::getLaneID("ego");
+    ASSERT_FALSE(lane.empty()) << "tick " << t << ": SUMO has the ego on no lane";
+    const std::string edge = libsumo::Lane::getEdgeID(lane);
+    EXPECT_TRUE(edge[0] == ':' || std::find(route.edges.begin(), route.edges.end(), edge) != route.edges.end())
+        << "tick " << t << ": ego on " << lane;
+    const libsumo::TraCIPosition p = libsumo::Vehicle::getPosition("ego");
+    const Vec2 front = ego.pose.position() + ego.pose.forward() * (0.5 * ego.length);
+    EXPECT_LT(std::hypot(p.x - front.x(), p.y - front.y()), 0.5) << "tick " << t;
+    for (const std::string& id : libsumo::Simulation::getStartingTeleportIDList()) EXPECT_NE(id, "ego");
+    for (const Actor& a : world.actors)
+      followers += a.kind == ActorKind::Vehicle && ToFrame(ego.pose, a.center).x() < 0;
+  }
+  EXPECT_GT(followers, 0) << "no car ever followed the ego";
 }
 
 }  // namespace
