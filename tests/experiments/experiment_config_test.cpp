@@ -261,3 +261,35 @@ TEST(ExperimentConfig, ShippedConfigsAreInRange) {
 
 }  // namespace
 }  // namespace sd
+
+namespace sd {
+namespace {
+
+// The real-city configs read their nets from ../shared/real-networks beside the checkout:
+// they load where it is, and exit 2 saying where to put it where it is not (a clean clone).
+TEST(ExperimentConfig, RealCityConfigsNameTheMissingNetAndWhereItGoes) {
+  for (const std::string name : {"real_bologna", "real_ingolstadt"}) {
+    const fs::path shipped = fs::path(SD_SOURCE_DIR) / "experiments/configs" / (name + ".yaml");
+    ASSERT_TRUE(fs::exists(shipped)) << shipped;
+    const fs::path dir = sd_test::TestTempRootPath() / "clean_clone" / "experiments" / "configs";
+    fs::create_directories(dir);
+    fs::copy_file(shipped, dir / (name + ".yaml"), fs::copy_options::overwrite_existing);
+    try {
+      LoadExperimentConfig((dir / (name + ".yaml")).string());
+      ADD_FAILURE() << name << " loaded without its net";
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key(), "network");
+      EXPECT_NE(e.problem().find("not found"), std::string::npos) << e.problem();
+      EXPECT_NE(e.hint().find("../shared/real-networks"), std::string::npos) << e.hint();
+    }
+    const fs::path shared = fs::path(SD_SOURCE_DIR) / "../shared/real-networks";
+    if (!fs::exists(shared)) continue;  // the loading half needs the nets
+    const ExperimentConfig c = LoadExperimentConfig(shipped.string());
+    EXPECT_EQ(c.routes.random_count, 12);
+    EXPECT_EQ(c.env.traffic.vehicles, 40);
+    EXPECT_EQ(c.seeds, (std::vector<int>{0, 1, 2}));
+  }
+}
+
+}  // namespace
+}  // namespace sd
