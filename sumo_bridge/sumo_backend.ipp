@@ -172,7 +172,9 @@ class SumoBackend final : public TrafficSim {
   // (bologna_acosta_peds, random_routes seed 5, --seeds 0, route 6 at t = 107 s, every time).
   // So each tick, before moveToXY, the ego is put back where SUMO has it (moveTo: off its lane
   // and on again at the same lane and position), which rebuilds that list from the ego's
-  // length; with it the same episode drives to the end.
+  // length; with it that episode drives to the end. Not the whole fix: with seeds 1 and 2 the
+  // same abort still comes on the same lane (87[1][1]_1) inside one simulationStep, after
+  // this refresh, in 2 of 24 episodes (README, "Real cities").
   void RefreshEgoLanes() {
     if (ego_lane_.empty()) return;
     try {
