@@ -1,7 +1,9 @@
 # One test program per folder, its subfolders included (tests mirror the source tree, e.g.
-# perception/dataset/ in test_perception); CTest runs each GoogleTest case on its own via
-# gtest_discover_tests.
-include(GoogleTest)
+# perception/dataset/ in test_perception). CTest runs each GoogleTest suite as one test, in one
+# process (tests/gtest_suites.cmake, after every link): starting a program that links LibTorch
+# costs ~0.5 s of CPU (its operator registry, 326 shared libraries), which per case was a
+# quarter of the suite's time. The cases named in tests/long_tests.txt run on their own, with
+# the opt-in label `long`.
 # Tests run in a folder of the build tree, so a relative path a test (or the program it runs,
 # e.g. batch's default runs/) writes never lands in the source tree; temp folders are made
 # per test run (tests/temp_dir.hpp).
@@ -15,8 +17,18 @@ function(sd_test name)
     target_link_libraries(test_${name} PRIVATE ${ARGN} GTest::gtest_main)
     target_include_directories(test_${name} PRIVATE ${SD_ROOT})  # tests may include any folder
     target_compile_definitions(test_${name} PRIVATE SD_SOURCE_DIR="${SD_ROOT}" SD_BINARY_DIR="${CMAKE_BINARY_DIR}")
-    gtest_discover_tests(test_${name} WORKING_DIRECTORY ${SD_TEST_CWD} DISCOVERY_TIMEOUT 60
-                         PROPERTIES TIMEOUT 300 ${SD_TEST_PROPERTIES_${name}})
+    set(_list ${CMAKE_CURRENT_BINARY_DIR}/test_${name}_suites.cmake)
+    add_custom_command(
+      TARGET test_${name} POST_BUILD
+      COMMAND ${CMAKE_COMMAND} -D EXE=$<TARGET_FILE:test_${name}> -D OUT=${_list} -D CWD=${SD_TEST_CWD}
+              -D LONG=${CMAKE_CURRENT_SOURCE_DIR}/long_tests.txt -D TIMEOUT=1200 -D ENV=${SD_TEST_ENV_${name}} -P
+              ${CMAKE_CURRENT_SOURCE_DIR}/gtest_suites.cmake
+      BYPRODUCTS ${_list}
+      VERBATIM)
+    set(_include ${CMAKE_CURRENT_BINARY_DIR}/test_${name}_include.cmake)
+    file(WRITE ${_include} "if(EXISTS \"${_list}\")\n  include(\"${_list}\")\nelse()\n"
+                           "  add_test(test_${name}_NOT_BUILT test_${name}_NOT_BUILT)\nendif()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${_include})
   endif()
 endfunction()
 sd_test(core sd_core)
@@ -28,14 +40,11 @@ sd_test(rl sd_rl)
 # OMP_WAIT_POLICY=PASSIVE (experiments/main.cpp); given here, the tests' many runs of them skip
 # that second start (~0.5 s of LibTorch loading each). TrainCommand.NonPositiveUpdates... runs
 # one without it, so the restart stays tested.
-set(SD_TEST_PROPERTIES_experiments ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+set(SD_TEST_ENV_experiments OMP_WAIT_POLICY=PASSIVE)
 sd_test(experiments sd_experiments)
 add_dependencies(test_experiments sumodrive)
 target_compile_definitions(test_experiments PRIVATE SD_CMAKE_COMMAND="${CMAKE_COMMAND}")
 add_subdirectory(python)  # the Python package's tests (tests/python/CMakeLists.txt)
-# The opt-in label `long` on a few GoogleTest cases (tests/long_tests.cmake, read by CTest
-# after the lists above).
-set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/long_tests.cmake)
 
 # Soak (opt-in, label soak): 1 M env steps through `batch`, memory flat (tests/soak/).
 if(SUMODRIVE_SOAK)
