@@ -61,22 +61,14 @@ torch::Tensor PackImages(const std::vector<const std::uint8_t*>& images, const C
 
 }  // namespace
 
-// As BevSegmentationTask::Predict, with the requests stacked along the batch dimension.
+// BevSegmentationTask::Masks on the requests stacked along the batch dimension (resampled to
+// the observation's geometry).
 void BatchedPredictors::RunBev(const std::vector<const std::uint8_t*>& images,
                                const std::vector<std::uint8_t*>& planes) {
   if (images.empty()) return;
   if (!m_->bev_net) throw std::logic_error("BatchedPredictors::RunBev: no BEV model loaded");
-  c10::InferenceMode inference;
   BevSegmentationTask& bev = *m_->models.bev;
-  const torch::Device device = m_->models.device;
-  const auto& net = bev.config().net;
-  const torch::Tensor x =
-      PreprocessImages(PackImages(images, bev.config().rig, -1), net.input_width, net.input_height, device);
-  const auto& th_values = bev.config().threshold;
-  const torch::Tensor th =
-      torch::tensor(std::vector<float>(th_values.begin(), th_values.end())).view({1, -1, 1, 1}).to(device);
-  const torch::Tensor mask =
-      torch::sigmoid(m_->bev_net->forward(x)).ge(th).to(torch::kUInt8).mul_(255).to(torch::kCPU).contiguous();
+  const torch::Tensor mask = bev.Masks(PackImages(images, bev.config().rig, -1), m_->models.device);
   const std::size_t one = static_cast<std::size_t>(mask.numel()) / images.size();
   for (std::size_t k = 0; k < planes.size(); ++k) std::memcpy(planes[k], mask.data_ptr<std::uint8_t>() + k * one, one);
 }

@@ -1,9 +1,12 @@
 #include "perception/bev_segmentation.hpp"
 
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <sstream>
 
 #include "core/config_error.hpp"
+#include "perception/bev_resample.hpp"
 #include "perception/camera_preprocess.hpp"
 #include "perception/camera_rig_json.hpp"
 #include "perception/json_config.hpp"
@@ -41,10 +44,25 @@ int BevLabelPlane(const std::string& cls) {
   return -1;
 }
 
-BevTaskConfig ReadBevTaskConfig(const json& config, const std::string& source) {
-  BevTaskConfig c;
-  JsonConfig y(config, source);
-  BevNetConfig& n = c.net;
+namespace {
+
+// The model's output geometry (keys bev_size, bev_pixels_per_meter): ROACH's layout scaled
+// (ScaledBevSpec), the default 192 px at 5 px/m.
+void ReadBevGeometry(JsonConfig& y, BevSpec& bev) {
+  int size = bev.width;
+  double ppm = bev.pixels_per_meter;
+  y.Read("bev_size", size);
+  y.Read("bev_pixels_per_meter", ppm);
+  if (size < 16 || size > 1024)
+    throw ConfigError(y.source(), y.Path("bev_size"), "expected 16 to 1024 px, got " + std::to_string(size),
+                      "e.g. 192 (at 5 px/m) or 96 (at 2.5 px/m)");
+  if (!std::isfinite(ppm) || ppm <= 0 || ppm > 100)
+    throw ConfigError(y.source(), y.Path("bev_pixels_per_meter"), "expected a positive px/m (at most 100)",
+                      "e.g. 5.0 (192 px) or 2.5 (96 px)");
+  if (size != bev.width || ppm != bev.pixels_per_meter) bev = ScaledBevSpec(size, ppm);
+}
+
+void ReadNetKeys(JsonConfig& y, BevNetConfig& n) {
   y.Read("classes", n.classes);
   y.Read("input_width", n.input_width);
   y.Read("input_height", n.input_height);
@@ -57,6 +75,39 @@ BevTaskConfig ReadBevTaskConfig(const json& config, const std::string& source) {
   y.Read("heights_m", n.grid.heights_m);
   y.Read("decoder_channels", n.decoder_channels);
   y.Read("refine_channels", n.refine_channels);
+}
+
+void CheckNetConfig(const JsonConfig& y, const BevNetConfig& n, const BevSpec& bev) {
+  const std::string& source = y.source();
+  for (const std::string& cls : n.classes)
+    if (BevLabelPlane(cls) < 0)
+      throw ConfigError(source, y.Path("classes"), "unknown class '" + cls + "'",
+                        "use road, lane, vehicle, pedestrian (static variant: [road, lane])");
+  if (n.classes.empty()) throw ConfigError(source, y.Path("classes"), "needs at least one class");
+  if (n.encoder_channels.size() != 4)
+    throw ConfigError(source, y.Path("encoder_channels"), "expected 4 widths (stem, stride 4, 8, 16)");
+  if (n.decoder_channels.size() != 3)
+    throw ConfigError(source, y.Path("decoder_channels"), "expected 3 widths (cells / 1, / 2, / 4)");
+  if (n.grid.rows * 4 != bev.height || n.grid.cols * 4 != bev.width)
+    throw ConfigError(source, y.Path("grid_rows"),
+                      "the voxel grid must be a quarter of the BEV size (" + std::to_string(bev.height / 4) + " x " +
+                          std::to_string(bev.width / 4) + " for bev_size " + std::to_string(bev.width) + ")");
+  if (n.grid.rows % 4 || n.grid.cols % 4)
+    throw ConfigError(source, y.Path("grid_rows"),
+                      "grid rows and cols must be multiples of 4 (the U-Net halves twice)");
+  if (n.grid.heights_m.empty()) throw ConfigError(source, y.Path("heights_m"), "needs at least one height");
+  if (n.input_width < 32 || n.input_height < 16)
+    throw ConfigError(source, y.Path("input_width"), "camera input must be at least 32 x 16 px");
+}
+
+}  // namespace
+
+BevTaskConfig ReadBevTaskConfig(const json& config, const std::string& source) {
+  BevTaskConfig c;
+  JsonConfig y(config, source);
+  BevNetConfig& n = c.net;
+  ReadBevGeometry(y, c.bev);
+  ReadNetKeys(y, n);
   y.Read("pos_weight", c.pos_weight);
   {
     const json t = y.Raw("threshold");
@@ -72,23 +123,7 @@ BevTaskConfig ReadBevTaskConfig(const json& config, const std::string& source) {
   const json cams = y.Raw("cameras");
   if (!cams.is_null()) c.rig = CameraRigFromJson(cams, source);
   y.RejectUnused();
-  for (const std::string& cls : n.classes)
-    if (BevLabelPlane(cls) < 0)
-      throw ConfigError(source, y.Path("classes"), "unknown class '" + cls + "'",
-                        "use road, lane, vehicle, pedestrian (static variant: [road, lane])");
-  if (n.classes.empty()) throw ConfigError(source, y.Path("classes"), "needs at least one class");
-  if (n.encoder_channels.size() != 4)
-    throw ConfigError(source, y.Path("encoder_channels"), "expected 4 widths (stem, stride 4, 8, 16)");
-  if (n.decoder_channels.size() != 3)
-    throw ConfigError(source, y.Path("decoder_channels"), "expected 3 widths (cells / 1, / 2, / 4)");
-  if (n.grid.rows * 4 != c.bev.height || n.grid.cols * 4 != c.bev.width)
-    throw ConfigError(source, y.Path("grid_rows"),
-                      "the voxel grid must be a quarter of the BEV size (" + std::to_string(c.bev.height / 4) + " x " +
-                          std::to_string(c.bev.width / 4) + ")");
-  if (n.grid.rows % 4 || n.grid.cols % 4)
-    throw ConfigError(source, y.Path("grid_rows"),
-                      "grid rows and cols must be multiples of 4 (the U-Net halves twice)");
-  if (n.grid.heights_m.empty()) throw ConfigError(source, y.Path("heights_m"), "needs at least one height");
+  CheckNetConfig(y, n, c.bev);
   if (c.pos_weight.empty())
     for (const std::string& cls : n.classes) c.pos_weight.push_back(DefaultPosWeight(cls));
   if (c.pos_weight.size() != n.classes.size())
@@ -98,8 +133,6 @@ BevTaskConfig ReadBevTaskConfig(const json& config, const std::string& source) {
   if (c.threshold.size() != n.classes.size())
     throw ConfigError(source, y.Path("threshold"),
                       "expected one threshold per class (" + std::to_string(n.classes.size()) + ")");
-  if (n.input_width < 32 || n.input_height < 16)
-    throw ConfigError(source, y.Path("input_width"), "camera input must be at least 32 x 16 px");
   return c;
 }
 
@@ -130,11 +163,18 @@ void BevSegmentationTask::CheckDataset(const DatasetReader& reader) const {
       throw ConfigError(reader.dir(), "bev",
                         "the dataset's BEV has " + std::to_string(m.bev_planes) + " planes, the class '" + cls +
                             "' needs plane " + std::to_string(BevLabelPlane(cls)));
-  if (m.bev_height != config_.bev.height || m.bev_width != config_.bev.width ||
-      std::abs(m.bev_pixels_per_meter - config_.bev.pixels_per_meter) > 1e-9)
+  BevSpec data = m.bev_width == DefaultBevSpec().width && m.bev_pixels_per_meter == DefaultBevSpec().pixels_per_meter
+                     ? DefaultBevSpec()
+                     : ScaledBevSpec(m.bev_width, m.bev_pixels_per_meter);
+  data.height = m.bev_height;
+  const BevSpec& ours = config_.bev;
+  if (!SameBevCoverage(data, ours) || data.width % ours.width || data.height % ours.height ||
+      data.width / ours.width != data.height / ours.height)
     throw ConfigError(reader.dir(), "bev",
-                      "the dataset's BEV geometry (" + std::to_string(m.bev_height) + " x " +
-                          std::to_string(m.bev_width) + ") differs from the model's");
+                      "the dataset's BEV (" + DescribeBevGeometry(data) +
+                          ") cannot be downsampled exactly to the model's (" + DescribeBevGeometry(ours) + ")",
+                      "set model.bev_size and model.bev_pixels_per_meter to the dataset's, or to an integer fraction "
+                      "of its size covering the same metres (192 at 5 px/m -> 96 at 2.5)");
   for (int e = 0; e < reader.episodes(); ++e) {
     const EpisodeMeta& em = reader.episode_meta(e);
     CheckRig(EpisodeCameraRig(em, reader.dir()), reader.dir() + " (episode " + std::to_string(em.episode) + ")");
@@ -154,11 +194,23 @@ torch::Tensor BevSegmentationTask::Logits(const Batch& batch, torch::Device devi
 
 torch::Tensor BevSegmentationTask::Labels(const Batch& batch, torch::Device device) const {
   const auto& bev = config_.bev;
-  const torch::Tensor planes = torch::from_blob(const_cast<std::uint8_t*>(batch.bev.data()),
-                                                {batch.size, bev::kNumPlanes, bev.height, bev.width}, torch::kUInt8);
+  // The dataset's BEV is the model's or an integer multiple of it (CheckDataset), square cells.
+  const int64_t plane = static_cast<int64_t>(batch.bev.size()) / (std::max(1, batch.size) * bev::kNumPlanes);
+  const int factor = static_cast<int>(std::lround(std::sqrt(static_cast<double>(plane) / bev.plane_size())));
+  if (factor < 1 || static_cast<int64_t>(factor) * factor * bev.plane_size() != plane)
+    throw std::invalid_argument("BevSegmentationTask: the batch's BEV planes (" + std::to_string(plane) +
+                                " px) are not the model's " + DescribeBevGeometry(bev) + " times a square factor");
+  const torch::Tensor planes =
+      torch::from_blob(const_cast<std::uint8_t*>(batch.bev.data()),
+                       {batch.size, bev::kNumPlanes, bev.height * factor, bev.width * factor}, torch::kUInt8);
   std::vector<int64_t> idx;
-  for (const std::string& cls : config_.net.classes) idx.push_back(BevLabelPlane(cls));
-  return planes.index_select(1, torch::tensor(idx)).gt(0).to(torch::kFloat).to(device);
+  std::vector<bool> line;
+  for (const std::string& cls : config_.net.classes) {
+    idx.push_back(BevLabelPlane(cls));
+    line.push_back(cls == "lane");
+  }
+  const torch::Tensor fine = planes.index_select(1, torch::tensor(idx)).gt(0).to(torch::kFloat);
+  return DownsampleBevLabels(fine, factor, line).to(device);
 }
 
 torch::Tensor BevSegmentationTask::Loss(const Batch& batch, torch::Device device, std::mt19937_64& rng,
@@ -272,6 +324,8 @@ json BevSegmentationTask::ModelMeta() const {
   cfg["augment"] = config_.augment;
   cfg["calibrate"] = config_.calibrate;
   cfg["cameras"] = CameraRigToJson(config_.rig);
+  cfg["bev_size"] = config_.bev.width;
+  cfg["bev_pixels_per_meter"] = config_.bev.pixels_per_meter;
   return {{"config", cfg},
           {"bev",
            {{"height", config_.bev.height},
@@ -290,9 +344,26 @@ void BevSegmentationTask::CheckCompatible(const json& meta, const std::string& p
     RequireSame(ours["config"][key], theirs.value(key, json()), std::string("model.") + key, path);
 }
 
+void BevSegmentationTask::SetOutputGeometry(const BevSpec& out) {
+  if (!SameBevCoverage(config_.bev, out))
+    throw std::invalid_argument("BevSegmentationTask: the model's " + DescribeBevGeometry(config_.bev) +
+                                " cannot be resampled to " + DescribeBevGeometry(out) + " (another area)");
+  output_ = out;
+}
+
+torch::Tensor BevSegmentationTask::Masks(const torch::Tensor& rgb, torch::Device device) {
+  c10::InferenceMode inference;
+  const torch::Tensor x = PreprocessImages(rgb, config_.net.input_width, config_.net.input_height, device);
+  const torch::Tensor th = torch::tensor(std::vector<float>(config_.threshold.begin(), config_.threshold.end()))
+                               .view({1, -1, 1, 1})
+                               .to(device);
+  // Thresholded at the model's geometry, then resampled (nearest) to the output's.
+  const torch::Tensor mask = torch::sigmoid(net_->forward(x)).ge(th).to(torch::kUInt8).mul_(255);
+  return ResampleBevPlanes(mask, config_.bev, output_ ? *output_ : config_.bev).to(torch::kCPU).contiguous();
+}
+
 void BevSegmentationTask::Predict(const std::vector<const std::uint8_t*>& images, std::uint8_t* planes,
                                   torch::Device device) {
-  torch::NoGradGuard no_grad;
   const int cams = static_cast<int>(config_.rig.cameras.size());
   if (static_cast<int>(images.size()) != cams)
     throw std::invalid_argument("BevSegmentationTask::Predict: expected " + std::to_string(cams) + " images");
@@ -301,12 +372,7 @@ void BevSegmentationTask::Predict(const std::vector<const std::uint8_t*>& images
   std::vector<std::uint8_t> packed(img * cams);
   for (int k = 0; k < cams; ++k) std::memcpy(packed.data() + k * img, images[k], img);
   const torch::Tensor rgb = torch::from_blob(packed.data(), {cams, h, w, 3}, torch::kUInt8);
-  const torch::Tensor x = PreprocessImages(rgb, config_.net.input_width, config_.net.input_height, device);
-  const torch::Tensor th = torch::tensor(std::vector<float>(config_.threshold.begin(), config_.threshold.end()))
-                               .view({1, -1, 1, 1})
-                               .to(device);
-  const torch::Tensor mask = torch::sigmoid(net_->forward(x)).ge(th).to(torch::kUInt8).mul_(255);
-  const torch::Tensor cpu = mask.to(torch::kCPU).contiguous();
+  const torch::Tensor cpu = Masks(rgb, device);
   std::memcpy(planes, cpu.data_ptr<std::uint8_t>(), static_cast<std::size_t>(cpu.numel()));
 }
 

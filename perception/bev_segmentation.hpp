@@ -1,12 +1,16 @@
 // BevSegmentationTask: the paper's BEV segmentation predictor (SimpleBEV-style BevNetwork) as a
-// PerceptionTask: camera images of the rig -> one binary mask per class in ROACH's 192 x 192
-// frame. Two variants by config: static (road, lane) and four classes (road, lane, vehicle,
-// pedestrian; the current-time planes). Labels are the privileged planes (> 0). BCE with a
-// positive weight per class (paper: pedestrian 15, lane 8, vehicle 5).
+// PerceptionTask: camera images of the rig -> one binary mask per class in ROACH's frame at
+// the model's geometry (model.bev_size px at model.bev_pixels_per_meter; default 192 at 5 px/m,
+// the CPU expert's 96 at 2.5 px/m covers the same 38.4 m). Trained on a dataset's BEV at that
+// geometry or an integer multiple of it covering the same metres, the labels downsampled exactly
+// (bev_resample: lane any of the cell's pixels, area classes at least half). Two variants by config: static (road,
+// lane) and four classes (road, lane, vehicle, pedestrian; the current-time planes). Labels are the privileged planes
+// (> 0). BCE with a positive weight per class (paper: pedestrian 15, lane 8, vehicle 5).
 #pragma once
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,8 +31,8 @@ struct BevTaskConfig {
 
 // Reads `config` (keys: classes, input_width, input_height, encoder_channels, blocks_per_stage,
 // coarse_channels, fine_channels, grid_rows, grid_cols, heights_m, decoder_channels, pos_weight,
-// threshold, augment, cameras); unknown keys, unknown classes or a grid that is not half the
-// BEV size are ConfigErrors naming `source`.
+// threshold, augment, cameras, bev_size, bev_pixels_per_meter); unknown keys, unknown classes or
+// a grid that is not a quarter of the BEV size are ConfigErrors naming `source`.
 BevTaskConfig ReadBevTaskConfig(const nlohmann::json& config, const std::string& source);
 
 // The BEV plane that labels a class (road 0, lane 2, vehicle 6, pedestrian 10).
@@ -58,8 +62,16 @@ class BevSegmentationTask final : public PerceptionTask {
   // Throws ConfigError when `rig` (e.g. an env's cameras) is not the rig this model was trained
   // for, naming the difference; `what` says whose rig it is.
   void CheckRig(const CameraRig& rig, const std::string& what) const;
+  // The geometry Predict and Masks write (an env's BEV): the model's own until set. Throws
+  // std::invalid_argument when `out` covers another area than the model's (SameBevCoverage).
+  void SetOutputGeometry(const BevSpec& out);
+  const BevSpec& output_geometry() const { return output_ ? *output_ : config_.bev; }
+  // Run time, batched: rgb uint8 (N * cameras, h, w, 3), camera-major per sample, native size ->
+  // uint8 (N, classes, out.height, out.width) on the CPU: 255 where p >= threshold at the model's
+  // geometry, else 0, resampled (nearest) to output_geometry(). In inference mode.
+  torch::Tensor Masks(const torch::Tensor& rgb, torch::Device device);
   // Run time: one image per camera (rig order, native size, RGB8 rows top to bottom) -> one
-  // plane per class (bev.height x bev.width, 255 where p >= threshold, else 0). No gradients.
+  // plane per class (output_geometry(), as Masks).
   void Predict(const std::vector<const std::uint8_t*>& images, std::uint8_t* planes, torch::Device device);
   // The logits of a batch (images as in Batch::rgb), for tests and evaluation.
   torch::Tensor Logits(const Batch& batch, torch::Device device, std::mt19937_64* augment_rng = nullptr);
@@ -68,6 +80,7 @@ class BevSegmentationTask final : public PerceptionTask {
   torch::Tensor Labels(const Batch& batch, torch::Device device) const;
 
   BevTaskConfig config_;
+  std::optional<BevSpec> output_;  // the env's geometry when it differs from the model's
   BevNetwork net_{nullptr};
   std::vector<std::array<double, 3>> counts_;  // per class: true positives, false positives, false negatives
   // Per class, per probability bin (kBins over [0, 1]): labelled-positive and -negative pixels.

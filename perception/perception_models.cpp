@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "core/config_error.hpp"
+#include "perception/bev_resample.hpp"
 #include "perception/perception_checkpoint.hpp"
 
 namespace sd {
@@ -59,11 +60,15 @@ void PerceptionModels::LoadBev(const std::string& path, const CameraRig& rig, co
   } catch (const ConfigError& e) {
     throw ConfigError("", ObsKey(key), "cannot use " + path + ": " + e.problem(), e.hint());
   }
+  // Another size and px/m over the same metres is resampled (nearest); another area is refused.
   const BevSpec& ms = bev->config().bev;
-  if (!SameGeometry(ms, obs))
+  if (!SameBevCoverage(ms, obs))
     throw ConfigError("", ObsKey(key),
-                      "the BEV model " + path + " predicts " + Geometry(ms) + ", the observation is " + Geometry(obs),
-                      "use the model's BEV size (bev.size, bev.pixels_per_meter) or retrain");
+                      "the BEV model " + path + " predicts " + DescribeBevGeometry(ms) +
+                          ", the observation (bev.size, bev.pixels_per_meter) is " + DescribeBevGeometry(obs) +
+                          ": another area, cannot be resampled",
+                      "set bev.size / bev.pixels_per_meter to cover the model's metres, or retrain the model");
+  bev->SetOutputGeometry(obs);
 }
 
 int PerceptionModels::BevClass(const std::string& cls, const std::string& path, const std::string& key) const {

@@ -8,6 +8,7 @@
 
 #include "core/config_error.hpp"
 #include "perception/bev_lifting.hpp"
+#include "perception/bev_resample.hpp"
 #include "perception/perception_checkpoint.hpp"
 #include "perception/perception_task_factory.hpp"
 #include "perception/perception_trainer.hpp"
@@ -92,6 +93,45 @@ TEST(BevSegmentation, RefusesAnotherCameraRig) {
   } catch (const sd::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("yaw_deg"), std::string::npos) << e.what();
   }
+}
+
+// The policy's geometry: 96 px at 2.5 px/m (the same 38.4 m), its voxel grid a quarter of it.
+nlohmann::json CoarseBevConfig() {
+  nlohmann::json c = sd_test::SmallBevConfig();
+  c["bev_size"] = 96;
+  c["bev_pixels_per_meter"] = 2.5;
+  c["grid_rows"] = 24;
+  c["grid_cols"] = 24;
+  return c;
+}
+
+std::string ConfigErrorOf(const nlohmann::json& c) {
+  try {
+    sd::MakeBevTask(c, "cfg.yaml");
+  } catch (const sd::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(BevSegmentation, OutputGeometryIsPartOfTheConfig) {
+  auto task = sd::MakeBevTask(CoarseBevConfig(), "cfg");
+  auto& bev = dynamic_cast<sd::BevSegmentationTask&>(*task);
+  EXPECT_EQ(bev.config().bev.width, 96);
+  EXPECT_EQ(bev.config().bev.pixels_per_meter, 2.5);
+  EXPECT_EQ(bev.config().bev.ego_row(), 76);  // 8 m above the bottom, as at 192 px
+  const nlohmann::json meta = task->ModelMeta();
+  EXPECT_EQ(meta["config"]["bev_size"], 96);
+  EXPECT_EQ(meta["bev"]["height"], 96);
+  nlohmann::json c = CoarseBevConfig();
+  c["grid_rows"] = 48;  // the 192 px model's grid
+  EXPECT_NE(ConfigErrorOf(c).find("model.grid_rows"), std::string::npos);
+  c = CoarseBevConfig();
+  c["bev_pixels_per_meter"] = -2.5;
+  EXPECT_NE(ConfigErrorOf(c).find("model.bev_pixels_per_meter"), std::string::npos);
+  c["bev_pixels_per_meter"] = 2.5;
+  c["bev_size"] = 4;
+  EXPECT_NE(ConfigErrorOf(c).find("model.bev_size"), std::string::npos);
 }
 
 class BevDataset : public ::testing::Test {
@@ -185,6 +225,55 @@ TEST_F(BevDataset, CheckpointRoundTripsAndRefusesMismatches) {
     std::ofstream(bad, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
   }
   EXPECT_THROW(sd::LoadPerceptionModel(bad.string(), "bev"), sd::ConfigError);
+}
+
+// A 96 px model trains on the dataset's 192 px labels (downsampled 2 x 2 -> 1) and its planes
+// are resampled to a 192 px env; a geometry over other metres is refused.
+TEST_F(BevDataset, CoarseModelTrainsOnFineLabelsAndResamples) {
+  at::set_num_threads(2);
+  torch::manual_seed(0);
+  auto task = sd::MakeBevTask(CoarseBevConfig(), "cfg");
+  auto& bev = dynamic_cast<sd::BevSegmentationTask&>(*task);
+  const sd::DatasetReader reader(dir_->string(), "train", true);
+  task->CheckDataset(reader);
+  sd::BatchLoaderOptions lo;
+  lo.batch_size = 8;
+  lo.shuffle = false;
+  lo.subset = {0, 1, 2, 3, 4, 5, 6, 7};
+  sd::BatchLoader loader(reader, lo);
+  loader.StartEpoch(0);
+  sd::Batch batch;
+  ASSERT_TRUE(loader.Next(batch));
+  EXPECT_EQ(bev.Logits(batch, torch::kCPU).sizes(), (std::vector<int64_t>{8, 2, 96, 96}));
+  torch::optim::Adam opt(task->module()->parameters(), torch::optim::AdamOptions(1e-2));
+  std::mt19937_64 rng(1);
+  for (int i = 0; i < 60; ++i) {
+    sd::TaskStats stats;
+    opt.zero_grad();
+    task->Loss(batch, torch::kCPU, rng, stats).backward();
+    opt.step();
+  }
+  task->module()->eval();
+  task->ResetMetrics();
+  task->AccumulateMetrics(batch, torch::kCPU);
+  EXPECT_GT(task->Metrics()["iou"]["road"].get<double>(), 0.8);  // labels at 96 px, the road's half
+  const torch::Tensor rgb = torch::from_blob(batch.rgb.data(), {24, sd_test::kCamH, sd_test::kCamW, 3}, torch::kUInt8);
+  const torch::Tensor own = bev.Masks(rgb, torch::kCPU);
+  ASSERT_EQ(own.sizes(), (std::vector<int64_t>{8, 2, 96, 96}));
+  bev.SetOutputGeometry(sd::DefaultBevSpec());
+  const torch::Tensor env = bev.Masks(rgb, torch::kCPU);
+  ASSERT_EQ(env.sizes(), (std::vector<int64_t>{8, 2, 192, 192}));
+  EXPECT_TRUE(torch::equal(env, sd::ResampleBevPlanes(own, bev.config().bev, sd::DefaultBevSpec())));
+  EXPECT_THROW(bev.SetOutputGeometry(sd::ScaledBevSpec(96, 5.0)), std::invalid_argument);
+  // A model over 19.2 m cannot learn from the dataset's 38.4 m.
+  nlohmann::json c = CoarseBevConfig();
+  c["bev_pixels_per_meter"] = 5.0;
+  try {
+    sd::MakeBevTask(c, "cfg")->CheckDataset(reader);
+    FAIL();
+  } catch (const sd::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("bev_pixels_per_meter"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(BevDataset, DatasetFromAnotherRigIsRefused) {
