@@ -13,7 +13,9 @@
 
 #include "core/config_error.hpp"
 #include "core/route_builder.hpp"
+#include "perception/bev_segmentation.hpp"
 #include "perception/camera_rig_json.hpp"
+#include "perception/perception_checkpoint.hpp"
 #include "perception/predicted_channel_sources.hpp"
 #include "rl/autopilot.hpp"
 #include "rl/driving_env.hpp"
@@ -31,7 +33,7 @@ using test::kTown01Net;
 constexpr int kPlane = 192 * 192;
 
 struct Checkpoints {
-  std::string bev_static, bev_four, bev_other_rig, route, stop;
+  std::string bev_static, bev_four, bev_other_rig, bev_coarse, route, stop;
 };
 
 // Where this process writes its checkpoints; removed when the tests end.
@@ -57,6 +59,11 @@ const Checkpoints& TinyCheckpoints() {
     json b = bev;
     b["classes"] = {"road", "lane"};
     k.bev_static = test::SaveUntrainedCheckpoint(dir, "bev_static.pt", "bev", b);
+    json coarse = b;  // the policy's 96 px at 2.5 px/m
+    coarse["bev_size"] = 96;
+    coarse["bev_pixels_per_meter"] = 2.5;
+    coarse["grid_rows"] = coarse["grid_cols"] = 24;
+    k.bev_coarse = test::SaveUntrainedCheckpoint(dir, "bev_coarse.pt", "bev", coarse);
     b["classes"] = {"road", "lane", "vehicle", "pedestrian"};
     k.bev_four = test::SaveUntrainedCheckpoint(dir, "bev_four.pt", "bev", b);
     CameraRig rig = DefaultCameraRig();
@@ -174,6 +181,65 @@ TEST(PredictedSources, FillEveryChannelFromTheModels) {
   }
   ASSERT_GT((poses[now].position() - poses[0].position()).norm(), 1.0) << "the car should have moved";
   EXPECT_FALSE(std::equal(plane(3), plane(3) + kPlane, plane(6)));
+}
+
+// Provenance: with road and lane predicted, the planes are the BEV model's prediction on this
+// tick's camera images (run again here, outside the env) and not the privileged planes of a GT
+// env driven the same way (an untrained model errs almost everywhere). Catches the GT source
+// being used in place of the model.
+void ExpectPlanesFromTheModel(const std::string& model, const BevSpec& env_bev) {
+  EnvConfig c = Config(true);
+  c.observation.perception.bev_model = model;
+  c.observation.sources[ChannelKey::Road] = c.observation.sources[ChannelKey::Lane] = SourceKind::Predicted;
+  EnvConfig g = Config(true);  // the same world, GT planes
+  DrivingEnv env(c), gt(g);
+  auto task = LoadPerceptionModel(model, "bev");
+  auto& bev = dynamic_cast<BevSegmentationTask&>(*task);
+  bev.SetOutputGeometry(env_bev);
+  const Route route = BuildRoute(env.map(), kTown01Loop, "r");
+  const Observation& obs = env.Reset(4, route);
+  const Observation& gobs = gt.Reset(4, route);
+  std::vector<std::uint8_t> want(2 * kPlane);
+  int differ = 0;
+  for (int t = 0; t < 4; ++t) {
+    if (t > 0) {
+      env.Step({0.5, 0.0});
+      gt.Step({0.5, 0.0});
+    }
+    const CameraImages& cams = obs.cameras;
+    ASSERT_EQ(cams.tick, t);
+    bev.Predict({cams.rgb_of(0), cams.rgb_of(1), cams.rgb_of(2)}, want.data(), torch::kCPU);
+    EXPECT_TRUE(std::equal(want.begin(), want.begin() + kPlane, obs.bev.data())) << "road, tick " << t;
+    EXPECT_TRUE(std::equal(want.begin() + kPlane, want.end(), obs.bev.data() + 2 * kPlane)) << "lane, tick " << t;
+    differ += !std::equal(obs.bev.data(), obs.bev.data() + kPlane, gobs.bev.data());
+    differ += !std::equal(obs.bev.data() + 2 * kPlane, obs.bev.data() + 3 * kPlane, gobs.bev.data() + 2 * kPlane);
+  }
+  EXPECT_EQ(differ, 8) << "a predicted plane equals the GT plane";
+}
+
+TEST(PredictedSources, RoadAndLaneAreTheModelsNotTheGt) {
+  ExpectPlanesFromTheModel(TinyCheckpoints().bev_static, DefaultBevSpec());
+}
+
+// The shipped static model (96 px at 2.5 px/m, resampled to this 192 px env) likewise: its
+// road and lane planes are its own prediction and differ from the privileged planes.
+TEST(PredictedSources, ShippedModelPlanesAreItsOwnNotTheGt) {
+  const std::string shipped = std::string(SD_SOURCE_DIR) + "/experiments/models/bev_static.pt";
+  if (!fs::exists(shipped)) GTEST_SKIP() << shipped << " is not in this checkout";
+  ExpectPlanesFromTheModel(shipped, DefaultBevSpec());
+}
+
+// A model at the CPU expert's 96 px / 2.5 px/m serves a 192 px / 5 px/m env: its planes are
+// resampled (nearest); an env over other metres is refused naming the key.
+TEST(PredictedSources, CoarseModelIsResampledToTheEnvsGeometry) {
+  ExpectPlanesFromTheModel(TinyCheckpoints().bev_coarse, DefaultBevSpec());
+  EnvConfig c = Config(true);
+  c.observation.perception.bev_model = TinyCheckpoints().bev_coarse;
+  c.observation.sources[ChannelKey::Road] = SourceKind::Predicted;
+  c.bev = ScaledBevSpec(96, 5.0);  // 19.2 m
+  const std::string msg = Refusal(c);
+  EXPECT_NE(msg.find("observation.road"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("cannot be resampled"), std::string::npos) << msg;
 }
 
 TEST(PredictedSources, HeatmapPeaksAtTheNextTarget) {
