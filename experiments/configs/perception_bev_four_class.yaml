@@ -1,21 +1,25 @@
-# BEV segmentation, four classes (road, lane, vehicle, pedestrian; the current-time planes).
+# BEV segmentation, four classes (road, lane, vehicle, pedestrian; the current-time planes), the
+# architecture and geometry of perception_bev.yaml. The shipped bev_four_class.pt predates it
+# (192 x 192 at 5 px/m, the older wider network); fine-tuning it on this recipe is still to do.
 #   build/sumodrive train-perception --model bev --config experiments/configs/perception_bev_four_class.yaml --data runs/dataset --out runs/bev_four_class
 #   build/sumodrive eval-perception --model bev --ckpt runs/bev_four_class/best.pt --data runs/dataset
 # Keys: experiments/configs/README.md ("train-perception"). The camera rig comes from the dataset.
 model_type: bev
 model:
   classes: [road, lane, vehicle, pedestrian]
-  input_width: 224          # px: the cameras downscaled (0.7) for speed
-  input_height: 112
-  encoder_channels: [16, 24, 48, 96]
+  bev_size: 96              # px, as perception_bev.yaml (the static model it starts from)
+  bev_pixels_per_meter: 2.5
+  input_width: 160          # px: the 320 x 160 cameras halved
+  input_height: 80
+  encoder_channels: [16, 16, 32, 48]
   blocks_per_stage: 1
-  coarse_channels: 32
-  fine_channels: 16
-  grid_rows: 48             # voxel cells (0.8 m), a quarter of the 192 x 192 BEV
-  grid_cols: 48
-  heights_m: [0.0, 0.5, 1.0, 1.5]
-  decoder_channels: [32, 64, 128]
-  refine_channels: 12
+  coarse_channels: 16
+  fine_channels: 8
+  grid_rows: 24             # voxel cells (1.6 m), a quarter of the 96 x 96 BEV
+  grid_cols: 24
+  heights_m: [0.0, 1.0]
+  decoder_channels: [16, 32, 48]
+  refine_channels: 8
   pos_weight: [1.0, 8.0, 5.0, 15.0]  # paper: lane 8, vehicle 5, pedestrian 15
   threshold: 0.5
   augment: true

@@ -88,7 +88,7 @@ TEST(CliInput, TrainPerceptionRefusesOutOfRangeNumbers) {
   text << in.rdbuf();
   const std::string shipped = text.str();
   for (const auto& [from, to, key] : std::vector<std::array<std::string, 3>>{
-           {"lr: 2.0e-3", "lr: .nan", "train.lr"}, {"batch_size: 8", "batch_size: 0", "train.batch_size"}}) {
+           {"lr: 3.0e-3", "lr: .nan", "train.lr"}, {"batch_size: 8", "batch_size: 0", "train.batch_size"}}) {
     std::string yaml = shipped;
     ASSERT_NE(yaml.find(from), std::string::npos) << from;
     yaml.replace(yaml.find(from), from.size(), to);
