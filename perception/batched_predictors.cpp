@@ -88,36 +88,19 @@ void BatchedPredictors::RunStop(const std::vector<const std::uint8_t*>& images, 
   if (!stop) throw std::logic_error("BatchedPredictors::RunStop: no stop model loaded");
   c10::InferenceMode inference;
   const torch::Tensor rgb = PackImages(images, *rig_, m_->models.stop_camera).to(m_->models.device);
-  const torch::Tensor x = PreprocessImages(rgb, stop->config().input_width, stop->config().input_height);
+  const torch::Tensor x = stop->Preprocess(rgb);
   const torch::Tensor prob = torch::sigmoid(stop->net()->forward(x)).to(torch::kCPU).contiguous().view({-1});
   for (std::size_t k = 0; k < p.size(); ++k) *p[k] = prob.data_ptr<float>()[k];
 }
 
-// As RouteTask::Predict, with the requests stacked along the batch dimension.
+// RouteTask::PredictBatch: the requests stacked along the batch dimension.
 void BatchedPredictors::RunRoute(const std::vector<const std::uint8_t*>& road,
                                  const std::vector<const std::uint8_t*>& lane, const std::vector<const float*>& targets,
                                  const std::vector<std::uint8_t*>& route) {
   if (road.empty()) return;
   RouteTask* task = m_->models.route;
   if (!task) throw std::logic_error("BatchedPredictors::RunRoute: no route model loaded");
-  c10::InferenceMode inference;
-  const torch::Device device = m_->models.device;
-  constexpr std::size_t kPlane = std::size_t{kRouteBevSize} * kRouteBevSize;
-  const std::int64_t n = static_cast<std::int64_t>(road.size());
-  std::vector<torch::Tensor> planes;
-  torch::Tensor t = torch::empty({n, kDatasetTargets, 2}, torch::kFloat);
-  for (std::size_t k = 0; k < road.size(); ++k) {
-    planes.push_back(RouteInputPlanes(road[k], lane[k], 0, 1, torch::kCPU));
-    std::memcpy(t.data_ptr<float>() + k * kDatasetTargets * 2, targets[k], sizeof(float) * kDatasetTargets * 2);
-  }
-  const double th = task->config().threshold;
-  const torch::Tensor mask = (task->Forward(torch::cat(planes).to(device), t.to(device)) >= std::log(th / (1 - th)))
-                                 .to(torch::kUInt8)
-                                 .mul_(255)
-                                 .to(torch::kCPU)
-                                 .contiguous();
-  for (std::size_t k = 0; k < route.size(); ++k)
-    std::memcpy(route[k], mask.data_ptr<std::uint8_t>() + k * kPlane, kPlane);
+  task->PredictBatch(road, lane, targets, route, m_->models.device);
 }
 
 }  // namespace sd

@@ -42,7 +42,7 @@ class BatchedPredictors {
   void RunBev(const std::vector<const std::uint8_t*>& images, const std::vector<std::uint8_t*>& planes);
   // RunStop writes the stop model's probability to each `*p[k]`.
   void RunStop(const std::vector<const std::uint8_t*>& images, const std::vector<float*>& p);
-  // Per request: road, lane (192 x 192), targets (5 x 2, m, ego frame) -> route (192 x 192).
+  // Per request: road, lane (the observation's BEV size), targets (5 x 2, m, ego frame) -> route (same size).
   void RunRoute(const std::vector<const std::uint8_t*>& road, const std::vector<const std::uint8_t*>& lane,
                 const std::vector<const float*>& targets, const std::vector<std::uint8_t*>& route);
 

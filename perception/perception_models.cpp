@@ -79,13 +79,10 @@ int PerceptionModels::BevClass(const std::string& cls, const std::string& path, 
 }
 
 void PerceptionModels::LoadRoute(const std::string& path, const BevSpec& obs, const std::string& key) {
-  if (!SameGeometry(obs, DefaultBevSpec()))
-    throw ConfigError("", ObsKey(key),
-                      "the route model works on the " + Geometry(DefaultBevSpec()) + " BEV, not " + Geometry(obs),
-                      "leave bev.size and bev.pixels_per_meter at their defaults");
   route_owner = LoadFor(path, "route", key, device);
   route = dynamic_cast<RouteTask*>(route_owner.get());
   if (!route) throw ConfigError(path, "model_type", "not a route model");
+  route->UseObservation(obs, ObsKey(key));  // resampled by an integer factor, or refused naming the key
 }
 
 void PerceptionModels::LoadStop(const std::string& path, const CameraRig& rig, const std::string& key) {

@@ -36,7 +36,8 @@ struct PerceptionModels {
   void LoadBev(const std::string& path, const CameraRig& rig, const BevSpec& obs, const std::string& key);
   // The index of class `cls` in the output of the BEV model (loaded from `path`).
   int BevClass(const std::string& cls, const std::string& path, const std::string& key) const;
-  // Loads the route model at `path`; it works on the default BEV only, which `obs` must be.
+  // Loads the route model at `path` for observations of geometry `obs` (RouteTask::UseObservation:
+  // resampled by an integer factor over the same metres, else ConfigError naming observation.<key>).
   void LoadRoute(const std::string& path, const BevSpec& obs, const std::string& key);
   // Loads the stop model at `path` and finds its camera (name and image size) in `rig`.
   void LoadStop(const std::string& path, const CameraRig& rig, const std::string& key);

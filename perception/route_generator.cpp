@@ -56,9 +56,9 @@ MaskCounts CountMaskOverlap(const torch::Tensor& predicted, const torch::Tensor&
 // ---- inputs -------------------------------------------------------------------------------
 
 torch::Tensor RouteInputPlanes(const std::uint8_t* road, const std::uint8_t* lane, std::int64_t sample_stride,
-                               int batch, torch::Device device) {
-  constexpr std::int64_t kPlane = std::int64_t{kRouteBevSize} * kRouteBevSize;
-  torch::Tensor out = torch::empty({batch, 2, kRouteBevSize, kRouteBevSize}, torch::kFloat);
+                               int batch, int size, torch::Device device) {
+  const std::int64_t kPlane = std::int64_t{size} * size;
+  torch::Tensor out = torch::empty({batch, 2, size, size}, torch::kFloat);
   float* o = out.data_ptr<float>();
   for (int b = 0; b < batch; ++b) {
     const std::uint8_t* src[2] = {road + b * sample_stride, lane + b * sample_stride};
@@ -73,7 +73,10 @@ torch::Tensor RouteInputPlanes(const std::uint8_t* road, const std::uint8_t* lan
 // ---- task ---------------------------------------------------------------------------------
 
 RouteTask::RouteTask(RouteConfig config, std::string source)
-    : config_(std::move(config)), source_(std::move(source)), net_(std::make_shared<RouteNetImpl>(config_)) {}
+    : config_(std::move(config)),
+      source_(std::move(source)),
+      net_(std::make_shared<RouteNetImpl>(config_)),
+      resample_{config_.bev_size, config_.bev_size} {}
 RouteTask::~RouteTask() = default;
 
 std::shared_ptr<torch::nn::Module> RouteTask::module() { return net_; }
@@ -89,30 +92,42 @@ void RouteTask::CheckDataset(const DatasetReader& reader) const {
                         where + " has " + std::to_string(m.bev_planes) +
                             " BEV planes; the route model needs road (0), route (1) and lane (2)",
                         "collect the dataset with the 15-plane privileged BEV");
-    if (m.bev_height != kRouteBevSize || m.bev_width != kRouteBevSize ||
-        m.bev_pixels_per_meter != kRoutePixelsPerMeter) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "%s has a %dx%d BEV at %g px/m; the route model needs 192x192 at 5 px/m",
-                    where.c_str(), m.bev_height, m.bev_width, m.bev_pixels_per_meter);
-      throw ConfigError(reader.dir(), "bev_height/bev_width/bev_pixels_per_meter", buf,
-                        "collect the dataset with the default BEV geometry");
+    const int size = config_.bev_size, k = m.bev_width / size;
+    if (m.bev_height != m.bev_width || k < 1 || m.bev_width != k * size ||
+        std::abs(m.bev_pixels_per_meter - k * config_.bev_pixels_per_meter) > 1e-9) {
+      char buf[320];
+      std::snprintf(buf, sizeof buf,
+                    "%s has a %dx%d BEV at %g px/m; the route model (%d px at %g px/m) needs that geometry or an "
+                    "integer factor finer over the same metres",
+                    where.c_str(), m.bev_height, m.bev_width, m.bev_pixels_per_meter, size,
+                    config_.bev_pixels_per_meter);
+      throw ConfigError(reader.dir(), "model.bev_size", buf,
+                        "set model.bev_size and model.bev_pixels_per_meter to the dataset's or e.g. half of both");
     }
+    data_size_ = m.bev_width;
   }
 }
 
 void RouteTask::BatchTensors(const Batch& batch, torch::Device device, torch::Tensor& planes, torch::Tensor& targets,
                              torch::Tensor& labels) const {
-  constexpr std::int64_t kPlane = std::int64_t{kRouteBevSize} * kRouteBevSize;
+  const int size = data_size_ > 0 ? data_size_ : config_.bev_size;
+  const std::int64_t kPlane = std::int64_t{size} * size;
   const int n = batch.size;
   if (n <= 0 || batch.bev.size() % (std::size_t(n) * kPlane) != 0 || batch.target_ego.size() != std::size_t(n) * 10)
-    throw std::invalid_argument("RouteTask: batch without 192x192 BEV planes or 5 targets per sample");
+    throw std::invalid_argument("RouteTask: batch without " + std::to_string(size) + "x" + std::to_string(size) +
+                                " BEV planes or 5 targets per sample");
   const std::int64_t stride = static_cast<std::int64_t>(batch.bev.size() / n);
   if (stride < 3 * kPlane) throw std::invalid_argument("RouteTask: batch BEV has fewer than 3 planes");
-  planes = RouteInputPlanes(batch.bev.data() + bev::kRoad * kPlane, batch.bev.data() + bev::kLane * kPlane, stride, n,
-                            device);
-  torch::Tensor bev = torch::from_blob(const_cast<std::uint8_t*>(batch.bev.data()),
-                                       {n, stride / kPlane, kRouteBevSize, kRouteBevSize}, torch::kUInt8);
-  labels = bev.narrow(1, bev::kRoute, 1).gt(0).to(torch::kFloat).to(device);
+  if (data_size_ == 0 && stride != bev::kNumPlanes * kPlane)
+    throw std::invalid_argument("RouteTask: without CheckDataset the batch must hold the 15 planes at the model's " +
+                                std::to_string(size) + " px (call CheckDataset to train on a finer dataset)");
+  const int k = size / config_.bev_size;
+  planes = OrPool(RouteInputPlanes(batch.bev.data() + bev::kRoad * kPlane, batch.bev.data() + bev::kLane * kPlane,
+                                   stride, n, size, device),
+                  k);
+  torch::Tensor bev =
+      torch::from_blob(const_cast<std::uint8_t*>(batch.bev.data()), {n, stride / kPlane, size, size}, torch::kUInt8);
+  labels = OrPool(bev.narrow(1, bev::kRoute, 1).gt(0).to(torch::kFloat).to(device), k);
   targets = torch::from_blob(const_cast<float*>(batch.target_ego.data()), {n, kDatasetTargets, 2}, torch::kFloat)
                 .clone()
                 .to(device);
@@ -129,14 +144,14 @@ torch::Tensor RouteTask::Loss(const Batch& batch, torch::Device device, std::mt1
   // Augmentation: a shift of the whole scene (planes, label and targets together), then noise on
   // the waypoints. Integer pixels; the targets move by the same metres.
   if (config_.shift_m > 0) {
-    std::uniform_int_distribution<int> px(-int(config_.shift_m * kRoutePixelsPerMeter),
-                                          int(config_.shift_m * kRoutePixelsPerMeter));
+    const double ppm = config_.bev_pixels_per_meter;
+    std::uniform_int_distribution<int> px(-int(config_.shift_m * ppm), int(config_.shift_m * ppm));
     std::vector<std::array<int, 2>> shift(n);
     torch::Tensor delta = torch::zeros({n, 1, 2});
     for (int b = 0; b < n; ++b) {
       shift[b] = {px(rng), px(rng)};
-      delta[b][0][0] = -shift[b][0] / kRoutePixelsPerMeter;  // content down = ego-frame backwards
-      delta[b][0][1] = -shift[b][1] / kRoutePixelsPerMeter;  // content right = ego-frame right
+      delta[b][0][0] = -shift[b][0] / ppm;  // content down = ego-frame backwards
+      delta[b][0][1] = -shift[b][1] / ppm;  // content right = ego-frame right
     }
     planes = ShiftPlanes(planes, shift);
     labels = ShiftPlanes(labels, shift);
@@ -208,7 +223,10 @@ double RouteTask::Score(const json& metrics) const { return metrics.at("iou").ge
 
 json RouteTask::ModelMeta() const {
   return {{"config", RouteConfigJson(config_)},
-          {"bev", {{"height", kRouteBevSize}, {"width", kRouteBevSize}, {"pixels_per_meter", kRoutePixelsPerMeter}}}};
+          {"bev",
+           {{"height", config_.bev_size},
+            {"width", config_.bev_size},
+            {"pixels_per_meter", config_.bev_pixels_per_meter}}}};
 }
 
 void RouteTask::CheckCompatible(const json& checkpoint_meta, const std::string& checkpoint_path) const {
@@ -226,19 +244,49 @@ void RouteTask::CheckCompatible(const json& checkpoint_meta, const std::string& 
   RequireSame(ours["bev"], checkpoint_meta.contains("bev") ? checkpoint_meta["bev"] : json(), "bev", checkpoint_path);
 }
 
+void RouteTask::UseObservation(const BevSpec& obs, const std::string& key) {
+  resample_ = PlanRouteResample(RouteBevSpec(config_), obs, key);
+}
+
+torch::Tensor RouteTask::PredictMask(const torch::Tensor& planes, const torch::Tensor& targets) {
+  const double th = config_.threshold;
+  const torch::Tensor logits =
+      RouteLogitsToObservation(net_->forward(RouteInputToModel(planes, resample_), targets), resample_);
+  return (logits >= std::log(th / (1 - th))).to(torch::kUInt8).mul_(255).to(torch::kCPU).contiguous();
+}
+
 void RouteTask::Predict(const std::uint8_t* road, const std::uint8_t* lane, const float* targets_ego,
                         std::uint8_t* route_out, torch::Device device) {
   torch::NoGradGuard no_grad;
   net_->eval();
-  const torch::Tensor planes = RouteInputPlanes(road, lane, 0, 1, device);
+  const int size = resample_.obs_size;
+  const torch::Tensor planes = RouteInputPlanes(road, lane, 0, 1, size, device);
   const torch::Tensor targets =
       torch::from_blob(const_cast<float*>(targets_ego), {1, kDatasetTargets, 2}, torch::kFloat).clone().to(device);
-  const torch::Tensor mask = (net_->forward(planes, targets) >= std::log(config_.threshold / (1 - config_.threshold)))
-                                 .to(torch::kUInt8)
-                                 .mul_(255)
-                                 .to(torch::kCPU)
-                                 .contiguous();
-  std::memcpy(route_out, mask.data_ptr<std::uint8_t>(), std::size_t{kRouteBevSize} * kRouteBevSize);
+  const torch::Tensor mask = PredictMask(planes, targets);
+  std::memcpy(route_out, mask.data_ptr<std::uint8_t>(), static_cast<std::size_t>(size) * size);
+}
+
+void RouteTask::PredictBatch(const std::vector<const std::uint8_t*>& road, const std::vector<const std::uint8_t*>& lane,
+                             const std::vector<const float*>& targets, const std::vector<std::uint8_t*>& route,
+                             torch::Device device) {
+  if (road.empty()) return;
+  if (lane.size() != road.size() || targets.size() != road.size() || route.size() != road.size())
+    throw std::invalid_argument("RouteTask::PredictBatch: road, lane, targets and route differ in length");
+  c10::InferenceMode inference;
+  net_->eval();
+  const int size = resample_.obs_size;
+  const std::size_t plane = static_cast<std::size_t>(size) * size;
+  const std::int64_t n = static_cast<std::int64_t>(road.size());
+  std::vector<torch::Tensor> planes;
+  torch::Tensor t = torch::empty({n, kDatasetTargets, 2}, torch::kFloat);
+  for (std::size_t k = 0; k < road.size(); ++k) {
+    planes.push_back(RouteInputPlanes(road[k], lane[k], 0, 1, size, torch::kCPU));
+    std::memcpy(t.data_ptr<float>() + k * kDatasetTargets * 2, targets[k], sizeof(float) * kDatasetTargets * 2);
+  }
+  const torch::Tensor mask = PredictMask(torch::cat(planes).to(device), t.to(device));
+  for (std::size_t k = 0; k < route.size(); ++k)
+    std::memcpy(route[k], mask.data_ptr<std::uint8_t>() + k * plane, plane);
 }
 
 std::unique_ptr<PerceptionTask> MakeRouteTask(const json& config, const std::string& source) {

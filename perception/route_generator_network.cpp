@@ -103,8 +103,8 @@ RouteNetImpl::RouteNetImpl(const RouteConfig& c) : c_(c) {
     up = ch;
   }
   head_ = register_module("head", torch::nn::Conv2d(torch::nn::Conv2dOptions(up, 1, 1)));
-  const int grid = kRouteBevSize / c.input_stride >> (levels - 1);
-  register_buffer("token_xy", TokenCoordinates(grid, kRouteBevSize / grid));
+  const int grid = c.bev_size / c.input_stride >> (levels - 1);
+  register_buffer("token_xy", TokenCoordinates(RouteBevSpec(c), grid, c.bev_size / grid));
 }
 
 torch::Tensor RouteNetImpl::forward(torch::Tensor x, const torch::Tensor& targets) {
@@ -132,16 +132,15 @@ torch::Tensor RouteNetImpl::forward(torch::Tensor x, const torch::Tensor& target
     x = decoder_[i]->forward(x + skip);
   }
   x = head_(x);
-  if (x.size(2) != kRouteBevSize)
+  if (x.size(2) != c_.bev_size)
     x = F::interpolate(x, F::InterpolateFuncOptions()
-                              .size(std::vector<std::int64_t>{kRouteBevSize, kRouteBevSize})
+                              .size(std::vector<std::int64_t>{c_.bev_size, c_.bev_size})
                               .mode(torch::kBilinear)
                               .align_corners(false));
   return x;
 }
 
-torch::Tensor RouteNetImpl::TokenCoordinates(int grid, int stride_px) {
-  const BevSpec spec = DefaultBevSpec();
+torch::Tensor RouteNetImpl::TokenCoordinates(const BevSpec& spec, int grid, int stride_px) {
   torch::Tensor xy = torch::empty({grid * grid, 2});
   auto a = xy.accessor<float, 2>();
   for (int r = 0; r < grid; ++r)

@@ -1,8 +1,8 @@
 // RouteNetImpl: the desired-route generator's network (RouteTask's module, route_generator.hpp).
-// Encoder levels (level 0 at 192 / input_stride px, each next one half the size), tokens of
+// Encoder levels (level 0 at bev_size / input_stride px, each next one half the size), tokens of
 // the last level + positional embedding -> self-attention -> cross-attention to the waypoint
 // tokens -> decoder back up through the levels (upsample, add the skip, conv) -> logits of the
-// route channel (192 x 192, BevSpec's geometry). Waypoints and token positions: ego frame
+// route channel (bev_size x bev_size, RouteBevSpec's geometry). Waypoints and token positions: ego frame
 // (x forward, y left), m, divided by RouteConfig::target_scale_m before their Fourier code.
 // Torch-heavy: include only from perception implementation files.
 #pragma once
@@ -60,12 +60,13 @@ class RouteNetImpl : public torch::nn::Module {
  public:
   explicit RouteNetImpl(const RouteConfig& c);
 
-  // planes (N, 2, 192, 192) 0/1, targets (N, 5, 2) m -> logits (N, 1, 192, 192).
+  // planes (N, 2, S, S) 0/1, targets (N, 5, 2) m -> logits (N, 1, S, S); S = bev_size.
   torch::Tensor forward(torch::Tensor x, const torch::Tensor& targets);
 
  private:
-  // (g*g, 2) ego-frame (x forward, y left) metres of each token cell's centre, row-major.
-  static torch::Tensor TokenCoordinates(int grid, int stride_px);
+  // (g*g, 2) ego-frame (x forward, y left) metres of each token cell's centre, row-major, for
+  // cells of stride_px pixels of `spec`'s channel.
+  static torch::Tensor TokenCoordinates(const BevSpec& spec, int grid, int stride_px);
   // (N, 5, 2) m -> (N, 5, kWaypointFeatures): Fourier features of the scaled position (the same
   // as the tokens' positional code), bearing cos/sin, log(1 + range / scale), one-hot index.
   torch::Tensor WaypointFeatures(const torch::Tensor& targets) const;

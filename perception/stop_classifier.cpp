@@ -18,6 +18,8 @@ namespace F = torch::nn::functional;
 namespace {
 // The config keys that change the network or what it sees: a checkpoint must agree on them.
 const char* const kShapeKeys[] = {"camera", "input_width", "input_height", "width_multiplier", "depth_multiplier"};
+// What the network sees, checked when present in the checkpoint (older ones lack it: no crop).
+const char* const kViewKeys[] = {"crop_bottom"};
 // EfficientNet halves the image five times.
 constexpr int kMinInput = 32;
 
@@ -49,6 +51,7 @@ StopConfig StopConfig::FromJson(const json& config, const std::string& source) {
   StopConfig c;
   JsonConfig j(config, source);
   j.Read("camera", c.camera);
+  j.Read("crop_bottom", c.crop_bottom);
   j.Read("input_width", c.input_width);
   j.Read("input_height", c.input_height);
   j.Read("width_multiplier", c.width_multiplier);
@@ -63,6 +66,7 @@ StopConfig StopConfig::FromJson(const json& config, const std::string& source) {
     throw ConfigError(source, j.Path(key), problem, hint);
   };
   if (c.camera.empty()) bad("camera", "expected a camera name", "e.g. front");
+  if (c.crop_bottom < 0) bad("crop_bottom", "expected 0 or more px", "0 keeps the whole image");
   if (c.input_width < kMinInput) bad("input_width", "expected at least 32 px", "224 is the default");
   if (c.input_height < kMinInput) bad("input_height", "expected at least 32 px", "112 is the default");
   if (!(c.width_multiplier > 0 && c.width_multiplier <= 4))
@@ -79,6 +83,7 @@ StopConfig StopConfig::FromJson(const json& config, const std::string& source) {
 
 json StopConfig::ToJson() const {
   return {{"camera", camera},
+          {"crop_bottom", crop_bottom},
           {"input_width", input_width},
           {"input_height", input_height},
           {"width_multiplier", width_multiplier},
@@ -243,6 +248,20 @@ torch::Tensor StopTask::Augment(const torch::Tensor& x, std::mt19937_64& rng) co
   return torch::stack(out).sub_(0.5);
 }
 
+torch::Tensor StopTask::Preprocess(const torch::Tensor& rgb) const {
+  torch::Tensor x = rgb;
+  if (config_.crop_bottom > 0) {
+    const std::int64_t keep = rgb.size(1) - config_.crop_bottom;
+    if (keep < kMinInput)
+      throw ConfigError("stop classifier", "model.crop_bottom",
+                        "cutting " + std::to_string(config_.crop_bottom) + " rows off a " +
+                            std::to_string(rgb.size(1)) + " px tall image leaves fewer than 32",
+                        "crop less");
+    x = rgb.narrow(1, 0, keep);
+  }
+  return PreprocessImages(x, config_.input_width, config_.input_height);
+}
+
 torch::Tensor StopTask::Logits(const Batch& batch, torch::Device device, std::mt19937_64* rng) {
   RequireBound("Logits");
   const std::int64_t b = batch.size;
@@ -253,8 +272,7 @@ torch::Tensor StopTask::Logits(const Batch& batch, torch::Device device, std::mt
                                 Size(camera_.width, camera_.height) + " x 3 (was the loader told to decode cameras?)");
   const torch::Tensor all = torch::from_blob(const_cast<std::uint8_t*>(batch.rgb.data()),
                                              {b, camera_.count, camera_.height, camera_.width, 3}, torch::kUInt8);
-  torch::Tensor x =
-      PreprocessImages(all.select(1, camera_.index).to(device), config_.input_width, config_.input_height);
+  torch::Tensor x = Preprocess(all.select(1, camera_.index).to(device));
   if (rng) x = Augment(x, *rng);
   return net_->forward(x).select(1, 0);
 }
@@ -338,6 +356,10 @@ void StopTask::CheckCompatible(const json& checkpoint_meta, const std::string& c
   const json theirs = member(checkpoint_meta, "config");
   for (const char* key : kShapeKeys)
     RequireSame(ours.at(key), member(theirs, key), std::string("model.") + key, checkpoint_path);
+  for (const char* key : kViewKeys) {
+    const json v = member(theirs, key);
+    RequireSame(ours.at(key), v.is_null() ? json(0) : v, std::string("model.") + key, checkpoint_path);
+  }
   const json camera = member(checkpoint_meta, "camera");
   const json width = member(camera, "width"), height = member(camera, "height");
   if (camera_.width > 0) {
@@ -360,8 +382,7 @@ float StopTask::Probability(const std::uint8_t* rgb, int width, int height, torc
   EvalScope eval(*net_);
   const torch::Tensor image =
       torch::from_blob(const_cast<std::uint8_t*>(rgb), {1, height, width, 3}, torch::kUInt8).to(device);
-  return torch::sigmoid(net_->forward(PreprocessImages(image, config_.input_width, config_.input_height)))
-      .item<float>();
+  return torch::sigmoid(net_->forward(Preprocess(image))).item<float>();
 }
 
 std::unique_ptr<PerceptionTask> MakeStopTask(const json& config, const std::string& source) {

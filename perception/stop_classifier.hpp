@@ -19,7 +19,8 @@ namespace sd {
 // The model config (YAML `model:` section of type stop). Every key is optional.
 struct StopConfig {
   std::string camera = "front";   // camera of the rig the classifier looks through
-  int input_width = 224;          // px, the image is resized to this before the network
+  int crop_bottom = 0;            // px of the native image cut off at the bottom (bonnet, near road) before resizing
+  int input_width = 224;          // px, the (cropped) image is resized to this before the network
   int input_height = 112;         // px
   double width_multiplier = 1.0;  // EfficientNet scaling (1.0 / 1.0 = B0)
   double depth_multiplier = 1.0;
@@ -86,6 +87,11 @@ class StopTask : public PerceptionTask {
   // call (the module's mode is restored); the module must already be on `device`.
   float Probability(const std::uint8_t* rgb, int width, int height, torch::Device device);
   bool Affected(float p) const { return p >= config_.threshold; }
+
+  // The network's input from (B, H, W, 3) uint8 RGB images of the camera (native size): the
+  // bottom crop_bottom rows cut off, then PreprocessImages to input_width x input_height.
+  // ConfigError when crop_bottom leaves fewer than 32 rows.
+  torch::Tensor Preprocess(const torch::Tensor& rgb) const;
 
   // The network's logits for a batch: the configured camera's images, preprocessed (augmented
   // when `rng` is given) -> (B).

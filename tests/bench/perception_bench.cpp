@@ -7,7 +7,8 @@
 //     SD_STOP_BENCH_WIDTH=<multiplier> overrides the classifier's width multiplier.
 //   SD_PREDICTOR_MODELS=<models dir> (e.g. experiments/models): the shipped bev_static.pt,
 //     route.pt and stop.pt run through BatchedPredictors at batch 1, 4 and 8 (the requests of
-//     that many envs in one forward pass); env_ticks_per_s is requests served per second.
+//     that many envs in one forward pass); env_ticks_per_s is requests served per second. The
+//     route model runs at its own BEV geometry (its checkpoint's `bev` record, e.g. 96 px).
 //   SD_LOCALIZATION_DATASET=<dataset dir>: the localiser's evaluation on the validation split,
 //     with simulated (/0) and recorded (/1) sensors; its table and JSON are printed.
 #include <benchmark/benchmark.h>
@@ -26,6 +27,7 @@
 #include "perception/dataset/batch_loader.hpp"
 #include "perception/dataset/dataset_reader.hpp"
 #include "perception/localization_eval.hpp"
+#include "perception/perception_checkpoint.hpp"
 #include "perception/perception_task_factory.hpp"
 #include "perception/stop_classifier.hpp"
 
@@ -200,8 +202,15 @@ BENCHMARK(BM_LocalizationEval)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::k
 
 namespace {
 
-// The shipped predictors of SD_PREDICTOR_MODELS for one model kind (0 BEV, 1 route, 2 stop).
-std::unique_ptr<sd::BatchedPredictors> ShippedPredictors(benchmark::State& state, int kind) {
+// The BEV geometry of a route checkpoint (its meta.model.bev record).
+sd::BevSpec RouteModelSpec(const std::string& path) {
+  const nlohmann::json bev = sd::ReadPerceptionMeta(path).at("model").at("bev");
+  return sd::ScaledBevSpec(bev.at("width").get<int>(), bev.at("pixels_per_meter").get<double>());
+}
+
+// The shipped predictors of SD_PREDICTOR_MODELS for one model kind (0 BEV, 1 route, 2 stop);
+// `spec` is set to the geometry they run at.
+std::unique_ptr<sd::BatchedPredictors> ShippedPredictors(benchmark::State& state, int kind, sd::BevSpec& spec) {
   const char* dir = std::getenv("SD_PREDICTOR_MODELS");
   if (dir == nullptr) {
     state.SkipWithError("set SD_PREDICTOR_MODELS=<models dir> to measure");
@@ -215,17 +224,19 @@ std::unique_ptr<sd::BatchedPredictors> ShippedPredictors(benchmark::State& state
   use.bev = kind == 0;
   use.route = kind == 1;
   use.stop = kind == 2;
-  return std::make_unique<sd::BatchedPredictors>(c, sd::DefaultCameraRig(), sd::DefaultBevSpec(), use);
+  spec = kind == 1 ? RouteModelSpec(c.route_model) : sd::DefaultBevSpec();
+  return std::make_unique<sd::BatchedPredictors>(c, sd::DefaultCameraRig(), spec, use);
 }
 
 void BM_BatchedPredictor(benchmark::State& state) {
   SetThreads();
   const int kind = static_cast<int>(state.range(0)), n = static_cast<int>(state.range(1));
-  auto models = ShippedPredictors(state, kind);
+  sd::BevSpec spec;
+  auto models = ShippedPredictors(state, kind, spec);
   if (!models) return;
   std::mt19937_64 rng(3);
   const sd::Batch b = SyntheticBatch(n, 3, rng);  // n requests: 3 images, the BEV planes, targets
-  const std::size_t img = 3 * 160 * 320 * 3, bev = 15 * 192 * 192;
+  const std::size_t img = 3 * 160 * 320 * 3, bev = 15 * 192 * 192, plane = spec.plane_size();
   std::vector<const std::uint8_t*> images, road, lane;
   std::vector<const float*> targets;
   std::vector<std::vector<std::uint8_t>> out(n, std::vector<std::uint8_t>(4 * 192 * 192));
@@ -235,7 +246,7 @@ void BM_BatchedPredictor(benchmark::State& state) {
   for (int k = 0; k < n; ++k) {
     images.push_back(b.rgb.data() + k * img);
     road.push_back(b.bev.data() + k * bev);
-    lane.push_back(b.bev.data() + k * bev + 2 * 192 * 192);
+    lane.push_back(b.bev.data() + k * bev + 2 * plane);  // planes of spec's size (synthetic content)
     targets.push_back(b.target_ego.data() + k * 10);
     planes.push_back(out[k].data());
     pp.push_back(&p[k]);

@@ -134,7 +134,7 @@ TEST(RouteGenerator, OutputIsOneRoutePlaneAndTheWaypointsReachIt) {
   RouteTask task(ReadRouteConfig(SmallConfig(), "test"), "test");
   const Batch b = TJunctionBatch();
   const torch::Tensor planes = RouteInputPlanes(b.bev.data() + bev::kRoad * kPlane, b.bev.data() + bev::kLane * kPlane,
-                                                std::int64_t{bev::kNumPlanes} * kPlane, b.size, torch::kCPU);
+                                                std::int64_t{bev::kNumPlanes} * kPlane, b.size, kSize, torch::kCPU);
   ASSERT_EQ(planes.sizes(), (std::vector<std::int64_t>{6, 2, kSize, kSize}));
   EXPECT_EQ(planes.max().item<float>(), 1.0f);
   EXPECT_EQ(planes.min().item<float>(), 0.0f);
@@ -227,8 +227,77 @@ TEST(RouteGenerator, RefusesUnknownKeysAndBadValuesByName) {
   // Every resolved key is in the meta.
   const nlohmann::json meta = MakeRouteTask({}, "x")->ModelMeta();
   EXPECT_EQ(meta["config"]["d_model"], RouteConfig{}.d_model);
-  EXPECT_EQ(meta["config"].size(), 12u);
+  EXPECT_EQ(meta["config"].size(), 14u);
   EXPECT_EQ(meta["bev"], (nlohmann::json{{"height", 192}, {"width", 192}, {"pixels_per_meter", 5.0}}));
+}
+
+// A one-episode dataset of `b`'s frames (192 px BEV at 5 px/m) in `dir`.
+void WriteTJunctionDataset(const std::filesystem::path& dir, const Batch& b) {
+  EpisodeMeta m = sd_test::SmallMeta(0);
+  m.bev_height = m.bev_width = kSize;
+  EpisodeWriter w((dir / EpisodeFileName(0)).string(), m);
+  std::mt19937_64 rng(1);
+  for (int i = 0; i < b.size; ++i) {
+    DatasetFrame f = sd_test::RandomFrame(rng, i);
+    const auto* bev = b.bev.data() + std::size_t(i) * bev::kNumPlanes * kPlane;
+    f.bev.assign(bev, bev + std::size_t{bev::kNumPlanes} * kPlane);
+    w.Append(f);
+  }
+  m.end = "completed";
+  w.Finish(m);
+}
+
+// A model at 96 px / 2.5 px/m (the CPU policy's BEV) learns from the dataset's 192 px frames,
+// downsampled by OrPool, and runs in a 192 px env: the plane it writes has the env's size and
+// turns the way the waypoints say.
+TEST(RouteGenerator, AHalfResolutionModelLearnsFromFullResolutionFramesAndRunsInEitherEnv) {
+  at::set_num_threads(1);
+  torch::manual_seed(0);
+  nlohmann::json config = SmallConfig();
+  config["bev_size"] = 96;
+  config["bev_pixels_per_meter"] = 2.5;
+  config["input_stride"] = 2;
+  RouteTask task(ReadRouteConfig(config, "test"), "test");
+  EXPECT_EQ(task.ModelMeta()["bev"], (nlohmann::json{{"height", 96}, {"width", 96}, {"pixels_per_meter", 2.5}}));
+  const Batch b = TJunctionBatch();
+  std::mt19937_64 rng(1);
+  TaskStats stats;
+  EXPECT_THROW(task.Loss(b, torch::kCPU, rng, stats), std::invalid_argument) << "192 px frames before CheckDataset";
+  const auto dir = sd_test::FreshDir("route_half");
+  WriteTJunctionDataset(dir, b);
+  task.CheckDataset(DatasetReader(dir.string(), "all", true));
+
+  torch::optim::Adam opt(task.module()->parameters(), torch::optim::AdamOptions(3e-3));
+  double iou = 0;
+  for (int step = 0; step < 200 && iou <= 0.85; ++step) {
+    task.module()->train();
+    torch::Tensor l = task.Loss(b, torch::kCPU, rng, stats);
+    opt.zero_grad();
+    l.backward();
+    opt.step();
+    if (step % 10 == 9) {
+      task.module()->eval();
+      task.ResetMetrics();
+      task.AccumulateMetrics(b, torch::kCPU);
+      iou = task.Metrics()["iou"].get<double>();
+    }
+  }
+  EXPECT_GT(iou, 0.85) << "against the OrPool-ed labels";
+
+  task.UseObservation(DefaultBevSpec(), "observation.route");
+  EXPECT_EQ(task.observation_size(), kSize);
+  std::vector<std::uint8_t> out(kPlane, 7);
+  for (int i = 0; i < 2; ++i) {
+    const std::uint8_t* bev = b.bev.data() + std::size_t(i) * bev::kNumPlanes * kPlane;
+    task.Predict(bev + bev::kRoad * kPlane, bev + bev::kLane * kPlane, b.target_ego.data() + i * 10, out.data(),
+                 torch::kCPU);
+    EXPECT_TRUE(std::all_of(out.begin(), out.end(), [](std::uint8_t v) { return v == 0 || v == 255; }));
+    EXPECT_EQ(out[31 * kSize + 10] > 0, i == 0) << "left turn";
+    EXPECT_EQ(out[49 * kSize + 180] > 0, i != 0) << "right turn";
+  }
+  task.UseObservation(ScaledBevSpec(96, 2.5), "observation.route");
+  EXPECT_EQ(task.observation_size(), 96);
+  EXPECT_THROW(task.UseObservation(ScaledBevSpec(128, 5.0), "observation.route"), ConfigError);
 }
 
 TEST(RouteGenerator, RefusesACheckpointOfAnotherShapeNamingTheKey) {
@@ -269,7 +338,7 @@ TEST(RouteGenerator, RefusesDatasetsWithoutTheRoutePlanesOrAnotherGeometry) {
   // The synthetic dataset's BEV is 16x16.
   const auto small = sd_test::FreshDir("route_geometry");
   sd_test::WriteSmallDataset(small, 1, 2);
-  EXPECT_EQ(refused_key(small.string()), "bev_height/bev_width/bev_pixels_per_meter");
+  EXPECT_EQ(refused_key(small.string()), "model.bev_size");
   // Two planes only: no lane plane.
   const auto two = sd_test::FreshDir("route_planes");
   EpisodeMeta m = sd_test::SmallMeta(0);

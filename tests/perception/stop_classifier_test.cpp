@@ -302,7 +302,39 @@ TEST(StopTask, RefusesUnknownAndBadConfigKeys) {
   EXPECT_EQ(meta["config"]["input_height"], 112);
   EXPECT_EQ(meta["config"]["camera"], "front");
   EXPECT_DOUBLE_EQ(meta["config"]["pos_weight"].get<double>(), 3.0);
-  EXPECT_EQ(meta["config"].size(), 10u);
+  EXPECT_EQ(meta["config"]["crop_bottom"], 0);
+  EXPECT_EQ(meta["config"].size(), 11u);
+  EXPECT_EQ(ConfigErrorKey([] { MakeStopTask({{"crop_bottom", -1}}, "stop.yaml"); }).rfind("model.crop_bottom", 0), 0u);
+}
+
+// crop_bottom cuts the native image's bottom rows off before the resize; a checkpoint with
+// another crop is refused by key, one written before the key existed counts as no crop.
+TEST(StopTask, CropBottomCutsTheBottomRowsAndIsPartOfTheCheckpoint) {
+  json c = TinyConfig();
+  c["crop_bottom"] = 16;
+  StopTask cropped(StopConfig::FromJson(c, "c.yaml"));
+  // A 64 x 48 image: black on top, white in the bottom 16 rows.
+  torch::Tensor rgb = torch::zeros({1, 48, 64, 3}, torch::kUInt8);
+  rgb.narrow(1, 32, 16).fill_(255);
+  const torch::Tensor x = cropped.Preprocess(rgb);
+  EXPECT_EQ(x.size(2), cropped.config().input_height);
+  EXPECT_EQ(x.size(3), cropped.config().input_width);
+  EXPECT_FLOAT_EQ(x.max().item<float>(), -0.5f) << "no white row survives the crop";
+  StopTask whole(StopConfig::FromJson(TinyConfig(), "w.yaml"));
+  EXPECT_FLOAT_EQ(whole.Preprocess(rgb).max().item<float>(), 0.5f);
+  c["crop_bottom"] = 40;
+  EXPECT_EQ(ConfigErrorKey([&] {
+              StopTask(StopConfig::FromJson(c, "c.yaml")).Preprocess(rgb);
+            }).rfind("model.crop_bottom", 0),
+            0u)
+      << "8 rows left";
+
+  EXPECT_EQ(
+      ConfigErrorKey([&] { whole.CheckCompatible(cropped.ModelMeta(), "crop.pt"); }).rfind("model.crop_bottom", 0), 0u);
+  json old = whole.ModelMeta();
+  old["config"].erase("crop_bottom");
+  EXPECT_NO_THROW(whole.CheckCompatible(old, "old.pt"));
+  EXPECT_EQ(ConfigErrorKey([&] { cropped.CheckCompatible(old, "old.pt"); }).rfind("model.crop_bottom", 0), 0u);
 }
 
 TEST(StopTask, CheckpointOfAnotherShapeIsRefusedByKey) {
