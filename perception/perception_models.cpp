@@ -12,16 +12,6 @@ namespace {
 
 std::string ObsKey(const std::string& key) { return "observation." + key; }
 
-bool SameGeometry(const BevSpec& a, const BevSpec& b) {
-  return a.width == b.width && a.height == b.height && a.pixels_per_meter == b.pixels_per_meter &&
-         a.ego_col == b.ego_col && a.ego_row() == b.ego_row();
-}
-
-std::string Geometry(const BevSpec& s) {
-  return std::to_string(s.width) + "x" + std::to_string(s.height) + " px at " + std::to_string(s.pixels_per_meter) +
-         " px/m";
-}
-
 // Loads a checkpoint for observation.<key>, naming the config key on failure.
 std::unique_ptr<PerceptionTask> LoadFor(const std::string& path, const char* type, const std::string& key,
                                         torch::Device device) {

@@ -51,8 +51,12 @@ TEST(BevResample, UpsampledPixelsKeepTheirMetricPlace) {
       const auto [xf, yf] = metres(fine, r, c);
       const auto [xc, yc] = metres(coarse, rc, cc);
       // Within half a coarse pixel (0.2 m), unless clamped at the edge.
-      if (rc > 0 && rc < 95) EXPECT_LE(std::abs(xf - xc), 0.2 + 1e-9) << r << "," << c;
-      if (cc > 0 && cc < 95) EXPECT_LE(std::abs(yf - yc), 0.2 + 1e-9) << r << "," << c;
+      if (rc > 0 && rc < 95) {
+        EXPECT_LE(std::abs(xf - xc), 0.2 + 1e-9) << r << "," << c;
+      }
+      if (cc > 0 && cc < 95) {
+        EXPECT_LE(std::abs(yf - yc), 0.2 + 1e-9) << r << "," << c;
+      }
     }
   // The ego pixel maps to the ego pixel; down again gives the input back.
   EXPECT_EQ(out[0][0][fine.ego_row()][fine.ego_col].item<int>(), coarse.ego_row() * 96 + coarse.ego_col);
