@@ -63,20 +63,34 @@ std::string StudyKey(const StudyGrid& grid, const std::string& key) {
   return key;
 }
 
+// Whether axis `key` of `grid` is a score_axes: axis.
+bool IsScoreAxis(const StudyGrid& grid, const std::string& key) {
+  for (const auto& g : grid.groups)
+    for (const auto& a : g.axes)
+      if (a.key == key) return a.score_only;
+  return false;
+}
+
 // `base` with the study's and the grid's `set:`, `point`'s values, the agent's observation
-// overrides and the grid's (else the study's) seeds.
+// overrides and the grid's (else the study's) seeds. A scoring config (`scoring`) also gets the
+// score_set: values, the score_axes: values and the seeds; a training config gets neither.
 YAML::Node Derive(const StudyConfig& s, const StudyGrid& grid, const YAML::Node& base, const StudyAgent& agent,
-                  const AxisPoint& point, bool seeds) {
+                  const AxisPoint& point, bool scoring) {
   YAML::Node c = YAML::Clone(base);
   for (const auto& [key, value] : s.set) SetKeyPath(c, key, value, s.file, "set." + key);
   for (const auto& [key, value] : grid.set) SetKeyPath(c, key, value, s.file, grid.prefix + "set." + key);
-  for (const auto& [key, value] : point) SetKeyPath(c, key, value, s.file, StudyKey(grid, key));
-  MakePathsAbsolute(c, fs::absolute(s.file).parent_path().string());
-  if (agent.observation.IsMap())
+  for (const auto& [key, value] : scoring ? s.score_set : decltype(s.score_set)())
+    SetKeyPath(c, key, value, s.file, "score_set." + key);
+  for (const auto& [key, value] : scoring ? grid.score_set : decltype(grid.score_set)())
+    SetKeyPath(c, key, value, s.file, grid.prefix + "score_set." + key);
+  for (const auto& [key, value] : point)
+    if (scoring || !IsScoreAxis(grid, key)) SetKeyPath(c, key, value, s.file, StudyKey(grid, key));
+  if (agent.observation.IsMap())  // its model paths resolve against the study file too
     for (const auto& kv : agent.observation)
       SetKeyPath(c, "observation." + kv.first.as<std::string>(), kv.second, s.file, agent.name + ".observation");
+  MakePathsAbsolute(c, fs::absolute(s.file).parent_path().string());
   const std::vector<int>& chosen = grid.seeds.empty() ? s.seeds : grid.seeds;
-  if (seeds && !chosen.empty()) c["seeds"] = chosen;
+  if (scoring && !chosen.empty()) c["seeds"] = chosen;
   return c;
 }
 
@@ -91,16 +105,31 @@ void CheckAs(const YAML::Node& config, const StudyConfig& s, const std::string& 
   }
 }
 
+// The agent whose training `agent` scores: the row named by its `from:`, else itself.
+const StudyAgent& TrainingAgent(const StudyConfig& s, const StudyAgent& agent) {
+  if (agent.from.empty()) return agent;
+  for (const StudyAgent& a : s.agents)
+    if (a.name == agent.from) return a;
+  return agent;  // LoadStudyConfig checked every from: names a training row
+}
+
 // Each `set:` value alone, each axis value alone, then each agent's overrides alone: errors
 // name the value's key in the study file, the axis or the agent.
 void CheckEachValue(const StudyConfig& s, const YAML::Node& base) {
-  const StudyAgent plain{"", "autopilot", YAML::Node(), ""};
+  const StudyAgent plain{"", "autopilot", YAML::Node(), "", ""};
   StudyConfig bare = s;
   bare.set.clear();
+  bare.score_set.clear();
   for (const auto& item : s.set) {
     StudyGrid one;  // this value alone (push_back, not `= {item}`: assigning a YAML::Node rewrites the node it shares)
     one.set.push_back(item);
     CheckAs(Derive(bare, one, base, plain, {}, true), s, "set." + item.first,
+            "value '" + AxisValueText(item.second) + "'");
+  }
+  for (const auto& item : s.score_set) {
+    StudyGrid one;
+    one.score_set.push_back(item);
+    CheckAs(Derive(bare, one, base, plain, {}, true), s, "score_set." + item.first,
             "value '" + AxisValueText(item.second) + "'");
   }
   for (const StudyGrid& grid : StudyGrids(s)) {
@@ -108,6 +137,12 @@ void CheckEachValue(const StudyConfig& s, const YAML::Node& base) {
       StudyGrid one;
       one.set.push_back(item);
       CheckAs(Derive(s, one, base, plain, {}, true), s, grid.prefix + "set." + item.first,
+              "value '" + AxisValueText(item.second) + "'");
+    }
+    for (const auto& item : grid.score_set) {
+      StudyGrid one;
+      one.score_set.push_back(item);
+      CheckAs(Derive(s, one, base, plain, {}, true), s, grid.prefix + "score_set." + item.first,
               "value '" + AxisValueText(item.second) + "'");
     }
     for (const auto& g : grid.groups)
@@ -144,11 +179,13 @@ std::vector<PreparedCell> PrepareStudyCells(const StudyConfig& s) {
   for (const StudyCell& cell : ExpandStudy(s)) {
     const StudyAgent& agent = s.agents[cell.agent];
     const StudyGrid& grid = grids[cell.grid];
-    PreparedCell p{cell, Derive(s, grid, base, agent, cell.point, true), YAML::Node()};
+    PreparedCell p{cell, Derive(s, grid, base, agent, cell.point, true), YAML::Node(), ""};
     CheckAs(p.config, s, "axes", "cell " + cell.name);
-    if (!agent.train_config.empty()) {
-      p.train_config = Derive(s, grid, LoadYaml(agent.train_config), agent, cell.point, false);
+    const StudyAgent& trainer = TrainingAgent(s, agent);  // `from:` rows train as their row does
+    if (trainer.trains()) {
+      p.train_config = Derive(s, grid, LoadYaml(trainer.train_config), trainer, cell.point, false);
       CheckAs(p.train_config, s, "agents[" + std::to_string(cell.agent) + "].train", "training config of " + cell.name);
+      p.trainer = trainer.name;
     }
     cells.push_back(std::move(p));
   }

@@ -3,7 +3,10 @@
 // relative path made absolute (base paths against the base's folder, axis values against the
 // study file's), so the derived config.yaml can live in the cell's own folder. Each value is
 // checked by the experiment config reader itself (ReadExperimentConfig + RejectUnused) before
-// anything runs; a rejected one is a ConfigError naming the study file and the axis.
+// anything runs; a rejected one is a ConfigError naming the study file and the axis. The scoring
+// config also gets the study's score_set: and score_axes: values; the training config of a
+// training row (or of the row a `from:` agent names) gets neither, so cells that differ only in
+// them derive one training config (experiments/study_training.hpp shares it).
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -20,6 +23,7 @@ struct PreparedCell {
   StudyCell cell;
   YAML::Node config;        // the batch config of the cell
   YAML::Node train_config;  // the `sumodrive train` config of a training row (null otherwise)
+  std::string trainer;      // the training row whose config it is (the agent, or its `from:`)
   bool trains() const { return train_config.IsMap(); }
 };
 

@@ -13,10 +13,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::set<std::string> kStudyKeys = {"name",   "base",  "set",     "axes",  "zip",
-                                          "agents", "seeds", "heatmap", "plots", "grids"};
-const std::set<std::string> kGridKeys = {"name", "set", "axes", "zip", "agents", "seeds"};
-const std::set<std::string> kAgentKeys = {"name", "agent", "observation", "train"};
+const std::set<std::string> kStudyKeys = {"name",    "base",  "set",   "axes",      "zip",        "agents", "seeds",
+                                          "heatmap", "plots", "grids", "score_set", "score_axes", "table",  "paper"};
+const std::set<std::string> kGridKeys = {"name", "set", "axes", "zip", "agents", "seeds", "score_set", "score_axes"};
+const std::set<std::string> kAgentKeys = {"name", "agent", "observation", "train", "from"};
 
 std::string Dir(const std::string& file) { return fs::absolute(file).parent_path().string(); }
 
@@ -51,22 +51,25 @@ StudyAxis ReadAxis(const std::string& file, const std::string& study_key, const 
   return axis;
 }
 
-// `set:` of `root` (the study or a grid, its keys prefixed with `prefix`).
+// `set:` (or `score_set:`, `name`) of `root` (the study or a grid, its keys prefixed with `prefix`).
 void ReadSet(const std::string& file, const YAML::Node& root, const std::string& prefix,
-             std::vector<std::pair<std::string, YAML::Node>>& out) {
-  const YAML::Node set = root["set"];
-  if (set && !set.IsMap()) throw ConfigError(file, prefix + "set", "expected a map of config key paths to values");
+             std::vector<std::pair<std::string, YAML::Node>>& out, const char* name = "set") {
+  const YAML::Node set = root[name];
+  if (set && !set.IsMap()) throw ConfigError(file, prefix + name, "expected a map of config key paths to values");
   for (const auto& kv : set) out.emplace_back(kv.first.as<std::string>(), YAML::Clone(kv.second));
 }
 
 void ReadAxes(const std::string& file, const YAML::Node& root, const std::string& prefix,
               std::vector<StudyAxisGroup>& groups) {
-  const YAML::Node axes = root["axes"];
-  if (axes && !axes.IsMap())
-    throw ConfigError(file, prefix + "axes", "expected a map of config key paths to value lists");
-  for (const auto& kv : axes) {
-    const std::string key = kv.first.as<std::string>();
-    groups.push_back({{ReadAxis(file, prefix + "axes." + key, key, kv.second)}, false});
+  for (const std::string name : {"axes", "score_axes"}) {
+    const YAML::Node axes = root[name];
+    if (axes && !axes.IsMap())
+      throw ConfigError(file, prefix + name, "expected a map of config key paths to value lists");
+    for (const auto& kv : axes) {
+      const std::string key = kv.first.as<std::string>();
+      groups.push_back({{ReadAxis(file, prefix + name + "." + key, key, kv.second)}, false});
+      groups.back().axes.back().score_only = name == "score_axes";
+    }
   }
   const YAML::Node zip = root["zip"];
   if (zip && !zip.IsSequence())
@@ -117,9 +120,10 @@ StudyAgent ReadAgent(const StudyConfig& s, const YAML::Node& node, const std::st
     for (const auto& kv : node)
       if (!kAgentKeys.count(kv.first.as<std::string>()))
         throw ConfigError(s.file, key + "." + kv.first.as<std::string>(), "unknown agent key",
-                          "use name, agent, observation, train");
+                          "use name, agent, observation, train, from");
     if (node["agent"]) a.spec = As<std::string>(s.file, key + ".agent", node["agent"], "autopilot or ppo:CKPT");
     if (node["name"]) a.name = As<std::string>(s.file, key + ".name", node["name"], "a name");
+    if (node["from"]) a.from = As<std::string>(s.file, key + ".from", node["from"], "the name of a training row");
     if (node["train"])
       a.train_config = Absolute(Dir(s.file), As<std::string>(s.file, key + ".train", node["train"], "a config path"));
     if (node["observation"]) {
@@ -131,7 +135,12 @@ StudyAgent ReadAgent(const StudyConfig& s, const YAML::Node& node, const std::st
   } else {
     throw ConfigError(s.file, key, "expected autopilot, ppo:CKPT or {name, agent, observation, train}");
   }
-  if (!a.train_config.empty()) {
+  if (!a.from.empty()) {
+    if (!a.spec.empty() || !a.train_config.empty())
+      throw ConfigError(s.file, key + ".from", "give from alone, without agent or train",
+                        "from: names the training row whose checkpoint this agent scores");
+    if (a.name.empty()) throw ConfigError(s.file, key + ".name", "an agent with from: needs a name:");
+  } else if (!a.train_config.empty()) {
     if (!fs::is_regular_file(a.train_config))
       throw ConfigError(s.file, key + ".train", "training config '" + a.train_config + "' does not exist");
     if (!a.spec.empty())
@@ -150,7 +159,8 @@ StudyAgent ReadAgent(const StudyConfig& s, const YAML::Node& node, const std::st
 }
 
 bool SameAgent(const StudyAgent& a, const StudyAgent& b) {
-  return a.spec == b.spec && a.train_config == b.train_config && YAML::Dump(a.observation) == YAML::Dump(b.observation);
+  return a.spec == b.spec && a.train_config == b.train_config && a.from == b.from &&
+         YAML::Dump(a.observation) == YAML::Dump(b.observation);
 }
 
 // Appends `a` to s.agents, or finds the same agent of another grid (one name, one agent);
@@ -171,7 +181,7 @@ void AddAgent(StudyConfig& s, StudyAgent a, const std::string& key, std::vector<
 void ReadAgents(const YAML::Node& root, const std::string& prefix, StudyConfig& s, std::vector<std::size_t>& indices) {
   const YAML::Node agents = root["agents"];
   if (!agents) {
-    AddAgent(s, {"autopilot", "autopilot", YAML::Node(), ""}, prefix + "agents", indices);
+    AddAgent(s, {"autopilot", "autopilot", YAML::Node(), "", ""}, prefix + "agents", indices);
     return;
   }
   if (!agents.IsSequence() || agents.size() == 0)
@@ -229,7 +239,7 @@ void ReadGrids(const YAML::Node& root, StudyConfig& s) {
   const YAML::Node grids = root["grids"];
   if (!grids.IsSequence() || grids.size() == 0)
     throw ConfigError(s.file, "grids", "expected a non-empty list of {name, set, axes, zip, agents, seeds}");
-  if (root["axes"] || root["zip"] || root["agents"]) {
+  if (root["axes"] || root["zip"] || root["score_axes"] || root["agents"]) {
     StudyGrid top;
     top.groups = s.groups;
     for (std::size_t i = 0; i < s.agents.size(); ++i) top.agents.push_back(i);
@@ -252,6 +262,7 @@ void ReadGrids(const YAML::Node& root, StudyConfig& s) {
         SanitizeGridName(s.file, prefix + "name", As<std::string>(s.file, prefix + "name", g["name"], "a name"));
     if (!names.insert(grid.name).second) throw ConfigError(s.file, prefix + "name", "grid name used twice");
     ReadSet(s.file, g, prefix, grid.set);
+    ReadSet(s.file, g, prefix, grid.score_set, "score_set");
     ReadAxes(s.file, g, prefix, grid.groups);
     ReadAgents(g, prefix, s, grid.agents);
     grid.seeds = ReadSeeds(s.file, g, prefix);
@@ -305,6 +316,74 @@ void ReadPlots(const YAML::Node& root, StudyConfig& s) {
   }
 }
 
+// Every `from:` names a training row of the study.
+void ResolveFrom(const StudyConfig& s) {
+  for (std::size_t i = 0; i < s.agents.size(); ++i) {
+    const StudyAgent& a = s.agents[i];
+    if (a.from.empty()) continue;
+    const auto it =
+        std::find_if(s.agents.begin(), s.agents.end(), [&](const StudyAgent& b) { return b.name == a.from; });
+    if (it == s.agents.end() || !it->trains())
+      throw ConfigError(
+          s.file, "agents (" + a.name + ").from",
+          "'" + a.from + "' is not " + (it == s.agents.end() ? "an agent" : "a training row") + " of the study",
+          "name an agent given with train: CONFIG");
+  }
+}
+
+// A list of axis key paths at `key` of `node` (absent: none).
+std::vector<std::string> AxisList(const StudyConfig& s, const YAML::Node& node, const std::string& key) {
+  std::vector<std::string> out;
+  if (!node) return out;
+  if (!node.IsSequence()) throw ConfigError(s.file, key, "expected a list of axis key paths", "e.g. [ppo.seed]");
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    out.push_back(As<std::string>(s.file, key + "[" + std::to_string(i) + "]", node[i], "an axis key path"));
+    CheckIsAxis(s, key + "[" + std::to_string(i) + "]", out.back());
+  }
+  return out;
+}
+
+// `table: {rows: agent, mean_over: [...], std_over: [...]}`.
+void ReadTable(const YAML::Node& root, StudyConfig& s) {
+  const YAML::Node t = root["table"];
+  if (!t) return;
+  if (!t.IsMap()) throw ConfigError(s.file, "table", "expected {rows: agent, mean_over: [AXIS], std_over: [AXIS]}");
+  for (const auto& kv : t)
+    if (kv.first.as<std::string>() != "rows" && kv.first.as<std::string>() != "mean_over" &&
+        kv.first.as<std::string>() != "std_over")
+      throw ConfigError(s.file, "table." + kv.first.as<std::string>(), "unknown table key",
+                        "use rows, mean_over, std_over");
+  if (t["rows"] && As<std::string>(s.file, "table.rows", t["rows"], "agent") != "agent")
+    throw ConfigError(s.file, "table.rows", "expected agent (one row per agent)");
+  s.table.given = true;
+  s.table.mean_over = AxisList(s, t["mean_over"], "table.mean_over");
+  s.table.std_over = AxisList(s, t["std_over"], "table.std_over");
+  for (const std::string& k : s.table.std_over)
+    if (std::find(s.table.mean_over.begin(), s.table.mean_over.end(), k) != s.table.mean_over.end())
+      throw ConfigError(s.file, "table.std_over", "axis '" + k + "' is in mean_over too", "name each axis once");
+}
+
+// `paper: {agent: {driving_score: V, route_completion: V, infraction_score: V}}` (V as printed).
+void ReadPaper(const YAML::Node& root, StudyConfig& s) {
+  const YAML::Node p = root["paper"];
+  if (!p) return;
+  if (!p.IsMap()) throw ConfigError(s.file, "paper", "expected a map of agent: {driving_score: V, ...}");
+  for (const auto& kv : p) {
+    const std::string agent = kv.first.as<std::string>(), key = "paper." + agent;
+    if (std::none_of(s.agents.begin(), s.agents.end(), [&](const StudyAgent& a) { return a.name == agent; }))
+      throw ConfigError(s.file, key, "'" + agent + "' is not an agent of the study", "use the agents' names");
+    if (!kv.second.IsMap()) throw ConfigError(s.file, key, "expected {driving_score: V, route_completion: V, ...}");
+    for (const auto& m : kv.second) {
+      const std::string metric = m.first.as<std::string>();
+      if (metric != "driving_score" && metric != "route_completion" && metric != "infraction_score")
+        throw ConfigError(s.file, key + "." + metric, "unknown metric",
+                          "use driving_score, route_completion, infraction_score");
+      As<std::string>(s.file, key + "." + metric, m.second, "a number or a text such as '0.778 ± 0.192'");
+    }
+  }
+  s.paper = YAML::Clone(p);
+}
+
 YAML::Node LoadRoot(const std::string& file) {
   if (!fs::is_regular_file(file))
     throw ConfigError(file, "", "study file not found", "check the path given to --config");
@@ -318,7 +397,8 @@ YAML::Node LoadRoot(const std::string& file) {
   for (const auto& kv : root)
     if (!kStudyKeys.count(kv.first.as<std::string>()))
       throw ConfigError(file, kv.first.as<std::string>(), "unknown study key",
-                        "use name, base, set, axes, zip, agents, seeds, heatmap, plots, grids");
+                        "use name, base, set, axes, zip, score_set, score_axes, agents, seeds, heatmap, plots, "
+                        "grids, table, paper");
   return root;
 }
 
@@ -351,12 +431,16 @@ StudyConfig LoadStudyConfig(const std::string& file) {
     throw ConfigError(file, "base", "experiment config '" + s.base_config + "' does not exist",
                       "paths are relative to the study file's folder");
   ReadSet(file, root, "", s.set);
+  ReadSet(file, root, "", s.score_set, "score_set");
   ReadAxes(file, root, "", s.groups);
   std::vector<std::size_t> top_agents;
   ReadAgents(root, "", s, top_agents);
   s.seeds = ReadSeeds(file, root, "");
   if (root["grids"]) ReadGrids(root, s);
+  ResolveFrom(s);
   ReadPlots(root, s);
+  ReadTable(root, s);
+  ReadPaper(root, s);
   return s;
 }
 

@@ -3,7 +3,9 @@
 // paths with lists of values; crossed, or zipped in `zip:` groups), optional sub-grids
 // (`grids:`, each with its own set, axes, agents and seeds), the agents (autopilot, ppo:CKPT
 // or a training config, each with optional observation overrides), the episode seeds and the
-// plots of study.md. Every path is resolved when read; LoadStudyConfig throws ConfigError naming
+// plots of study.md; `score_set:` / `score_axes:` apply to the scoring batch only (cells whose
+// training configs agree share one training), `table:` and `paper:` lay out the paper's table
+// (experiments/study_table.hpp). Every path is resolved when read; LoadStudyConfig throws ConfigError naming
 // the study file and the key on anything it cannot use.
 #pragma once
 
@@ -20,6 +22,7 @@ struct StudyAxis {
   std::string key;                 // dotted key path of the experiment config
   std::vector<YAML::Node> values;  // as written in the study file
   std::string study_key;           // where the study file gives it: axes.<key> or zip[i].<key>
+  bool score_only = false;         // a score_axes: axis: set in the scoring batch, not in the training
 };
 
 // Axes crossed with all others (one axis) or zipped (values go together, equal lengths).
@@ -34,6 +37,18 @@ struct StudyAgent {
   std::string spec;          // autopilot | ppo:<absolute checkpoint> ("" for a training row)
   YAML::Node observation;    // overrides merged into the config's observation: section (or null)
   std::string train_config;  // absolute path of a `sumodrive train` config ("" = none)
+  // `from: AGENT`: a scoring-only agent that scores the checkpoint of the training row AGENT
+  // (same cell point) with its own observation overrides, without training.
+  std::string from;
+  bool trains() const { return !train_config.empty(); }
+};
+
+// `table: {rows: agent, mean_over: [AXIS...], std_over: [AXIS...]}`: one row per agent; per
+// value of the std_over axes (e.g. training seeds) the episode-weighted mean over its cells (every
+// other axis, e.g. the towns), then the mean and std over those values.
+struct StudyTable {
+  bool given = false;
+  std::vector<std::string> mean_over, std_over;  // axis key paths
 };
 
 struct StudyHeatmap {
@@ -48,8 +63,9 @@ struct StudyPlot {
 // the study's `set:`; its cells are named <grid>__<agent>__... (the top level's cells have no
 // prefix). Lets a study run costly rows (e.g. the cameras) on fewer cells than the rest.
 struct StudyGrid {
-  std::string name;                                     // "" for the study's top level
-  std::vector<std::pair<std::string, YAML::Node>> set;  // after the study's set
+  std::string name;                                           // "" for the study's top level
+  std::vector<std::pair<std::string, YAML::Node>> set;        // after the study's set
+  std::vector<std::pair<std::string, YAML::Node>> score_set;  // after the study's score_set
   std::vector<StudyAxisGroup> groups;
   std::vector<std::size_t> agents;  // indices into StudyConfig::agents
   std::vector<int> seeds;           // empty: the study's
@@ -60,13 +76,16 @@ struct StudyConfig {
   std::string file;         // the study file
   std::string name;         // `name:` or the file stem
   std::string base_config;  // absolute path of the experiment config every cell derives from
-  std::vector<std::pair<std::string, YAML::Node>> set;  // `set:` key path -> value, in every cell
+  std::vector<std::pair<std::string, YAML::Node>> set;        // `set:` key path -> value, in every cell
+  std::vector<std::pair<std::string, YAML::Node>> score_set;  // `score_set:`: scoring batches only
   std::vector<StudyAxisGroup> groups;
   std::vector<StudyAgent> agents;
   std::vector<int> seeds;  // empty: the base config's seeds
   bool has_heatmap = false;
   StudyHeatmap heatmap;
   std::vector<StudyPlot> plots;
+  StudyTable table;
+  YAML::Node paper;  // `paper:` {agent: {driving_score|route_completion|infraction_score: value}} or null
   // The sub-grids when the file has `grids:` (empty: one grid of `groups` and every agent).
   // With grids, `groups` is the union of their axes (values merged), for plots and study.json.
   std::vector<StudyGrid> grids;

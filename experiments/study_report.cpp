@@ -7,6 +7,8 @@
 
 #include "experiments/atomic_file.hpp"
 #include "experiments/study_plots.hpp"
+#include "experiments/study_table.hpp"
+#include "experiments/study_table_plots.hpp"
 #include "experiments/yaml_json.hpp"
 
 namespace sd {
@@ -70,6 +72,7 @@ json Agents(const StudyConfig& s) {
     agents.push_back({{"name", a.name},
                       {"agent", a.spec},
                       {"train", a.train_config},
+                      {"from", a.from},
                       {"observation", a.observation.IsMap() ? YamlToJson(a.observation) : json()}});
     if (grids_of[i].size() == 1 && !grids_of[i][0].empty()) agents.back()["grid"] = grids_of[i][0];
   }
@@ -118,9 +121,16 @@ json StudyJson(const StudyConfig& s, const std::vector<PreparedCell>& cells, con
                     {"metrics", st.metrics.is_null() ? json::object() : st.metrics},
                     {"metrics_std", st.metrics_std.is_null() ? json::object() : st.metrics_std},
                     {"wall_seconds", st.wall_seconds}});
+    if (!st.training.is_null()) list.back()["training"] = st.training;
   }
   out["cells"] = list;
   out["progress"] = {{"cells", cells.size()}, {"done", done}, {"failed", failed}};
+  out["paper"] = s.paper.IsMap() ? YamlToJson(s.paper) : json();
+  out["table"] = json();
+  if (s.table.given) {
+    out["table"] = {{"rows_by", "agent"}, {"mean_over", s.table.mean_over}, {"std_over", s.table.std_over}};
+    out["table"]["rows"] = StudyTableRows(out);
+  }
   return out;
 }
 
@@ -199,6 +209,7 @@ std::string StudyMarkdown(const json& study, const std::vector<std::string>& ima
      << "\n- base config: " << study["base"].get<std::string>() << "\n- cells: " << p["done"] << " done, "
      << p["failed"] << " failed, of " << p["cells"]
      << "\n- scores are means over all episodes of a cell, ± the std over seeds\n\n";
+  md << StudyTableMarkdown(study);
   for (const json& a : study["agents"]) AgentTable(md, study, a);
   for (const std::string& img : images) md << "![" << img << "](" << img << ")\n\n";
   return md.str();
@@ -206,7 +217,8 @@ std::string StudyMarkdown(const json& study, const std::vector<std::string>& ima
 
 void WriteStudyReport(const std::string& out_dir, const json& study) {
   WriteFileAtomic((fs::path(out_dir) / "study.json").string(), study.dump(2) + "\n");
-  const std::vector<std::string> images = WriteStudyPlots(out_dir, study);
+  std::vector<std::string> images = WriteStudyPlots(out_dir, study);
+  for (const std::string& name : WriteStudyTablePlots(out_dir, study)) images.push_back(name);
   WriteFileAtomic((fs::path(out_dir) / "study.md").string(), StudyMarkdown(study, images));
 }
 

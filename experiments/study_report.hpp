@@ -22,6 +22,7 @@ struct CellState {
   double wall_seconds = 0;     // s, of the last run of the cell
   nlohmann::json metrics;      // {name: number} from the batch's summary.json aggregate
   nlohmann::json metrics_std;  // {name: std over seeds} for the metrics that have one
+  nlohmann::json training;     // the training it scores (experiments/study_training.hpp), or null
 };
 
 const char* CellStatusName(CellStatus s);

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <set>
 #include <thread>
 
 #include "core/config_error.hpp"
@@ -22,6 +23,7 @@
 #include "experiments/study_fingerprint.hpp"
 #include "experiments/study_process.hpp"
 #include "experiments/study_report.hpp"
+#include "experiments/study_training.hpp"
 
 namespace sd {
 namespace fs = std::filesystem;
@@ -68,17 +70,25 @@ class FolderLock {
   int fd_ = -1;
 };
 
-// A running cell: which step runs, in which process, since when.
+// A running step: a training (step 0, `cell` is the training's index) or a cell's batch (step 1).
 struct Running {
   std::size_t cell;
-  int step;  // 0 train (training rows), 1 batch
+  int step;  // 0 train, 1 batch
   Clock::time_point started;
 };
 
 class StudyRunner {
  public:
   StudyRunner(StudyConfig study, std::vector<PreparedCell> cells, StudyOptions opt)
-      : s_(std::move(study)), cells_(std::move(cells)), opt_(std::move(opt)), states_(cells_.size()) {}
+      : s_(std::move(study)),
+        cells_(std::move(cells)),
+        opt_(std::move(opt)),
+        states_(cells_.size()),
+        plan_(PlanTrainings(s_, cells_)),
+        tdone_(plan_.trainings.size()) {}
+  ~StudyRunner() {
+    for (const auto& [t, fd] : train_locks_) close(fd);
+  }
   int Run();
 
  private:
@@ -86,10 +96,15 @@ class StudyRunner {
   void CheckOnly() const;
   void OpenFolder();
   std::deque<std::size_t> CellsToRun();
+  std::size_t TrainingsToRun(const std::deque<std::size_t>& queue);
   bool LoadFinished(std::size_t i);
+  bool LaunchReady();
+  bool TrainingDone(int t);
+  bool StartTraining(int t);
   void StartCell(std::size_t i);
-  void Launch(std::size_t i, int step, Clock::time_point started);
   void OnExit(pid_t pid, int code);
+  void FinishTraining(const Running& r, int code);
+  void FailWaitingCells(int t, int code);
   void FinishCell(const Running& r, int code);
   void Forward(int sig);
   void OnRankEvent(const RankEvent& e);
@@ -104,6 +119,11 @@ class StudyRunner {
   StudyOptions opt_;
   StudyRanks ranks_{MpiWorld::Get()};  // the cells shared over MPI ranks (experiments/mpi_study.hpp)
   std::vector<CellState> states_;
+  StudyTrainingPlan plan_;          // the shared trainings (experiments/study_training.hpp)
+  std::vector<json> tdone_;         // per training: its done.json once finished (null before)
+  std::map<int, int> train_locks_;  // training -> fd of its OUT/trainings/<name>.lock (held while it runs)
+  std::deque<std::size_t> queue_;   // this rank's cells still to start
+  std::size_t jobs_ = 1;
   std::string fingerprint_;
   json run_;
   std::unique_ptr<StudySignals> signals_;
@@ -157,6 +177,10 @@ bool StudyRunner::LoadFinished(std::size_t i) {
   CellState& st = states_[i];
   st.exit = code;
   st.wall_seconds = exit.value("wall_seconds", 0.0);
+  if (plan_.of_cell[i] >= 0 && !TrainingDone(plan_.of_cell[i])) {  // its training is gone or redone: score again
+    st.status = CellStatus::kFailed;
+    return false;
+  }
   if ((code == 0 || code == 1) && SummaryComplete(summary)) {
     st.status = CellStatus::kDone;
     ReadCellMetrics(summary, st);
@@ -175,36 +199,122 @@ std::deque<std::size_t> StudyRunner::CellsToRun() {
   return queue;
 }
 
+std::size_t StudyRunner::TrainingsToRun(const std::deque<std::size_t>& queue) {
+  std::set<int> needed;
+  for (std::size_t i : queue)
+    if (plan_.of_cell[i] >= 0 && !TrainingDone(plan_.of_cell[i])) needed.insert(plan_.of_cell[i]);
+  return needed.size();
+}
+
+// Whether training `t` has finished (its done.json, read again while another rank may run it).
+bool StudyRunner::TrainingDone(int t) {
+  if (!tdone_[t].is_object() && !train_locks_.count(t)) tdone_[t] = ReadTrainingDone(opt_.out_dir, plan_.trainings[t]);
+  return tdone_[t].is_object();
+}
+
+// Starts, in queue order while slots are free, what can run: the batch of a cell whose
+// training is done (or that trains nothing), else the cell's training when no one runs it (the
+// cell waits for it; a training is run by one job, and by one rank: OUT/trainings/<name>.lock).
+bool StudyRunner::LaunchReady() {
+  bool started = false;
+  for (auto it = queue_.begin(); launch_ && running_.size() < jobs_ && it != queue_.end();) {
+    const int t = plan_.of_cell[*it];
+    if (t >= 0 && !TrainingDone(t)) {
+      if (!train_locks_.count(t) && StartTraining(t)) started = true;
+      ++it;
+      continue;
+    }
+    StartCell(*it);
+    it = queue_.erase(it);
+    started = true;
+  }
+  return started;
+}
+
+// A killed training is redone from scratch (its folder is removed first).
+bool StudyRunner::StartTraining(int t) {
+  const StudyTraining& tr = plan_.trainings[t];
+  const fs::path dir = TrainingDir(opt_.out_dir, tr);
+  fs::create_directories(dir.parent_path());
+  const int fd = open((dir.string() + ".lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) throw ConfigError(dir.string() + ".lock", "--out", "cannot create the training's lock file");
+  if (flock(fd, LOCK_EX | LOCK_NB) != 0 || ReadTrainingDone(opt_.out_dir, tr).is_object()) {
+    close(fd);  // another rank trains it, or just finished it
+    return false;
+  }
+  train_locks_[t] = fd;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  WriteFileAtomic((dir / "train_config.yaml").string(), Emit(tr.config));
+  const std::vector<std::string> argv = {
+      "/proc/self/exe",         "train",  "--config", (dir / "train_config.yaml").string(), "--out",
+      (dir / "train").string(), "--quiet"};
+  running_[SpawnLogged(argv, (dir / "train.log").string(), signals_->old_mask())] = {static_cast<std::size_t>(t), 0,
+                                                                                     Clock::now()};
+  if (ranks_.root())
+    std::fprintf(stderr, "study: training %s (scored by %zu cell(s))\n", tr.name.c_str(), tr.cells.size());
+  return true;
+}
+
 void StudyRunner::StartCell(std::size_t i) {
   const fs::path dir = CellDir(i);
   fs::remove_all(dir);  // an unfinished cell reruns from scratch
   fs::create_directories(dir);
   WriteFileAtomic((dir / "config.yaml").string(), Emit(cells_[i].config));
-  if (cells_[i].trains()) WriteFileAtomic((dir / "train_config.yaml").string(), Emit(cells_[i].train_config));
   states_[i] = CellState{};
   states_[i].status = CellStatus::kRunning;
-  Launch(i, cells_[i].trains() ? 0 : 1, Clock::now());
+  std::string agent = s_.agents[cells_[i].cell.agent].spec;
+  if (const int t = plan_.of_cell[i]; t >= 0)
+    agent =
+        "ppo:" + (TrainingDir(opt_.out_dir, plan_.trainings[t]) / tdone_[t]["checkpoint"].get<std::string>()).string();
+  const std::vector<std::string> argv = {
+      "/proc/self/exe", "batch", "--config", (dir / "config.yaml").string(), "--out", (dir / "batch").string(),
+      "--agent",        agent,   "--quiet"};
+  running_[SpawnLogged(argv, (dir / "batch.log").string(), signals_->old_mask())] = {i, 1, Clock::now()};
   ranks_.Started(i);
 }
 
-void StudyRunner::Launch(std::size_t i, int step, Clock::time_point started) {
-  const fs::path dir = CellDir(i);
-  std::vector<std::string> argv = {"/proc/self/exe"};
-  if (step == 0) {
-    argv.insert(argv.end(), {"train", "--config", (dir / "train_config.yaml").string(), "--out",
-                             (dir / "train").string(), "--quiet"});
-  } else {
-    std::string agent = s_.agents[cells_[i].cell.agent].spec;
-    if (cells_[i].trains()) {
-      const fs::path best = dir / "train" / "best.pt";
-      agent = "ppo:" + (fs::exists(best) ? best : dir / "train" / "last.pt").string();
-    }
-    argv.insert(argv.end(), {"batch", "--config", (dir / "config.yaml").string(), "--out", (dir / "batch").string(),
-                             "--agent", agent, "--quiet"});
+// A training ended: done.json when it exited 0 (not stopped by a signal); else its waiting
+// cells fail with its exit status (--resume trains it again from scratch).
+void StudyRunner::FinishTraining(const Running& r, int code) {
+  const int t = static_cast<int>(r.cell);
+  const StudyTraining& tr = plan_.trainings[t];
+  const double wall = std::chrono::duration<double>(Clock::now() - r.started).count();
+  const bool ok = code == 0 && !signal_;
+  if (ok) tdone_[t] = WriteTrainingDone(opt_.out_dir, tr, wall);
+  close(train_locks_[t]);
+  train_locks_.erase(t);
+  if (!ok && !signal_) FailWaitingCells(t, code);
+  ++finished_now_;
+  if (ranks_.root()) {
+    const double elapsed = std::chrono::duration<double>(Clock::now() - t0_).count();
+    std::fprintf(stderr, "study: [%zu/%zu] %s training %s (exit %d, %.1f s); elapsed %.0f s, ETA %.0f s\n",
+                 finished_now_, to_run_,
+                 ok        ? "done"
+                 : signal_ ? "interrupted"
+                           : "failed",
+                 tr.name.c_str(), code, wall, elapsed,
+                 elapsed / static_cast<double>(finished_now_) * static_cast<double>(to_run_ - finished_now_));
   }
-  const std::string log = (dir / (step == 0 ? "train.log" : "batch.log")).string();
-  const pid_t pid = SpawnLogged(argv, log, signals_->old_mask());
-  running_[pid] = {i, step, started};
+  Report();
+}
+
+void StudyRunner::FailWaitingCells(int t, int code) {
+  for (auto it = queue_.begin(); it != queue_.end();) {
+    if (plan_.of_cell[*it] != t) {
+      ++it;
+      continue;
+    }
+    fs::create_directories(CellDir(*it));
+    WriteFileAtomic((CellDir(*it) / "exit.json").string(),
+                    json{{"exit", code}, {"step", "train"}, {"wall_seconds", 0.0}}.dump() + "\n");
+    LoadFinished(*it);
+    ranks_.Started(*it);
+    ranks_.Finished(*it, false);
+    ++finished_now_;
+    Progress(*it);
+    it = queue_.erase(it);
+  }
 }
 
 void StudyRunner::FinishCell(const Running& r, int code) {
@@ -225,10 +335,7 @@ void StudyRunner::OnExit(pid_t pid, int code) {
   if (it == running_.end()) return;
   const Running r = it->second;
   running_.erase(it);
-  if (r.step == 0 && code == 0 && launch_) {
-    Launch(r.cell, 1, r.started);  // trained: now score it
-    return;
-  }
+  if (r.step == 0) return FinishTraining(r, code);
   FinishCell(r, code);
 }
 
@@ -258,7 +365,8 @@ void StudyRunner::OnRankEvent(const RankEvent& e) {
 // may end this rank; the reports that still come update them.
 void StudyRunner::RecordLostElsewhere() {
   if (!ranks_.distributed() || !ranks_.root()) return;
-  for (const auto& [pid, r] : running_) states_[r.cell].status = CellStatus::kInterrupted;
+  for (const auto& [pid, r] : running_)
+    if (r.step == 1) states_[r.cell].status = CellStatus::kInterrupted;
   std::string names;
   for (std::size_t i : ranks_.running_elsewhere()) {
     states_[i].status = CellStatus::kInterrupted;
@@ -279,6 +387,11 @@ bool StudyRunner::WaitingForRanks() const {
 void StudyRunner::Report() {
   if (!ranks_.root()) return;  // rank 0 alone writes study.json / study.md
   run_["wall_seconds"] = wall_before_ + std::chrono::duration<double>(Clock::now() - t0_).count();
+  for (std::size_t i = 0; i < cells_.size(); ++i)
+    if (const int t = plan_.of_cell[i]; t >= 0) {
+      TrainingDone(t);  // trainings of other ranks finish too
+      states_[i].training = TrainingRecord(plan_.trainings[t], tdone_[t]);
+    }
   WriteStudyReport(opt_.out_dir, StudyJson(s_, cells_, states_, fingerprint_, run_));
 }
 
@@ -317,27 +430,28 @@ int StudyRunner::Run() {
     lock.emplace(opt_.out_dir);
     queue = CellsToRun();
   }
-  to_run_ = queue.size();
-  queue = ranks_.Deal(queue, opt_.out_dir);  // this rank's share of them
-  const std::size_t jobs = opt_.jobs > 0 ? static_cast<std::size_t>(opt_.jobs)
-                                         : std::max<std::size_t>(1, std::thread::hardware_concurrency());
+  const std::size_t trainings = TrainingsToRun(queue);
+  to_run_ = queue.size() + trainings;
+  queue_ = ranks_.Deal(queue, opt_.out_dir);  // this rank's share of them
+  jobs_ = opt_.jobs > 0 ? static_cast<std::size_t>(opt_.jobs)
+                        : std::max<std::size_t>(1, std::thread::hardware_concurrency());
   if (ranks_.root())
-    std::fprintf(stderr, "study %s: %zu cells, %zu to run, %zu at a time -> %s\n", s_.name.c_str(), cells_.size(),
-                 to_run_, jobs, opt_.out_dir.c_str());
+    std::fprintf(stderr, "study %s: %zu cells, %zu to run%s, %zu at a time -> %s\n", s_.name.c_str(), cells_.size(),
+                 queue.size(),
+                 plan_.trainings.empty() ? ""
+                                         : (" (" + std::to_string(trainings) + " of " +
+                                            std::to_string(plan_.trainings.size()) + " trainings to run)")
+                                               .c_str(),
+                 jobs_, opt_.out_dir.c_str());
   signals_ = std::make_unique<StudySignals>();
   Report();
-  while (!queue.empty() || !running_.empty() || WaitingForRanks()) {
-    bool started = false;
-    for (; launch_ && running_.size() < jobs && !queue.empty(); started = true) {
-      StartCell(queue.front());
-      queue.pop_front();
-    }
-    if (started) Report();  // study.json names the running cells
+  while (!queue_.empty() || !running_.empty() || WaitingForRanks()) {
+    if (LaunchReady()) Report();  // study.json names the running cells
     if (const int sig = signals_->Wait(ranks_.distributed() ? 0.2 : 1.0); sig && !signal_) {
       signal_ = sig;
       stopped_at_ = Clock::now();
       launch_ = false;
-      queue.clear();
+      queue_.clear();
       Forward(sig);
       RecordLostElsewhere();
     }

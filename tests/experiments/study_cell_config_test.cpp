@@ -96,3 +96,34 @@ TEST_F(StudyCellConfigFiles, SeveralSetKeysEachKeepTheirOwnValue) {
 }
 
 }  // namespace
+
+namespace {
+
+// A training row and a `from:` row of it, score_set and score_axes: the scoring configs get
+// them, the training configs neither, so both rows derive one training config per ppo.seed.
+TEST(StudyCellConfig, ScoreKeysReachTheScoringConfigOnlyAndFromRowsTrainAsTheirRow) {
+  const fs::path dir = sd_test::StudyTempDir("cellcfg");
+  const std::string tiny = std::string(SD_SOURCE_DIR) + "/tests/rl/data/ppo_tiny.yaml";
+  std::ofstream(dir / "s.yaml")
+      << "base: " << tiny << "\naxes: {ppo.seed: [0, 1]}\n"
+      << "score_set: {traffic.vehicles: 7}\nscore_axes: {scenario.network: [town01, town02]}\n"
+      << "agents:\n  - {name: expert, train: " << tiny << "}\n"
+      << "  - {name: swap, from: expert, observation: {stop_zone: gt_binary}}\n";
+  const std::vector<sd::PreparedCell> cells = sd::PrepareStudyCells(sd::LoadStudyConfig((dir / "s.yaml").string()));
+  fs::remove_all(dir);
+  ASSERT_EQ(cells.size(), 8u);
+  for (const sd::PreparedCell& c : cells) {
+    ASSERT_TRUE(c.trains()) << c.cell.name;
+    EXPECT_EQ(c.trainer, "expert") << c.cell.name;
+    EXPECT_EQ(c.config["traffic"]["vehicles"].as<int>(), 7) << c.cell.name;
+    EXPECT_EQ(c.train_config["traffic"]["vehicles"].as<int>(), 5) << c.cell.name;
+    EXPECT_EQ(c.train_config["scenario"]["network"].as<std::string>(), "town01") << c.cell.name;
+    EXPECT_EQ(c.config["ppo"]["seed"].as<int>(), c.train_config["ppo"]["seed"].as<int>()) << c.cell.name;
+    EXPECT_FALSE(c.train_config["seeds"]) << c.cell.name;
+    EXPECT_FALSE(c.train_config["observation"]) << c.cell.name;  // the swap's override is scoring only
+  }
+  EXPECT_EQ(cells[1].config["scenario"]["network"].as<std::string>(), "town02");  // expert__seed=0__network=town02
+  EXPECT_EQ(cells[5].config["observation"]["stop_zone"].as<std::string>(), "gt_binary");
+}
+
+}  // namespace

@@ -230,3 +230,73 @@ TEST_F(StudyConfigTest, OnlyAnUnknownCellExitsTwo) {
 }
 
 }  // namespace
+
+namespace {
+
+class StudyScoreAxesTest : public StudyConfigTest {
+ protected:
+  // A study whose training rows train tests/rl/data/ppo_tiny.yaml.
+  std::string TrainStudy(const std::string& body) {
+    return Study("agents:\n  - {name: expert, train: " + std::string(SD_SOURCE_DIR) +
+                 "/tests/rl/data/ppo_tiny.yaml}\n" + body);
+  }
+};
+
+TEST_F(StudyScoreAxesTest, ScoreAxesAreMarkedAndCrossedWithTheAxes) {
+  const sd::StudyConfig s =
+      sd::LoadStudyConfig(TrainStudy("axes: {ppo.seed: [0, 1]}\nscore_axes: {scenario.network: [town01, town02]}\n"));
+  ASSERT_NE(s.FindAxis("scenario.network"), nullptr);
+  EXPECT_TRUE(s.FindAxis("scenario.network")->score_only);
+  EXPECT_FALSE(s.FindAxis("ppo.seed")->score_only);
+  EXPECT_EQ(sd::PrepareStudyCells(s).size(), 4u);
+}
+
+TEST_F(StudyScoreAxesTest, AnAxisAlsoAScoreAxisIsRefused) {
+  const sd::ConfigError e = ErrorOf(TrainStudy("axes: {ppo.seed: [0]}\nscore_axes: {ppo.seed: [1]}\n"));
+  EXPECT_EQ(e.key(), "score_axes.ppo.seed") << e.what();
+  EXPECT_NE(std::string(e.what()).find("an axis twice"), std::string::npos) << e.what();
+}
+
+TEST_F(StudyScoreAxesTest, FromMustNameATrainingRow) {
+  sd::ConfigError e = ErrorOf(TrainStudy("  - {name: swap, from: nobody}\n"));
+  EXPECT_EQ(e.key(), "agents (swap).from") << e.what();
+  EXPECT_NE(std::string(e.what()).find("'nobody' is not an agent"), std::string::npos) << e.what();
+  e = ErrorOf(TrainStudy("  - autopilot\n  - {name: swap, from: autopilot}\n"));
+  EXPECT_NE(std::string(e.what()).find("not a training row"), std::string::npos) << e.what();
+  e = ErrorOf(TrainStudy("  - {name: swap, from: expert, agent: autopilot}\n"));
+  EXPECT_EQ(e.key(), "agents[1].from") << e.what();
+}
+
+TEST_F(StudyScoreAxesTest, TableAndPaperKeysAreChecked) {
+  const std::string axes = "axes: {ppo.seed: [0, 1]}\n";
+  sd::ConfigError e = ErrorOf(TrainStudy(axes + "table: {rows: agent, std_over: [ppo.sed]}\n"));
+  EXPECT_EQ(e.key(), "table.std_over[0]") << e.what();
+  e = ErrorOf(TrainStudy(axes + "table: {rows: cell}\n"));
+  EXPECT_EQ(e.key(), "table.rows") << e.what();
+  e = ErrorOf(TrainStudy(axes + "table: {std_over: [ppo.seed], mean_over: [ppo.seed]}\n"));
+  EXPECT_EQ(e.key(), "table.std_over") << e.what();
+  e = ErrorOf(TrainStudy(axes + "paper: {expret: {driving_score: 0.7}}\n"));
+  EXPECT_EQ(e.key(), "paper.expret") << e.what();
+  e = ErrorOf(TrainStudy(axes + "paper: {expert: {ds: 0.7}}\n"));
+  EXPECT_EQ(e.key(), "paper.expert.ds") << e.what();
+  const sd::StudyConfig s = sd::LoadStudyConfig(
+      TrainStudy(axes + "table: {rows: agent, std_over: [ppo.seed]}\npaper: {expert: {driving_score: '< 0.05'}}\n"));
+  EXPECT_TRUE(s.table.given);
+  EXPECT_EQ(s.table.std_over, std::vector<std::string>{"ppo.seed"});
+  EXPECT_EQ(s.paper["expert"]["driving_score"].as<std::string>(), "< 0.05");
+}
+
+TEST_F(StudyScoreAxesTest, AScoreSetValueTheReaderRejectsNamesItsKey) {
+  const sd::ConfigError e = ErrorOf(TrainStudy("score_set: {traffic.vehicles: many}\n"));
+  EXPECT_EQ(e.key(), "score_set.traffic.vehicles") << e.what();
+}
+
+TEST_F(StudyScoreAxesTest, ThePaperStudiesLoad) {
+  for (const char* name : {"paper.yaml", "paper_smoke.yaml"}) {
+    const sd::StudyConfig s = sd::LoadStudyConfig(std::string(SD_SOURCE_DIR) + "/experiments/studies/" + name);
+    EXPECT_TRUE(s.table.given) << name;
+    EXPECT_FALSE(sd::PrepareStudyCells(s).empty()) << name;
+  }
+}
+
+}  // namespace

@@ -55,7 +55,8 @@ sd::StudyConfig TwoAgentStudy() {
   s.file = "study.yaml";
   s.groups = {{{Axis("traffic.yellow_scale", "[0.5, 1.0]")}, false},
               {{Axis("traffic.signal_mode", "[actuated]")}, false}};
-  s.agents = {{"autopilot", "autopilot", YAML::Node(), ""}, {"expert pred/stop", "ppo:/x.pt", YAML::Node(), ""}};
+  s.agents = {{"autopilot", "autopilot", YAML::Node(), "", ""},
+              {"expert pred/stop", "ppo:/x.pt", YAML::Node(), "", ""}};
   return s;
 }
 

@@ -41,9 +41,9 @@ TEST(StudyReport, MarkdownHasOneTablePerAgentWithTheNewMetricColumn) {
   study.name = "s";
   sd::StudyAxis axis{"traffic.yellow_scale", {YAML::Load("1.0"), YAML::Load("0.5")}, "axes.traffic.yellow_scale"};
   study.groups = {{{axis}, false}};
-  study.agents = {{"autopilot", "autopilot", YAML::Node(), ""}, {"expert", "ppo:/e.pt", YAML::Node(), ""}};
+  study.agents = {{"autopilot", "autopilot", YAML::Node(), "", ""}, {"expert", "ppo:/e.pt", YAML::Node(), "", ""}};
   std::vector<sd::PreparedCell> cells;
-  for (const sd::StudyCell& c : sd::ExpandStudy(study)) cells.push_back({c, YAML::Node(), YAML::Node()});
+  for (const sd::StudyCell& c : sd::ExpandStudy(study)) cells.push_back({c, YAML::Node(), YAML::Node(), ""});
   std::vector<sd::CellState> states(cells.size());
   sd::ReadCellMetrics(json::parse(R"({"aggregate": {"driving_score": {"mean": 0.5, "std": 0.25},
                                       "stop_overshoot_m": {"mean": 1.5, "std": 0}}})"),
@@ -70,12 +70,12 @@ TEST(StudyReport, AGridAgentsTableHasItsOwnAxes) {
   study.name = "s";
   sd::StudyAxis yellow{"traffic.yellow_scale", {YAML::Load("1.0"), YAML::Load("0.5")}, "axes.traffic.yellow_scale"};
   sd::StudyAxis lights{"cameras.lights", {YAML::Load("near_side"), YAML::Load("far_side")}, "grids[0].axes.x"};
-  study.agents = {{"autopilot", "autopilot", YAML::Node(), ""}, {"cam", "autopilot", YAML::Node(), ""}};
-  study.grids = {{"", {}, {{{yellow}, false}}, {0}, {}, ""},
-                 {"cameras", {}, {{{lights}, false}}, {1}, {}, "grids[0]."}};
+  study.agents = {{"autopilot", "autopilot", YAML::Node(), "", ""}, {"cam", "autopilot", YAML::Node(), "", ""}};
+  study.grids = {{"", {}, {}, {{{yellow}, false}}, {0}, {}, ""},
+                 {"cameras", {}, {}, {{{lights}, false}}, {1}, {}, "grids[0]."}};
   study.groups = {{{yellow}, false}, {{lights}, false}};
   std::vector<sd::PreparedCell> cells;
-  for (const sd::StudyCell& c : sd::ExpandStudy(study)) cells.push_back({c, YAML::Node(), YAML::Node()});
+  for (const sd::StudyCell& c : sd::ExpandStudy(study)) cells.push_back({c, YAML::Node(), YAML::Node(), ""});
   ASSERT_EQ(cells.size(), 4u);
   EXPECT_EQ(cells[2].cell.name, "cameras__cam__lights=near_side");
   const json sj = sd::StudyJson(study, cells, std::vector<sd::CellState>(cells.size()), "abc", json::object());

@@ -76,10 +76,11 @@ TEST_F(StudyRunnerTest, SmokeStudyRunsEveryCellAndWritesTablesAndPlots) {
   EXPECT_NE(again.output.find("4 cells, 0 to run"), std::string::npos) << again.output;
 }
 
-// Starts the smoke study with `jobs` cells at a time in the background (stderr to `log`).
-pid_t StartSmokeStudy(const fs::path& out, const char* jobs, const fs::path& log) {
+// Starts `study` (default: the smoke study) with `jobs` cells at a time in the background
+// (stderr to `log`).
+pid_t StartSmokeStudy(const fs::path& out, const char* jobs, const fs::path& log,
+                      const std::string& study = sd_test::SmokeStudy()) {
   const std::string bin = std::string(SD_BINARY_DIR) + "/sumodrive";
-  const std::string study = sd_test::SmokeStudy();
   const pid_t pid = fork();
   if (pid == 0) {
     if (!freopen(log.c_str(), "w", stderr)) _exit(126);
@@ -189,11 +190,152 @@ TEST_F(StudyRunnerTest, ATrainingRowTrainsThenScoresItsCheckpoint) {
   const sd_test::RunResult r = sd_test::Sumodrive("study --config " + study.string() + " --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   const fs::path cell = out / "cells" / "tiny";
-  EXPECT_TRUE(fs::exists(cell / "train" / "last.pt"));
+  const json s = ReadJson(out / "study.json");
+  ASSERT_EQ(s["cells"][0]["status"], "done");
+  const json training = s["cells"][0]["training"];
+  EXPECT_EQ(training["status"], "done");
+  EXPECT_EQ(training["steps"], 32);
+  const fs::path train = out / training["path"].get<std::string>();
+  EXPECT_TRUE(fs::exists(train / "train" / "last.pt"));
+  EXPECT_TRUE(fs::exists(train / "train_config.yaml"));
   const json summary = ReadJson(cell / "batch" / "summary.json");
-  EXPECT_EQ(summary["agent"].get<std::string>().rfind("ppo:" + (cell / "train").string(), 0), 0u) << summary["agent"];
+  EXPECT_EQ(summary["agent"], "ppo:" + (train / "train" / "last.pt").string());
   EXPECT_EQ(summary["episodes"].size(), 1u);
-  EXPECT_EQ(ReadJson(out / "study.json")["cells"][0]["status"], "done");
+}
+
+}  // namespace
+
+namespace {
+
+const std::string kPaperSmoke = std::string(SD_SOURCE_DIR) + "/experiments/studies/paper_smoke.yaml";
+
+// study.json without any timing field (the trainings' wall times too).
+json PaperWithoutTiming(json s) {
+  s = WithoutTiming(s);
+  for (json& c : s["cells"])
+    if (c.contains("training")) c["training"].erase("wall_seconds");
+  return s;
+}
+
+std::string ReadText(const fs::path& f) {
+  std::ifstream in(f);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+// The paper's smoke study (2 rows x 2 training seeds x 2 towns, 2 trainings), run once,
+// uninterrupted, for every test of the suite.
+// Polls OUT until at least `done` cells are done and a training runs (its train.log there, no
+// done.json); false after 120 s.
+bool WaitForRunningTraining(const fs::path& out, int done) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    const json s = ReadJson(out / "study.json");
+    if (!s.is_object() || s["progress"]["done"].get<int>() < done || !fs::is_directory(out / "trainings")) continue;
+    for (const auto& t : fs::directory_iterator(out / "trainings"))
+      if (fs::exists(t.path() / "train.log") && !fs::exists(t.path() / "done.json")) return true;
+  }
+  return false;
+}
+
+class PaperSmokeStudyTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new fs::path(sd_test::StudyTempDir("paper"));
+    ref_ = new sd_test::RunResult(
+        sd_test::Sumodrive("study --config " + kPaperSmoke + " --out " + (*dir_ / "ref").string() + " --jobs 2"));
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*dir_);
+    delete dir_;
+    delete ref_;
+  }
+  static fs::path* dir_;
+  static sd_test::RunResult* ref_;
+};
+fs::path* PaperSmokeStudyTest::dir_ = nullptr;
+sd_test::RunResult* PaperSmokeStudyTest::ref_ = nullptr;
+
+TEST_F(PaperSmokeStudyTest, EachTrainingRunsOnceAndEveryCellScoresItsSeedsCheckpoint) {
+  ASSERT_EQ(ref_->status, 0) << ref_->output;
+  const fs::path out = *dir_ / "ref";
+  const json s = ReadJson(out / "study.json");
+  ASSERT_EQ(s["cells"].size(), 8u);
+  std::map<int, std::string> training_of_seed;
+  for (const json& c : s["cells"]) {
+    ASSERT_EQ(c["status"], "done") << c.dump();
+    const int seed = c["point"]["ppo.seed"];
+    const std::string path = c["training"]["path"];
+    if (!training_of_seed.count(seed)) training_of_seed[seed] = path;
+    EXPECT_EQ(path, training_of_seed[seed]) << c["name"];  // both rows, both towns: one training per seed
+    EXPECT_EQ(c["training"]["steps"], 32) << c.dump();
+    const json summary = ReadJson(out / "cells" / c["name"].get<std::string>() / "batch" / "summary.json");
+    EXPECT_EQ(summary["agent"], "ppo:" + (out / path / "train" / "last.pt").string()) << c["name"];
+  }
+  ASSERT_EQ(training_of_seed.size(), 2u);
+  EXPECT_NE(training_of_seed[0], training_of_seed[1]);
+  std::size_t trainings = 0;
+  for (std::size_t at = 0; (at = ref_->output.find("study: training ", at)) != std::string::npos; ++at) ++trainings;
+  EXPECT_EQ(trainings, 2u) << ref_->output;
+  // The swap row scores with gt_binary stop planes, the expert's cells with its own.
+  EXPECT_NE(ReadText(out / "cells" / "expert_stop_binary__seed=1__network=town02" / "config.yaml").find("gt_binary"),
+            std::string::npos);
+  EXPECT_EQ(ReadText(out / "cells" / "expert__seed=1__network=town02" / "config.yaml").find("gt_binary"),
+            std::string::npos);
+}
+
+TEST_F(PaperSmokeStudyTest, StudyMdHasThePapersTableAndPlots) {
+  ASSERT_EQ(ref_->status, 0) << ref_->output;
+  const fs::path out = *dir_ / "ref";
+  const json rows = ReadJson(out / "study.json")["table"]["rows"];
+  ASSERT_EQ(rows.size(), 2u);
+  const std::string md = ReadText(out / "study.md");
+  for (const json& r : rows) {
+    ASSERT_EQ(r["values_done"], 2) << r.dump();
+    char ds[64];
+    std::snprintf(ds, sizeof ds, "| %s | 2/2 | %.3f ± %.3f |", r["agent"].get<std::string>().c_str(),
+                  r["metrics"]["driving_score"]["mean"].get<double>(),
+                  r["metrics"]["driving_score"]["std"].get<double>());
+    EXPECT_NE(md.find(ds), std::string::npos) << ds << "\n" << md;
+  }
+  EXPECT_NE(md.find("0.778 ± 0.192"), std::string::npos) << md;
+  EXPECT_NE(md.find("![learning_curves.png](learning_curves.png)"), std::string::npos) << md;
+  EXPECT_GT(fs::file_size(out / "table_driving_score.png"), 1000u);
+  EXPECT_GT(fs::file_size(out / "learning_curves.png"), 1000u);
+}
+
+TEST_F(PaperSmokeStudyTest, KillNineMidRunThenResumeEqualsTheUninterruptedStudy) {
+  ASSERT_EQ(ref_->status, 0) << ref_->output;
+  const fs::path out = *dir_ / "killed";
+  const pid_t pid = StartSmokeStudy(out, "1", *dir_ / "killed.log", kPaperSmoke);
+  ASSERT_GT(pid, 0);
+  const bool mid_run = WaitForRunningTraining(out, 2);  // seed 0's training and cells done, seed 1's training running
+  if (mid_run) std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(mid_run) << "the study never reached its second training:\n" << ReadText(*dir_ / "killed.log");
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the study ended before it was killed";
+  std::map<std::string, std::string> finished;  // cells and trainings done before the kill
+  for (const json& c : ReadJson(out / "study.json")["cells"]) {
+    if (c["status"] == "done")
+      finished[c["name"]] = ReadText(out / "cells" / c["name"].get<std::string>() / "exit.json");
+    if (c["training"]["status"] == "done")
+      finished[c["training"]["path"]] = ReadText(out / c["training"]["path"].get<std::string>() / "done.json");
+  }
+  ASSERT_GE(finished.size(), 3u);
+  const sd_test::RunResult resumed =
+      sd_test::Sumodrive("study --config " + kPaperSmoke + " --out " + out.string() + " --resume --jobs 2");
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  for (const auto& [name, text] : finished) {  // nothing finished is run again
+    const bool training = name.rfind("trainings/", 0) == 0;
+    EXPECT_EQ(ReadText(out / name / (training ? "done.json" : "exit.json")), text) << name;
+    EXPECT_EQ(resumed.output.find(fs::path(name).filename().string()), std::string::npos) << name << " ran again:\n"
+                                                                                          << resumed.output;
+  }
+  const json a = PaperWithoutTiming(ReadJson(*dir_ / "ref" / "study.json"));
+  const json b = PaperWithoutTiming(ReadJson(out / "study.json"));
+  EXPECT_EQ(a, b) << "uninterrupted:\n" << a.dump(1) << "\nresumed:\n" << b.dump(1);
 }
 
 }  // namespace
