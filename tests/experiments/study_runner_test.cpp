@@ -199,7 +199,7 @@ TEST_F(StudyRunnerTest, ATrainingRowTrainsThenScoresItsCheckpoint) {
   EXPECT_TRUE(fs::exists(train / "train" / "last.pt"));
   EXPECT_TRUE(fs::exists(train / "train_config.yaml"));
   const json summary = ReadJson(cell / "batch" / "summary.json");
-  EXPECT_EQ(summary["agent"], "ppo:" + (train / "train" / "last.pt").string());
+  EXPECT_EQ(summary["agent"], "ppo:" + (out / training["checkpoint"].get<std::string>()).string());
   EXPECT_EQ(summary["episodes"].size(), 1u);
 }
 
@@ -270,7 +270,8 @@ TEST_F(PaperSmokeStudyTest, EachTrainingRunsOnceAndEveryCellScoresItsSeedsCheckp
     EXPECT_EQ(path, training_of_seed[seed]) << c["name"];  // both rows, both towns: one training per seed
     EXPECT_EQ(c["training"]["steps"], 32) << c.dump();
     const json summary = ReadJson(out / "cells" / c["name"].get<std::string>() / "batch" / "summary.json");
-    EXPECT_EQ(summary["agent"], "ppo:" + (out / path / "train" / "last.pt").string()) << c["name"];
+    EXPECT_EQ(summary["agent"], "ppo:" + (out / c["training"]["checkpoint"].get<std::string>()).string()) << c["name"];
+    EXPECT_EQ(c["training"]["checkpoint"].get<std::string>().rfind(path + "/train/", 0), 0u) << c.dump();
   }
   ASSERT_EQ(training_of_seed.size(), 2u);
   EXPECT_NE(training_of_seed[0], training_of_seed[1]);
@@ -317,13 +318,15 @@ TEST_F(PaperSmokeStudyTest, KillNineMidRunThenResumeEqualsTheUninterruptedStudy)
   ASSERT_TRUE(mid_run) << "the study never reached its second training:\n" << ReadText(*dir_ / "killed.log");
   ASSERT_TRUE(WIFSIGNALED(status)) << "the study ended before it was killed";
   std::map<std::string, std::string> finished;  // cells and trainings done before the kill
-  for (const json& c : ReadJson(out / "study.json")["cells"]) {
+  const json killed = ReadJson(out / "study.json");
+  for (const json& c : killed["cells"]) {
     if (c["status"] == "done")
-      finished[c["name"]] = ReadText(out / "cells" / c["name"].get<std::string>() / "exit.json");
+      finished["cells/" + c["name"].get<std::string>()] =
+          ReadText(out / "cells" / c["name"].get<std::string>() / "exit.json");
     if (c["training"]["status"] == "done")
       finished[c["training"]["path"]] = ReadText(out / c["training"]["path"].get<std::string>() / "done.json");
   }
-  ASSERT_GE(finished.size(), 3u);
+  ASSERT_GE(finished.size(), 3u) << killed.dump(1);  // seed 0's training and its first two cells
   const sd_test::RunResult resumed =
       sd_test::Sumodrive("study --config " + kPaperSmoke + " --out " + out.string() + " --resume --jobs 2");
   ASSERT_EQ(resumed.status, 0) << resumed.output;
