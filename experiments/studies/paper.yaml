@@ -25,8 +25,8 @@
 #    SUMO's traffic (60/60, the demo's) instead of CARLA's busy-traffic benchmark; no weather;
 #  - the learned sources are sumodrive's predictors (experiments/models/: bev_static.pt,
 #    bev_four_class.pt, route.pt, stop.pt) on the OSMesa cameras (front, left, right 320x160),
-#    not the paper's; they must run at the policy's BEV geometry (96x96 at 2.5 px/m; issue 16
-#    item 0: retrained or resampled; until then the predicted rows are refused when they run);
+#    not the paper's, at the policy's BEV geometry (96x96 at 2.5 px/m): bev_static.pt and
+#    route.pt are trained at it, bev_four_class.pt (192 px) is resampled (nearest pixel);
 #  - the four-class row replaces the object channels (vehicles, pedestrians) by the four-class
 #    BEV model's, road and lane stay privileged (the model's road/lane are worse than the static
 #    model's; the paper's finding is about the objects);
