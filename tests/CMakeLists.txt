@@ -18,6 +18,9 @@ function(sd_test name)
     target_include_directories(test_${name} PRIVATE ${SD_ROOT})  # tests may include any folder
     target_compile_definitions(test_${name} PRIVATE SD_SOURCE_DIR="${SD_ROOT}" SD_BINARY_DIR="${CMAKE_BINARY_DIR}")
     set(_list ${CMAKE_CURRENT_BINARY_DIR}/test_${name}_suites.cmake)
+    # Relinked (and the list rewritten) when the long list or the script changes.
+    set_target_properties(test_${name} PROPERTIES LINK_DEPENDS
+                          "${CMAKE_CURRENT_SOURCE_DIR}/long_tests.txt;${CMAKE_CURRENT_SOURCE_DIR}/gtest_suites.cmake")
     add_custom_command(
       TARGET test_${name} POST_BUILD
       COMMAND ${CMAKE_COMMAND} -D EXE=$<TARGET_FILE:test_${name}> -D OUT=${_list} -D CWD=${SD_TEST_CWD}
