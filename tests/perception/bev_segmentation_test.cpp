@@ -148,12 +148,8 @@ class BevDataset : public ::testing::Test {
 };
 fs::path* BevDataset::dir_ = nullptr;
 
-TEST_F(BevDataset, ModelFitsAHandfulOfFrames) {
-  at::set_num_threads(2);
-  torch::manual_seed(0);
-  auto task = sd::MakeBevTask(sd_test::SmallBevConfig(), "cfg");
-  const sd::DatasetReader reader(dir_->string(), "train", true);
-  task->CheckDataset(reader);
+// The dataset's first eight training frames, in order, as one batch.
+sd::Batch FirstEightFrames(const sd::DatasetReader& reader) {
   sd::BatchLoaderOptions lo;
   lo.batch_size = 8;
   lo.shuffle = false;
@@ -161,7 +157,18 @@ TEST_F(BevDataset, ModelFitsAHandfulOfFrames) {
   sd::BatchLoader loader(reader, lo);
   loader.StartEpoch(0);
   sd::Batch batch;
-  ASSERT_TRUE(loader.Next(batch));
+  loader.Next(batch);
+  return batch;
+}
+
+TEST_F(BevDataset, ModelFitsAHandfulOfFrames) {
+  at::set_num_threads(2);
+  torch::manual_seed(0);
+  auto task = sd::MakeBevTask(sd_test::SmallBevConfig(), "cfg");
+  const sd::DatasetReader reader(dir_->string(), "train", true);
+  task->CheckDataset(reader);
+  sd::Batch batch = FirstEightFrames(reader);
+  ASSERT_EQ(batch.size, 8);
   torch::optim::Adam opt(task->module()->parameters(), torch::optim::AdamOptions(1e-2));
   std::mt19937_64 rng(1);
   double first = 0, last = 0;
@@ -236,14 +243,8 @@ TEST_F(BevDataset, CoarseModelTrainsOnFineLabelsAndResamples) {
   auto& bev = dynamic_cast<sd::BevSegmentationTask&>(*task);
   const sd::DatasetReader reader(dir_->string(), "train", true);
   task->CheckDataset(reader);
-  sd::BatchLoaderOptions lo;
-  lo.batch_size = 8;
-  lo.shuffle = false;
-  lo.subset = {0, 1, 2, 3, 4, 5, 6, 7};
-  sd::BatchLoader loader(reader, lo);
-  loader.StartEpoch(0);
-  sd::Batch batch;
-  ASSERT_TRUE(loader.Next(batch));
+  sd::Batch batch = FirstEightFrames(reader);
+  ASSERT_EQ(batch.size, 8);
   EXPECT_EQ(bev.Logits(batch, torch::kCPU).sizes(), (std::vector<int64_t>{8, 2, 96, 96}));
   torch::optim::Adam opt(task->module()->parameters(), torch::optim::AdamOptions(1e-2));
   std::mt19937_64 rng(1);
