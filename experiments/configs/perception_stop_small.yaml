@@ -5,7 +5,9 @@
 # (tests/bench/perception_bench.cpp BM_BatchedPredictor). NOT the shipped stop.pt yet: on the
 # loaded 2-core machine (load ~18, 6 samples/s) a 300-step run reached, at step 150, validation F1 0.55 (AUC
 # 0.85) on 600 frames, and the run was stopped; it needs more steps (max_steps ~1200) on a
-# quieter machine before it can replace perception_stop.yaml's model. crop_bottom can cut the
+# quieter machine before it can replace perception_stop.yaml's model. A second run (700 steps
+# x 32 at 80 samples/s, load 4) reached F1 0.51 at step 350 and 0.02 at step 700 (AUC 0.89):
+# at this size the heads are 1-2 px, so a larger input or a crop is the next try. crop_bottom can cut the
 # bonnet rows off (e.g. 32 with input_height 64) for another ~20 % less work.
 #   build/sumodrive train-perception --model stop --config experiments/configs/perception_stop_small.yaml --data runs/dataset --out runs/stop_small
 #   build/sumodrive eval-perception --model stop --ckpt runs/stop_small/best.pt --data runs/dataset
