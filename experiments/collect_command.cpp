@@ -10,6 +10,7 @@
 
 #include "core/config_error.hpp"
 #include "core/weather_presets.hpp"
+#include "experiments/agent_factory.hpp"
 #include "experiments/data_dir.hpp"
 #include "experiments/experiment_config.hpp"
 #include "experiments/route_set.hpp"
@@ -46,14 +47,30 @@ std::int64_t FramesOfHours(double hours, double dt) {
   return frames;
 }
 
+// The policy that drives instead of the perturbed autopilot (null for `autopilot`). Its
+// checkpoint's BEV geometry becomes the env's; it must see the GT planes the dataset stores.
+std::shared_ptr<Agent> CollectDriver(const std::string& spec, ExperimentConfig& base) {
+  if (spec == "autopilot") return nullptr;
+  std::shared_ptr<Agent> agent = MakeAgent(spec, base);
+  for (const auto& [key, source] : base.env.observation.sources)
+    if (source != SourceKind::Gt)
+      throw ConfigError("", "--agent",
+                        spec.substr(4) + " was trained with " + ChannelKeyName(key) + ": " + SourceKindName(source) +
+                            ", but collect drives with the GT planes the dataset stores",
+                        "give a policy trained on the GT observation");
+  return agent;
+}
+
 }  // namespace
 
-CollectConfig LoadCollectConfig(const std::string& file, std::int64_t* default_frames) {
+CollectConfig LoadCollectConfig(const std::string& file, std::int64_t* default_frames, const std::string& agent) {
   YamlReader y(file);
   ExperimentConfig base = ReadExperimentConfig(y);
   CollectConfig c;
   c.config_name = base.name;
   c.config_text = ReadText(file);
+  c.driver = CollectDriver(agent, base);
+  if (c.driver) c.config_text += "\n# collect --agent " + agent + "\n";  // resume only with the same driver
   c.autopilot = base.autopilot;
   std::vector<std::string> towns = {"town01", "town02", "town03"};
   y.Read("collect.towns", towns);
@@ -114,7 +131,7 @@ int RunCollect(const CollectCommandOptions& opt) {
   if (!fs::exists(file))
     throw ConfigError(file, "--config", "no such config file", "give --config FILE or restore collect.yaml");
   std::int64_t config_frames = 0;
-  CollectConfig config = LoadCollectConfig(file, &config_frames);
+  CollectConfig config = LoadCollectConfig(file, &config_frames, opt.agent);
   if (opt.seed >= 0) config.seed = static_cast<std::uint64_t>(opt.seed);
   CollectOptions co;
   co.out_dir = opt.out_dir;
@@ -168,6 +185,9 @@ void AddCollectCommand(CLI::App& app, int* exit_status) {
       ->excludes(co_frames);
   co->add_option("--seed", collect->seed, "collection seed (default: collect.seed of the config)")
       ->check(CLI::NonNegativeNumber);
+  co->add_option("--agent", collect->agent,
+                 "who drives: autopilot (perturbed, default) or ppo:CHECKPOINT (the policy, unperturbed, on its "
+                 "BEV geometry; the autopilot's action is still recorded as each frame's expert action)");
   co->add_flag("--resume", collect->resume, "continue the dataset in --out after an interruption");
   co->add_flag("--quiet", collect->quiet, "no progress lines");
   co->callback([collect, exit_status] { *exit_status = RunCollect(*collect); });

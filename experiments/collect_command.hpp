@@ -20,15 +20,19 @@ namespace sd {
 struct CollectCommandOptions {
   std::string config_file;  // "" = experiments/configs/collect.yaml
   std::string out_dir;
-  std::int64_t frames = 0;  // 0 = from --hours or the config's collect.frames
-  double hours = 0;         // hours of driving (x 3600 / dt frames)
-  int seed = -1;            // -1 = the config's collect.seed
+  std::int64_t frames = 0;          // 0 = from --hours or the config's collect.frames
+  double hours = 0;                 // hours of driving (x 3600 / dt frames)
+  int seed = -1;                    // -1 = the config's collect.seed
+  std::string agent = "autopilot";  // who drives: the perturbed autopilot, or ppo:CHECKPOINT
   bool resume = false;
   bool quiet = false;
 };
 
-// Reads the collect config (ConfigError naming file and key on bad input).
-CollectConfig LoadCollectConfig(const std::string& file, std::int64_t* default_frames);
+// Reads the collect config (ConfigError naming file and key on bad input). `agent` as batch's
+// --agent: `ppo:CHECKPOINT` drives with the policy (unperturbed) on its own BEV geometry, and
+// the dataset's BEV then has that geometry; its spec is part of the config hash (--resume).
+CollectConfig LoadCollectConfig(const std::string& file, std::int64_t* default_frames,
+                                const std::string& agent = "autopilot");
 int RunCollect(const CollectCommandOptions& options);
 // Adds `collect` to `app`. When the command line names it, it runs after parsing and stores its
 // exit status in *exit_status.

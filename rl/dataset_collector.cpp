@@ -192,7 +192,7 @@ void CheckResumable(const std::string& index_path, const DatasetIndex& old, cons
     throw ConfigError(
         index_path, "config_hash",
         "the dataset was collected with another config (" + old.config_name + ", hash " + old.config_hash + ")",
-        "resume with the same config file, or choose another --out");
+        "resume with the same config file and driver (--agent), or choose another --out");
 }
 
 // One run of CollectDataset: the index it extends, the frame counts, the env of the town being
@@ -280,6 +280,7 @@ class Collection {
     const Route& route = StartEpisode(plan, town);
     Autopilot autopilot(ap_config_);
     autopilot.Reset(plan.episode_seed);
+    if (c_.driver) c_.driver->Reset(plan.episode_seed);
     TriangularPerturbation perturbation(c_.perturbation);
     perturbation.Reset(SplitMix64(plan.episode_seed ^ 0x7e57ab1eULL));
 
@@ -336,8 +337,10 @@ class Collection {
     bool done = false;
     while (true) {
       const std::array<double, 2> expert = autopilot.Act(*env_);
-      const std::array<double, 2> applied = perturbation.Apply(expert, env_->config().dt);
-      FillFrame(*env_, c_.jpeg_quality, expert, applied, perturbation.active(), frame);
+      const std::array<double, 2> applied =
+          c_.driver ? c_.driver->Act(*env_) : perturbation.Apply(expert, env_->config().dt);
+      FillFrame(*env_, c_.jpeg_quality, expert, applied, c_.driver ? PerturbationKind::None : perturbation.active(),
+                frame);
       writer.Append(frame);
       ++total_;
       Progress(false, episode, town);

@@ -12,11 +12,13 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "perception/dataset/episode_writer.hpp"
 #include "rl/action_perturbation.hpp"
+#include "rl/agent.hpp"
 #include "rl/autopilot.hpp"
 #include "rl/driving_env.hpp"
 
@@ -40,6 +42,10 @@ struct CollectConfig {
   double max_episode_seconds = 180;            // s of driving after which an episode ends (max_length)
   int jpeg_quality = 90;
   EpisodeWriterOptions writer;
+  // Who drives (optional): e.g. a trained policy, for perception measured on the states it
+  // visits. Null: the autopilot with `perturbation`. Either way each frame's expert action is
+  // the autopilot's on that state and its applied action what drove.
+  std::shared_ptr<Agent> driver;
   std::string config_name, config_text;  // recorded in every file; the text's hash guards --resume
   std::uint64_t seed = 0;
 };

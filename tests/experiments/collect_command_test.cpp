@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cli_run.hpp"
+#include "perception/dataset/episode_reader.hpp"
 #include "temp_folder.hpp"
 
 namespace {
@@ -75,6 +76,32 @@ TEST(CollectCommand, SigintExits130KeepingTheFinishedEpisodesAndResumes) {
                                       " --frames " + std::to_string(frames + 5));
   ASSERT_EQ(resumed.status, 0) << resumed.output;
   EXPECT_TRUE(ReadIndex(out)["complete"].get<bool>());
+}
+
+// `--agent ppo:CKPT` collects the states a policy visits: the env takes the checkpoint's BEV
+// geometry (the shipped expert's 96 x 96), the policy's actions are applied unperturbed, and
+// a resume with another driver is refused as another collection.
+TEST(CollectCommand, APolicyDrivesOnItsOwnBevGeometryAndAnotherDriverCannotResume) {
+  sd_test::TempFolder d("collect_agent");
+  const std::string config = TinyCollectConfig(d.path());
+  const std::filesystem::path out = d.path() / "ds";
+  const std::string agent = " --agent ppo:" + std::string(SD_SOURCE_DIR) + "/experiments/models/agent_ppo.pt";
+  const std::string args = "collect --quiet --config " + config + " --out " + out.string();
+  RunResult r = Sumodrive(args + agent + " --frames 12");
+  ASSERT_EQ(r.status, 0) << r.output;
+  {
+    const sd::EpisodeReader episode((out / "episode_000000.h5").string());
+    EXPECT_EQ(episode.meta().bev_width, 96);
+    EXPECT_EQ(episode.meta().bev_pixels_per_meter, 2.5);
+  }
+  r = Sumodrive(args + " --frames 20 --resume");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("--agent"), std::string::npos) << r.output;
+  r = Sumodrive(args + agent + " --frames 20 --resume");
+  EXPECT_EQ(r.status, 0) << r.output;
+  r = Sumodrive(args + "2 --agent ppo:" + (d.path() / "missing.pt").string() + " --frames 5");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("missing.pt"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 #include "core/route_builder.hpp"
 #include "perception/dataset/dataset_index.hpp"
 #include "perception/dataset/dataset_reader.hpp"
+#include "rl/agent.hpp"
 #include "tests/temp_dir.hpp"
 
 namespace sd {
@@ -153,6 +154,43 @@ TEST(DatasetCollector, InterruptedCollectionResumesToTheSameDataset) {
     }
   }
   EXPECT_GT(perturbed, 0) << "probability 0.2 per tick over 40 frames";
+}
+
+// A driver that steers a fixed pattern and counts its episodes.
+class PatternDriver final : public Agent {
+ public:
+  void Reset(std::uint64_t) override {
+    ++resets;
+    tick = 0;
+  }
+  std::array<double, 2> Act(const DrivingEnv&) override { return {0.5, (tick++ % 4) * 0.1 - 0.15}; }
+  int resets = 0;
+  int tick = 0;
+};
+
+TEST(DatasetCollector, AGivenDriverDrivesUnperturbedAndTheAutopilotStillLabels) {
+  CollectConfig config = SmallConfig();
+  config.towns.resize(1);
+  auto driver = std::make_shared<PatternDriver>();
+  config.driver = driver;
+  CollectOptions o;
+  o.out_dir = Fresh("driven").string();
+  o.frames = 24;  // 16 + 8
+  o.quiet = true;
+  ASSERT_EQ(CollectDataset(config, o).episodes, 2);
+  EXPECT_EQ(driver->resets, 2);
+  DatasetReader reader(o.out_dir, "all", true);
+  ASSERT_EQ(reader.size(), 24);
+  DatasetFrame f;
+  int differs = 0;
+  for (std::int64_t g = 0; g < reader.size(); ++g) {
+    reader.Read(g, f, false, false);
+    EXPECT_EQ(f.perturbation, 0);
+    EXPECT_FLOAT_EQ(f.action[0], 0.5f);
+    EXPECT_NEAR(f.action[1], (f.tick % 4) * 0.1 - 0.15, 1e-6) << "frame " << g << ": the driver's steer";
+    differs += f.action != f.expert_action;
+  }
+  EXPECT_GT(differs, 12) << "the expert action is the autopilot's own, not the driver's";
 }
 
 TEST(DatasetCollector, RefusesToOverwriteOrToResumeAnotherCollection) {
