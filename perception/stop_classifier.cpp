@@ -7,6 +7,7 @@
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "core/config_error.hpp"
 #include "perception/json_config.hpp"
@@ -19,7 +20,7 @@ namespace {
 // The config keys that change the network or what it sees: a checkpoint must agree on them.
 const char* const kShapeKeys[] = {"camera", "input_width", "input_height", "width_multiplier", "depth_multiplier"};
 // What the network sees, checked when present in the checkpoint (older ones lack it: no crop).
-const char* const kViewKeys[] = {"crop_bottom"};
+const char* const kViewKeys[] = {"crop_top", "crop_bottom", "crop_left", "crop_right"};
 // EfficientNet halves the image five times.
 constexpr int kMinInput = 32;
 
@@ -51,7 +52,10 @@ StopConfig StopConfig::FromJson(const json& config, const std::string& source) {
   StopConfig c;
   JsonConfig j(config, source);
   j.Read("camera", c.camera);
+  j.Read("crop_top", c.crop_top);
   j.Read("crop_bottom", c.crop_bottom);
+  j.Read("crop_left", c.crop_left);
+  j.Read("crop_right", c.crop_right);
   j.Read("input_width", c.input_width);
   j.Read("input_height", c.input_height);
   j.Read("width_multiplier", c.width_multiplier);
@@ -66,7 +70,11 @@ StopConfig StopConfig::FromJson(const json& config, const std::string& source) {
     throw ConfigError(source, j.Path(key), problem, hint);
   };
   if (c.camera.empty()) bad("camera", "expected a camera name", "e.g. front");
-  if (c.crop_bottom < 0) bad("crop_bottom", "expected 0 or more px", "0 keeps the whole image");
+  for (const auto& [key, value] : {std::pair<const char*, int>{"crop_top", c.crop_top},
+                                   {"crop_bottom", c.crop_bottom},
+                                   {"crop_left", c.crop_left},
+                                   {"crop_right", c.crop_right}})
+    if (value < 0) bad(key, "expected 0 or more px", "0 keeps the whole image");
   if (c.input_width < kMinInput) bad("input_width", "expected at least 32 px", "224 is the default");
   if (c.input_height < kMinInput) bad("input_height", "expected at least 32 px", "112 is the default");
   if (!(c.width_multiplier > 0 && c.width_multiplier <= 4))
@@ -83,7 +91,10 @@ StopConfig StopConfig::FromJson(const json& config, const std::string& source) {
 
 json StopConfig::ToJson() const {
   return {{"camera", camera},
+          {"crop_top", crop_top},
           {"crop_bottom", crop_bottom},
+          {"crop_left", crop_left},
+          {"crop_right", crop_right},
           {"input_width", input_width},
           {"input_height", input_height},
           {"width_multiplier", width_multiplier},
@@ -249,16 +260,24 @@ torch::Tensor StopTask::Augment(const torch::Tensor& x, std::mt19937_64& rng) co
 }
 
 torch::Tensor StopTask::Preprocess(const torch::Tensor& rgb) const {
+  auto keep = [&](int dim, int first, int last, const char* key, const char* what) {
+    const std::int64_t n = rgb.size(dim) - first - last;
+    if (n < kMinInput)
+      throw ConfigError("stop classifier", std::string("model.") + key,
+                        "cutting " + std::to_string(first + last) + " " + what + " off a " +
+                            std::to_string(rgb.size(dim)) + " px image leaves " + std::to_string(n) + ", fewer than 32",
+                        "crop less (crop_top + crop_bottom, crop_left + crop_right)");
+    return n;
+  };
   torch::Tensor x = rgb;
-  if (config_.crop_bottom > 0) {
-    const std::int64_t keep = rgb.size(1) - config_.crop_bottom;
-    if (keep < kMinInput)
-      throw ConfigError("stop classifier", "model.crop_bottom",
-                        "cutting " + std::to_string(config_.crop_bottom) + " rows off a " +
-                            std::to_string(rgb.size(1)) + " px tall image leaves fewer than 32",
-                        "crop less");
-    x = rgb.narrow(1, 0, keep);
-  }
+  if (config_.crop_top > 0 || config_.crop_bottom > 0)
+    x = x.narrow(
+        1, config_.crop_top,
+        keep(1, config_.crop_top, config_.crop_bottom, config_.crop_top > 0 ? "crop_top" : "crop_bottom", "rows"));
+  if (config_.crop_left > 0 || config_.crop_right > 0)
+    x = x.narrow(
+        2, config_.crop_left,
+        keep(2, config_.crop_left, config_.crop_right, config_.crop_left > 0 ? "crop_left" : "crop_right", "columns"));
   return PreprocessImages(x, config_.input_width, config_.input_height);
 }
 

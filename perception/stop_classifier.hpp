@@ -18,8 +18,14 @@ namespace sd {
 
 // The model config (YAML `model:` section of type stop). Every key is optional.
 struct StopConfig {
-  std::string camera = "front";   // camera of the rig the classifier looks through
-  int crop_bottom = 0;            // px of the native image cut off at the bottom (bonnet, near road) before resizing
+  std::string camera = "front";  // camera of the rig the classifier looks through
+  // px of the native image cut off at each side before resizing (0: the whole image). A crop
+  // keeps the far-side heads at full resolution for a cheaper network (e.g. the middle
+  // 160 x 64 of the 320 x 160 front image: top 24, bottom 72, left 80, right 80).
+  int crop_top = 0;
+  int crop_bottom = 0;  // bonnet, near road
+  int crop_left = 0;
+  int crop_right = 0;
   int input_width = 224;          // px, the (cropped) image is resized to this before the network
   int input_height = 112;         // px
   double width_multiplier = 1.0;  // EfficientNet scaling (1.0 / 1.0 = B0)
@@ -89,8 +95,8 @@ class StopTask : public PerceptionTask {
   bool Affected(float p) const { return p >= config_.threshold; }
 
   // The network's input from (B, H, W, 3) uint8 RGB images of the camera (native size): the
-  // bottom crop_bottom rows cut off, then PreprocessImages to input_width x input_height.
-  // ConfigError when crop_bottom leaves fewer than 32 rows.
+  // crop_* rows and columns cut off, then PreprocessImages to input_width x input_height.
+  // ConfigError when the crop leaves fewer than 32 rows or columns.
   torch::Tensor Preprocess(const torch::Tensor& rgb) const;
 
   // The network's logits for a batch: the configured camera's images, preprocessed (augmented

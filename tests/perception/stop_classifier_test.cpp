@@ -302,8 +302,8 @@ TEST(StopTask, RefusesUnknownAndBadConfigKeys) {
   EXPECT_EQ(meta["config"]["input_height"], 112);
   EXPECT_EQ(meta["config"]["camera"], "front");
   EXPECT_DOUBLE_EQ(meta["config"]["pos_weight"].get<double>(), 3.0);
-  EXPECT_EQ(meta["config"]["crop_bottom"], 0);
-  EXPECT_EQ(meta["config"].size(), 11u);
+  for (const char* key : {"crop_top", "crop_bottom", "crop_left", "crop_right"}) EXPECT_EQ(meta["config"][key], 0);
+  EXPECT_EQ(meta["config"].size(), 14u);
   EXPECT_EQ(ConfigErrorKey([] { MakeStopTask({{"crop_bottom", -1}}, "stop.yaml"); }).rfind("model.crop_bottom", 0), 0u);
 }
 
@@ -335,6 +335,53 @@ TEST(StopTask, CropBottomCutsTheBottomRowsAndIsPartOfTheCheckpoint) {
   old["config"].erase("crop_bottom");
   EXPECT_NO_THROW(whole.CheckCompatible(old, "old.pt"));
   EXPECT_EQ(ConfigErrorKey([&] { cropped.CheckCompatible(old, "old.pt"); }).rfind("model.crop_bottom", 0), 0u);
+}
+
+// A window crop (crop_top/bottom/left/right) feeds the network exactly the window's pixels
+// (no resize when the input size is the window's); too small a window and a checkpoint with
+// another window are refused by key; older checkpoints without the keys count as no crop.
+TEST(StopTask, WindowCropKeepsTheWindowAtFullResolution) {
+  json c = TinyConfig();
+  c["input_width"] = 48;
+  c["input_height"] = 32;
+  c["crop_top"] = 8;
+  c["crop_bottom"] = 24;
+  c["crop_left"] = 30;
+  c["crop_right"] = 18;
+  StopTask window(StopConfig::FromJson(c, "c.yaml"));
+  // A 96 x 64 image whose pixel values encode their row and column.
+  torch::Tensor rgb = torch::empty({1, 64, 96, 3}, torch::kUInt8);
+  auto a = rgb.accessor<std::uint8_t, 4>();
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 96; ++x) {
+      a[0][y][x][0] = static_cast<std::uint8_t>(y);
+      a[0][y][x][1] = static_cast<std::uint8_t>(x);
+      a[0][y][x][2] = 0;
+    }
+  const torch::Tensor in = window.Preprocess(rgb);
+  ASSERT_EQ(in.sizes(), (std::vector<std::int64_t>{1, 3, 32, 48}));
+  EXPECT_NEAR((in[0][0][0][0].item<float>() + 0.5f) * 255.0f, 8.0f, 1e-3) << "first row kept is crop_top";
+  EXPECT_NEAR((in[0][0][31][0].item<float>() + 0.5f) * 255.0f, 39.0f, 1e-3) << "last row kept";
+  EXPECT_NEAR((in[0][1][0][0].item<float>() + 0.5f) * 255.0f, 30.0f, 1e-3) << "first column kept is crop_left";
+  EXPECT_NEAR((in[0][1][0][47].item<float>() + 0.5f) * 255.0f, 77.0f, 1e-3) << "last column kept";
+
+  c["crop_left"] = 40;  // 96 - 40 - 18 = 38 columns: still fine
+  EXPECT_NO_THROW(StopTask(StopConfig::FromJson(c, "c.yaml")).Preprocess(rgb));
+  c["crop_left"] = 50;  // 28 columns
+  EXPECT_EQ(
+      ConfigErrorKey([&] { StopTask(StopConfig::FromJson(c, "c.yaml")).Preprocess(rgb); }).rfind("model.crop_left", 0),
+      0u);
+  EXPECT_EQ(ConfigErrorKey([] { MakeStopTask({{"crop_right", -2}}, "stop.yaml"); }).rfind("model.crop_right", 0), 0u);
+
+  StopTask whole(StopConfig::FromJson(TinyConfig(), "w.yaml"));
+  EXPECT_EQ(ConfigErrorKey([&] { whole.CheckCompatible(window.ModelMeta(), "w.pt"); }).rfind("model.input_width", 0),
+            0u);
+  json old = whole.ModelMeta();
+  for (const char* key : {"crop_top", "crop_left", "crop_right"}) old["config"].erase(key);
+  EXPECT_NO_THROW(whole.CheckCompatible(old, "old.pt"));
+  json moved = window.ModelMeta();
+  moved["config"]["crop_top"] = 4;
+  EXPECT_EQ(ConfigErrorKey([&] { window.CheckCompatible(moved, "moved.pt"); }).rfind("model.crop_top", 0), 0u);
 }
 
 TEST(StopTask, CheckpointOfAnotherShapeIsRefusedByKey) {
