@@ -1,35 +1,41 @@
-# A cheaper stop-zone classifier for PPO with the predictors in the loop (issue 14 item 3): a
-# narrower, shallower EfficientNet (width and depth x 0.5) on the whole front image at half
-# resolution (160 x 80; the far-side heads are in rows ~10-75 of 160, across the width).
-# Batched in the learner it costs ~6.5 ms of one core per request against the B0's ~37 ms
-# (tests/bench/perception_bench.cpp BM_BatchedPredictor). NOT the shipped stop.pt yet: on the
-# loaded 2-core machine (load ~18, 6 samples/s) a 300-step run reached, at step 150, validation F1 0.55 (AUC
-# 0.85) on 600 frames, and the run was stopped; it needs more steps (max_steps ~1200) on a
-# quieter machine before it can replace perception_stop.yaml's model. A second run (700 steps
-# x 32 at 80 samples/s, load 4) reached F1 0.51 at step 350 and 0.02 at step 700 (AUC 0.89):
-# at this size the heads are 1-2 px, so a larger input or a crop is the next try. crop_bottom can cut the
-# bonnet rows off (e.g. 32 with input_height 64) for another ~20 % less work.
+# The cheap stop-zone classifier for PPO with the predictors in the loop (issue 14 item 3): a
+# narrower, shallower EfficientNet (width and depth x 0.5) on a full-resolution crop of the
+# front image, the middle 160 x 64 px of the 320 x 160 image (columns 80-239, rows 24-87):
+# where the far-side heads of the ego's own approach are, from 18 m before the stop line to
+# standing at it (looked at on the dataset's positive frames). The whole image at half
+# resolution (160 x 80) had not trained beyond F1 0.55: the heads were 1-2 px.
+# perception_stop.yaml is the paper's EfficientNet-B0 on the whole image (224 x 112).
 #   build/sumodrive train-perception --model stop --config experiments/configs/perception_stop_small.yaml --data runs/dataset --out runs/stop_small
 #   build/sumodrive eval-perception --model stop --ckpt runs/stop_small/best.pt --data runs/dataset
+# Run here on /tmp/ds_hour (2 shared cores, load 18-22, 6.8-7.7 samples/s, 400 steps x 32 in
+# 30.3 min): validation F1 on 600 frames 0.40 / 0.04 / 0.925 / 0.846 at steps 100-400 (AUC 0.91
+# / 0.86 / 0.997 / 0.986); best.pt (step 300, 23.7 min) on the whole validation split (3,246
+# frames, 350 positives): F1 0.899 at 0.4 (precision 0.859, recall 0.943), AUC 0.994: just short
+# of the issue's 0.9, so stop.pt is still the B0. Cost, batched, 1 thread (bench_perception
+# BM_BatchedPredictor/2, CPU time, back to back with the B0 at load 21): 10.6-11.1 / 7.2-8.7 /
+# 7.4-8.1 ms per request at batch 1 / 4 / 8 against the B0's 36-37 / 41-49 / 35-39 (4.6-5.6x).
 model_type: stop
 model:
   camera: front
-  crop_bottom: 0            # px of the 320 x 160 image cut off at the bottom (0: the whole image)
-  input_width: 160          # px: the 320 x 160 image at half resolution
-  input_height: 80
+  crop_top: 24              # px of the 320 x 160 image cut off on each side: a 160 x 64 window
+  crop_bottom: 72
+  crop_left: 80
+  crop_right: 80
+  input_width: 160          # px: the window at full resolution (no resize)
+  input_height: 64
   width_multiplier: 0.5
   depth_multiplier: 0.5
   dropout: 0.2
-  pos_weight: 3.0           # ~21 % of the frames are positive
+  pos_weight: 3.0           # ~10-20 % of the frames are positive
   threshold: 0.4
   augment: true
 train:
   batch_size: 32
-  lr: 2.0e-3                # 1-cycle peak (the paper: Adam 1e-4 for 10 epochs, far beyond this machine's budget)
+  lr: 1.0e-3                # 1-cycle peak
   schedule: onecycle
   weight_decay: 1.0e-4
-  max_steps: 1200           # ~38,000 frames, about one epoch (not yet run to the end here; the stopped run had 300)
-  eval_every_steps: 300
+  max_steps: 400            # ~12,800 frames (0.4 epoch), sized for this loaded 2-core machine
+  eval_every_steps: 100
   eval_frames: 600
   threads: 2
   seed: 0
