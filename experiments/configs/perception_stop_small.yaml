@@ -14,7 +14,8 @@
 # of the issue's 0.9, so stop.pt is still the B0 (on the same 3,246 frames: F1 0.905, precision
 # 0.842, recall 0.977, AUC 0.998). Exported --half: 1.4 MB, the same F1 and AUC 0.994. Cost,
 # batched, 1 thread (bench_perception BM_BatchedPredictor/2, CPU time, back to back with the B0
-# at load 21): 10.6-11.1 / 7.2-8.7 / 7.4-8.1 ms per request at batch 1 / 4 / 8 against the B0's 36-37 / 41-49 / 35-39 (4.6-5.6x).
+# at load 21): 10.6-11.1 / 7.2-8.7 / 7.4-8.1 ms per request at batch 1 / 4 / 8 against the
+# B0's 36-37 / 41-49 / 35-39 (4.6-5.6x).
 model_type: stop
 model:
   camera: front
