@@ -7,6 +7,8 @@
 #include <cstring>
 #include <limits>
 #include <map>
+#include <tuple>
+#include <unordered_map>
 
 #include "render/camera/actor_meshes.hpp"
 #include "render/camera/camera_shaders.hpp"
@@ -21,6 +23,9 @@ namespace {
 
 constexpr int kSignalTexWidth = 1024;
 constexpr int kMaxLights = 8;
+// m beyond the draw distance whose chunks are kept resident (the cameras sit up to ~2 m from
+// the ego's centre, and a tile's bounds may reach past its chunk).
+constexpr double kChunkRangeSlack = 16.0;
 constexpr int kVariantLamps = 1, kVariantRain = 2, kVariantClouds = 4;
 
 // Per-instance attributes (locations 6, 7, 8 of the scene program).
@@ -106,7 +111,10 @@ struct CameraRenderer::Gl {
   GlContext context;
   std::map<int, std::unique_ptr<GlProgram>> scene_programs, sky_programs;  // by variant bits
   GLuint fbo = 0, color_rb = 0, class_rb = 0, depth_rb = 0;
-  GLuint static_vao = 0, static_vbo = 0;
+  struct ChunkBuffers {
+    GLuint vao = 0, vbo = 0;
+  };
+  std::unordered_map<std::uint64_t, ChunkBuffers> chunk_buffers;  // by SceneChunk::id
   GLuint car_vao = 0, car_vbo = 0, ped_vao = 0, ped_vbo = 0, inst_vbo = 0, sky_vao = 0;
   GLuint signal_tex = 0;
   GLsizei car_vertices = 0, ped_vertices = 0;
@@ -124,10 +132,11 @@ struct CameraRenderer::Gl {
 
   ~Gl() {
     context.MakeCurrent();
-    GLuint bufs[] = {static_vbo, car_vbo, ped_vbo, inst_vbo};
-    glDeleteBuffers(4, bufs);
-    GLuint vaos[] = {static_vao, car_vao, ped_vao, sky_vao};
-    glDeleteVertexArrays(4, vaos);
+    for (const auto& [id, b] : chunk_buffers) FreeChunk(b);
+    GLuint bufs[] = {car_vbo, ped_vbo, inst_vbo};
+    glDeleteBuffers(3, bufs);
+    GLuint vaos[] = {car_vao, ped_vao, sky_vao};
+    glDeleteVertexArrays(3, vaos);
     GLuint rbs[] = {color_rb, class_rb, depth_rb};
     glDeleteRenderbuffers(3, rbs);
     glDeleteFramebuffers(1, &fbo);
@@ -158,15 +167,26 @@ struct CameraRenderer::Gl {
       throw std::runtime_error("camera renderer: framebuffer incomplete");
   }
 
-  // The static scene's VBO, the actor meshes (sharing one instance buffer) and the sky's VAO.
-  void UploadMeshes(const StaticScene& scene, DetailLevel detail) {
-    glGenVertexArrays(1, &static_vao);
-    glBindVertexArray(static_vao);
-    glGenBuffers(1, &static_vbo);
-    glBindBuffer(GL_ARRAY_BUFFER, static_vbo);
-    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(scene.vertices.size() * sizeof(Vertex)),
-                 scene.vertices.data(), GL_STATIC_DRAW);
+  // A chunk's static geometry in its own VAO and VBO.
+  void UploadChunk(const SceneChunk& chunk) {
+    ChunkBuffers b;
+    glGenVertexArrays(1, &b.vao);
+    glBindVertexArray(b.vao);
+    glGenBuffers(1, &b.vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, b.vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(chunk.scene.vertices.size() * sizeof(Vertex)),
+                 chunk.scene.vertices.data(), GL_STATIC_DRAW);
     SetupVertexLayout();
+    chunk_buffers[chunk.id] = b;
+  }
+
+  static void FreeChunk(const ChunkBuffers& b) {
+    glDeleteBuffers(1, &b.vbo);
+    glDeleteVertexArrays(1, &b.vao);
+  }
+
+  // The actor meshes (sharing one instance buffer) and the sky's VAO.
+  void UploadMeshes(DetailLevel detail) {
     glGenBuffers(1, &inst_vbo);
     const std::vector<Vertex> car = VehicleMesh(detail), ped = PedestrianMesh(detail);
     UploadActorMesh(car, inst_vbo, car_vao, car_vbo);
@@ -195,17 +215,20 @@ struct CameraRenderer::Gl {
 // What the steps of one Render call share.
 struct CameraRenderer::Frame {
   SceneLighting light;
-  double range = 0, detail_range = 0;               // m, draw distance and detail distance
-  double near = 0, far = 0;                         // m, depth planes
-  double t_s = 0;                                   // s, the world's time
-  std::vector<CameraView> views;                    // per camera
-  std::vector<std::array<int, 4>> ranges;           // per camera: car first, car count, ped first, ped count
-  std::vector<std::pair<double, int>> near_lights;  // (squared distance, street light), nearest first
-  std::array<float, 3 * kMaxLights> lights{};       // their positions from the scene origin (m)
+  double range = 0, detail_range = 0;      // m, draw distance and detail distance
+  double near = 0, far = 0;                // m, depth planes
+  double t_s = 0;                          // s, the world's time
+  std::vector<CameraView> views;           // per camera
+  std::vector<std::array<int, 4>> ranges;  // per camera: car first, car count, ped first, ped count
+  std::vector<const SceneChunk*> chunks;   // resident chunks within the draw distance, nearest first
+  std::vector<std::pair<double, Eigen::Vector3d>> near_lights;  // (squared distance, bulb), nearest first
+  std::array<float, 3 * kMaxLights> lights{};                   // their positions from the scene origin (m)
 };
 
 CameraRenderer::CameraRenderer(const RoadMap& map, CameraConfig config)
-    : config_(std::move(config)), scene_(BuildStaticScene(map, config_)), gl_(std::make_unique<Gl>()) {
+    : config_(std::move(config)),
+      chunks_(map, config_, DrawDistance(config_) + kChunkRangeSlack),
+      gl_(std::make_unique<Gl>()) {
   Gl& g = *gl_;
   g.context.MakeCurrent();
   Program(false, 0);  // compile the clear-weather variants now (the first frame stays quick)
@@ -214,9 +237,8 @@ CameraRenderer::CameraRenderer(const RoadMap& map, CameraConfig config)
   const int n = static_cast<int>(config_.rig.cameras.size());
   const int w = config_.rig.cameras.front().width, h = config_.rig.cameras.front().height;
   g.CreateFramebuffer(w, h * n);
-  g.UploadMeshes(scene_, config_.detail);
+  g.UploadMeshes(config_.detail);
   g.CreateSignalTexture(map.stop_lines.size());
-  stats_.scene_triangles = scene_.triangles();
   stats_.submitted_triangles.assign(n, 0);
 }
 
@@ -251,6 +273,7 @@ void CameraRenderer::Render(const WorldState& world, CameraImages& out) {
   f.t_s = world.time();
   UploadSignals(world.stop_lines);
   ComputeViews(world.ego.pose, f);
+  UpdateChunks(world.ego.pose, f);
   CollectInstances(world.actors, f);
   UploadInstances();
   FindStreetLights(world.ego.pose, f);
@@ -307,7 +330,23 @@ void CameraRenderer::ComputeViews(const Pose2& ego, Frame& f) const {
   const Eigen::Matrix3d ego_rot = EgoRotation(ego.yaw);
   f.views.clear();
   for (const CameraSpec& c : cams)
-    f.views.push_back(MakeCameraView(c, ego, ego_rot, scene_.origin, f.range, f.near, f.far));
+    f.views.push_back(MakeCameraView(c, ego, ego_rot, chunks_.origin(), f.range, f.near, f.far));
+}
+
+// The chunks around the ego resident (new ones uploaded, evicted ones freed) and listed in f.
+void CameraRenderer::UpdateChunks(const Pose2& ego, Frame& f) {
+  Gl& g = *gl_;
+  f.chunks = chunks_.Update(ego.position());
+  for (std::uint64_t id : chunks_.evicted()) {
+    const auto it = g.chunk_buffers.find(id);
+    if (it == g.chunk_buffers.end()) continue;
+    Gl::FreeChunk(it->second);
+    g.chunk_buffers.erase(it);
+  }
+  for (const SceneChunk* c : chunks_.built()) g.UploadChunk(*c);
+  stats_.scene_triangles = chunks_.resident_triangles();
+  stats_.scene_chunks = chunks_.num_resident();
+  stats_.chunks_built = chunks_.chunks_built();
 }
 
 // Instances per camera (culled to each wedge): vehicles then pedestrians.
@@ -324,7 +363,7 @@ void CameraRenderer::CollectInstances(const std::vector<Actor>& actors, Frame& f
         if (vehicle != (pass == 0)) continue;
         const double radius = vehicle ? 0.5 * std::hypot(a.length, a.width) : 1.0;
         if (!f.views[k].wedge.Sees(a.center, radius)) continue;
-        g.instances.push_back(ActorInstance(a, vehicle, scene_.origin, config_.scenery_seed, f.t_s));
+        g.instances.push_back(ActorInstance(a, vehicle, chunks_.origin(), config_.scenery_seed, f.t_s));
       }
       f.ranges[k][pass * 2 + 1] = static_cast<int>(g.instances.size()) - f.ranges[k][pass * 2];
     }
@@ -345,18 +384,22 @@ void CameraRenderer::UploadInstances() {
 
 // Street lights nearest the ego (when the lamps are on).
 void CameraRenderer::FindStreetLights(const Pose2& ego, Frame& f) const {
-  const Vec2 o = scene_.origin;
-  std::vector<std::pair<double, int>>& near_lights = f.near_lights;
+  const Vec2 o = chunks_.origin();
+  auto& near_lights = f.near_lights;
   if (f.light.lamps > 0.01) {
-    for (int i = 0; i < static_cast<int>(scene_.street_lights.size()); ++i) {
-      const double d = Vec2(scene_.street_lights[i].x() - ego.x, scene_.street_lights[i].y() - ego.y).squaredNorm();
-      if (d < 70.0 * 70.0) near_lights.emplace_back(d, i);
-    }
-    std::sort(near_lights.begin(), near_lights.end());
+    for (const SceneChunk* c : f.chunks)
+      for (const Eigen::Vector3d& bulb : c->scene.street_lights) {
+        const double d = Vec2(bulb.x() - ego.x, bulb.y() - ego.y).squaredNorm();
+        if (d < 70.0 * 70.0) near_lights.emplace_back(d, bulb);
+      }
+    std::sort(near_lights.begin(), near_lights.end(), [](const auto& a, const auto& b) {
+      return a.first < b.first || (a.first == b.first && std::make_tuple(a.second.x(), a.second.y()) <
+                                                             std::make_tuple(b.second.x(), b.second.y()));
+    });
     if (near_lights.size() > kMaxLights) near_lights.resize(kMaxLights);
   }
   for (std::size_t i = 0; i < near_lights.size(); ++i) {
-    const Eigen::Vector3d& p = scene_.street_lights[near_lights[i].second];
+    const Eigen::Vector3d& p = near_lights[i].second;
     f.lights[3 * i] = static_cast<float>(p.x() - o.x());
     f.lights[3 * i + 1] = static_cast<float>(p.y() - o.y());
     f.lights[3 * i + 2] = static_cast<float>(p.z());
@@ -382,7 +425,7 @@ void CameraRenderer::BeginFrame() {
 // headlights, the street lights.
 void CameraRenderer::SetSceneUniforms(GlProgram& sp, const EgoState& ego_state, const Frame& f) {
   const SceneLighting& light = f.light;
-  const Vec2 o = scene_.origin;
+  const Vec2 o = chunks_.origin();
   const Pose2& ego = ego_state.pose;
   sp.Use();
   SetVec3(sp.Uniform("u_sun_dir"), light.sun_dir);
@@ -411,27 +454,37 @@ void CameraRenderer::SetSceneUniforms(GlProgram& sp, const EgoState& ego_state, 
 // Camera k's pass: its viewport and view, the static tiles in view, the actors, then the sky.
 void CameraRenderer::DrawCamera(int k, const Frame& f, GlProgram& sp, GlProgram& sk) {
   const CameraView& v = f.views[k];
-  const Vec2 o = scene_.origin;
+  const Vec2 o = chunks_.origin();
   const int w = config_.rig.cameras.front().width, h = config_.rig.cameras.front().height;
   glViewport(0, k * h, w, h);
   sp.Use();
   glUniformMatrix4fv(sp.Uniform("u_vp"), 1, GL_FALSE, v.vp.data());
   glUniform3f(sp.Uniform("u_cam"), static_cast<float>(v.pos.x() - o.x()), static_cast<float>(v.pos.y() - o.y()),
               static_cast<float>(v.pos.z()));
-  std::size_t tris = DrawStaticTiles(v.wedge, f.detail_range, sp);
+  std::size_t tris = DrawStaticTiles(v.wedge, f.detail_range, f, sp);
   tris += DrawActors(f.ranges[k], sp);
   stats_.submitted_triangles[k] = tris;
   DrawSky(k, v, f, sk);
 }
 
-// The static tiles inside the wedge, front to back (early depth rejection), as one multi-draw;
-// their detail only within detail_range m. Returns the triangles submitted.
-std::size_t CameraRenderer::DrawStaticTiles(const ViewWedge& wedge, double detail_range, GlProgram& sp) {
-  Gl& g = *gl_;
-  g.visible.clear();
+// The static tiles inside the wedge, chunk by chunk nearest first, each chunk's tiles front to
+// back (early depth rejection) as one multi-draw; their detail only within detail_range m.
+// Returns the triangles submitted.
+std::size_t CameraRenderer::DrawStaticTiles(const ViewWedge& wedge, double detail_range, const Frame& f,
+                                            GlProgram& sp) {
+  glUniform1i(sp.Uniform("u_mode"), 0);
   std::size_t tris = 0;
-  for (int i = 0; i < static_cast<int>(scene_.tiles.size()); ++i) {
-    const SceneTile& t = scene_.tiles[i];
+  for (const SceneChunk* c : f.chunks) tris += DrawChunkTiles(*c, wedge, detail_range);
+  return tris;
+}
+
+std::size_t CameraRenderer::DrawChunkTiles(const SceneChunk& chunk, const ViewWedge& wedge, double detail_range) {
+  Gl& g = *gl_;
+  const std::vector<SceneTile>& tiles = chunk.scene.tiles;
+  g.visible.clear();
+  g.visible_count.clear();
+  for (int i = 0; i < static_cast<int>(tiles.size()); ++i) {
+    const SceneTile& t = tiles[i];
     if (!wedge.SeesBox(t.bounds)) continue;
     const Vec2 q(std::clamp(wedge.apex.x(), t.bounds.min.x(), t.bounds.max.x()),
                  std::clamp(wedge.apex.y(), t.bounds.min.y(), t.bounds.max.y()));
@@ -441,21 +494,20 @@ std::size_t CameraRenderer::DrawStaticTiles(const ViewWedge& wedge, double detai
     g.visible.emplace_back(d2, i);
     g.visible_count.push_back(count);
   }
+  if (g.visible.empty()) return 0;
   g.order.resize(g.visible.size());
   for (std::size_t i = 0; i < g.order.size(); ++i) g.order[i] = static_cast<int>(i);
   std::sort(g.order.begin(), g.order.end(), [&](int a, int b) { return g.visible[a] < g.visible[b]; });
   g.firsts.clear();
   g.counts.clear();
+  std::size_t tris = 0;
   for (int i : g.order) {
-    g.firsts.push_back(scene_.tiles[g.visible[i].second].first);
+    g.firsts.push_back(tiles[g.visible[i].second].first);
     g.counts.push_back(g.visible_count[i]);
     tris += static_cast<std::size_t>(g.visible_count[i]) / 3;
   }
-  g.visible_count.clear();
-  glUniform1i(sp.Uniform("u_mode"), 0);
-  glBindVertexArray(g.static_vao);
-  if (!g.firsts.empty())
-    glMultiDrawArrays(GL_TRIANGLES, g.firsts.data(), g.counts.data(), static_cast<GLsizei>(g.firsts.size()));
+  glBindVertexArray(g.chunk_buffers.at(chunk.id).vao);
+  glMultiDrawArrays(GL_TRIANGLES, g.firsts.data(), g.counts.data(), static_cast<GLsizei>(g.firsts.size()));
   return tris;
 }
 

@@ -2,12 +2,33 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace sd {
 
+std::pair<int, int> SceneTiles::Cell(const Vec2& anchor) const {
+  return {static_cast<int>(std::floor(anchor.x() / size_)), static_cast<int>(std::floor(anchor.y() / size_))};
+}
+
+void SceneTiles::KeepOnly(const Bounds& area) {
+  clipped_ = true;
+  const double half = 0.5 * size_;  // cell of the first and the last tile centre inside
+  std::tie(i0_, j0_) = Cell(area.min + Vec2(half, half));
+  std::tie(i1_, j1_) = Cell(area.max - Vec2(half, half));
+}
+
+bool SceneTiles::Keeps(const Vec2& anchor) const {
+  if (!clipped_) return true;
+  const auto [i, j] = Cell(anchor);
+  return i >= i0_ && i <= i1_ && j >= j0_ && j <= j1_;
+}
+
 MeshBuilder& SceneTiles::For(const Vec2& anchor, SceneLayer layer) {
-  const int i = static_cast<int>(std::floor(anchor.x() / size_)), j = static_cast<int>(std::floor(anchor.y() / size_));
-  return tiles_[{i, j}][static_cast<int>(layer)];
+  if (!Keeps(anchor)) {
+    discard_.vertices().clear();
+    return discard_;
+  }
+  return tiles_[Cell(anchor)][static_cast<int>(layer)];
 }
 
 void SceneTiles::Finish(std::vector<Vertex>& vertices, std::vector<SceneTile>& tiles) const {

@@ -19,9 +19,8 @@ constexpr Rgb kCrowns[] = {{58, 96, 40}, {70, 110, 46}, {48, 84, 36}, {82, 112, 
 // 1 m occupancy grid over the map: non-zero where nothing may be placed.
 class Occupancy {
  public:
-  explicit Occupancy(const Bounds& b) : x0_(b.min.x() - 200), y0_(b.min.y() - 200) {
-    grid_ =
-        cv::Mat::zeros(static_cast<int>(b.max.y() - y0_ + 200) + 1, static_cast<int>(b.max.x() - x0_ + 200) + 1, CV_8U);
+  explicit Occupancy(const Bounds& b) : x0_(b.min.x()), y0_(b.min.y()) {
+    grid_ = cv::Mat::zeros(static_cast<int>(b.max.y() - y0_) + 1, static_cast<int>(b.max.x() - x0_) + 1, CV_8U);
   }
   void Fill(const Polyline& poly) {
     if (poly.size() < 3) return;
@@ -54,9 +53,10 @@ class Occupancy {
   cv::Mat grid_;
 };
 
-Occupancy BuildOccupancy(const RoadMap& map) {
-  Occupancy occ(map.bounds);
-  for (const Lane& lane : map.lanes) {
+Occupancy BuildOccupancy(const RoadMap& map, const SceneSelection& sel, const Bounds& area) {
+  Occupancy occ(area);
+  for (int k : sel.lanes) {
+    const Lane& lane = map.lanes[k];
     if (lane.shape.size() < 2) continue;
     const bool walk_area = lane.edge >= 0 && map.edges[lane.edge].kind == EdgeKind::WalkingArea;
     if (walk_area)
@@ -64,8 +64,8 @@ Occupancy BuildOccupancy(const RoadMap& map) {
     else if (lane.drivable || lane.pedestrian)
       occ.FillStrip(lane.shape, lane.width + 1.0);
   }
-  for (const Junction& j : map.junctions) occ.Fill(j.polygon);
-  for (const Crossing& c : map.crossings) occ.FillStrip(c.shape, c.width + 1.0);
+  for (int k : sel.junctions) occ.Fill(map.junctions[k].polygon);
+  for (int k : sel.crossings) occ.FillStrip(map.crossings[k].shape, map.crossings[k].width + 1.0);
   return occ;
 }
 
@@ -119,19 +119,21 @@ Eigen::Vector3d AddStreetLamp(MeshBuilder& m, const Vec2& p, const Vec2& road_di
 
 }  // namespace
 
-void AddScenery(const RoadMap& map, const CameraConfig& config, SceneTiles& tiles,
-                std::vector<Eigen::Vector3d>& street_lights) {
-  std::mt19937_64 rng(config.scenery_seed * 0x9E3779B97F4A7C15ULL + 12345);
+void AddScenery(const RoadMap& map, const SceneSelection& sel, const CameraConfig& config, const Bounds& area,
+                SceneTiles& tiles, std::vector<Eigen::Vector3d>& street_lights) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  Occupancy occ = BuildOccupancy(map);
+  Occupancy occ = BuildOccupancy(map, sel, area);
   const Vec2 o = tiles.origin();
   const DetailLevel detail = config.detail;
   const bool trees = detail != DetailLevel::Low, furniture = detail == DetailLevel::High;
   const bool windows = detail == DetailLevel::High;
   const double max_height = detail == DetailLevel::High ? 36 : 24;
 
-  for (const Edge& edge : map.edges) {
+  for (int edge_index : sel.edges) {
+    const Edge& edge = map.edges[edge_index];
     if (edge.kind != EdgeKind::Normal || edge.lanes.empty()) continue;
+    std::mt19937_64 rng(config.scenery_seed * 0x9E3779B97F4A7C15ULL + 12345 +
+                        static_cast<std::uint64_t>(edge_index) * 0xBF58476D1CE4E5B9ULL);
     const Lane& outer = map.lanes[edge.lanes.front()];
     if (outer.shape.size() < 2 || outer.length < 10) continue;
     const bool sidewalk = outer.pedestrian && !outer.drivable;
@@ -144,7 +146,8 @@ void AddScenery(const RoadMap& map, const CameraConfig& config, SceneTiles& tile
     for (double s = 8 + 6 * u(rng); s < len - 5; s += 28 + 6 * u(rng)) {
       const Pose2 p = pose(s);
       const Vec2 at = p.position() + right_of(p) * (sidewalk ? -0.4 : 0.9);
-      street_lights.push_back(AddStreetLamp(tiles.For(at, SceneLayer::kDetail), at, -right_of(p), o, 4));
+      const Eigen::Vector3d bulb = AddStreetLamp(tiles.For(at, SceneLayer::kDetail), at, -right_of(p), o, 4);
+      if (tiles.Keeps(at)) street_lights.push_back(bulb);
     }
     // Buildings set back behind the boundary, side by side.
     for (double s = 3 + 4 * u(rng); s < len - 6;) {

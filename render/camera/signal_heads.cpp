@@ -64,13 +64,14 @@ double JunctionDepth(const RoadMap& map, const StopLine& sl, int junction) {
 
 }  // namespace
 
-void AddSignalHeads(const RoadMap& map, const CameraConfig& config, SceneTiles& tiles, std::vector<SignalHead>& heads) {
+void AddSignalHeads(const RoadMap& map, const SceneSelection& sel, const CameraConfig& config, SceneTiles& tiles,
+                    std::vector<SignalHead>& heads) {
   const Vec2 o = tiles.origin();
   const int sides = config.detail == DetailLevel::Low ? 4 : 6;
   // Per approach edge: per lane the stop line whose state the lane's head shows (straight
   // link if the lane has one, else its first signalised link).
   std::map<int, std::map<int, int>> approach;  // edge -> (index_in_edge -> stop line)
-  for (int k = 0; k < static_cast<int>(map.stop_lines.size()); ++k) {
+  for (int k : sel.stop_lines) {
     const StopLine& sl = map.stop_lines[k];
     if (sl.control != LinkControl::Signal || sl.from_lane < 0) continue;
     const Lane& lane = map.lanes[sl.from_lane];
@@ -92,6 +93,7 @@ void AddSignalHeads(const RoadMap& map, const CameraConfig& config, SceneTiles& 
     if (config.lights == LightPlacement::FarSide)
       shift = f * (JunctionDepth(map, right_sl, map.edges[edge].to_junction) + 1.5);
     const Vec2 pole = right_sl.right + r * 1.2 - f * 0.6 + shift;
+    if (!tiles.Keeps(pole)) continue;
     MeshBuilder& m = tiles.For(pole, SceneLayer::kDetail);
     const float height = 6.0f;
     AddPole(m, o, pole, height, sides);

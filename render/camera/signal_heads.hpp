@@ -8,11 +8,14 @@
 
 #include "core/road_map.hpp"
 #include "render/camera/camera_config.hpp"
+#include "render/camera/scene_chunk_index.hpp"
 #include "render/camera/scene_tiles.hpp"
 #include "render/camera/static_scene.hpp"
 
 namespace sd {
 
-void AddSignalHeads(const RoadMap& map, const CameraConfig& config, SceneTiles& tiles, std::vector<SignalHead>& heads);
+// From the stop lines in `sel`; an approach whose pole stands outside the kept tiles is skipped.
+void AddSignalHeads(const RoadMap& map, const SceneSelection& sel, const CameraConfig& config, SceneTiles& tiles,
+                    std::vector<SignalHead>& heads);
 
 }  // namespace sd

@@ -14,12 +14,13 @@ constexpr double kPieceLength = 12.0;  // m: long strips are cut so they bin int
 
 Vec2 Mid(const Polyline& p) { return 0.5 * (p.front() + p.back()); }
 
-void AddTerrain(const RoadMap& map, SceneTiles& tiles) {
-  const double t = tiles.tile_size(), margin = 160.0;
-  const int i0 = static_cast<int>(std::floor((map.bounds.min.x() - margin) / t));
-  const int i1 = static_cast<int>(std::floor((map.bounds.max.x() + margin) / t));
-  const int j0 = static_cast<int>(std::floor((map.bounds.min.y() - margin) / t));
-  const int j1 = static_cast<int>(std::floor((map.bounds.max.y() + margin) / t));
+// Grass tiles over `area` (the town and 160 m around it, clipped to the build's area).
+void AddTerrain(const Bounds& area, SceneTiles& tiles) {
+  const double t = tiles.tile_size();
+  const int i0 = static_cast<int>(std::floor(area.min.x() / t));
+  const int i1 = static_cast<int>(std::ceil(area.max.x() / t)) - 1;
+  const int j0 = static_cast<int>(std::floor(area.min.y() / t));
+  const int j1 = static_cast<int>(std::ceil(area.max.y() / t)) - 1;
   const Vec2 o = tiles.origin();
   for (int j = j0; j <= j1; ++j)
     for (int i = i0; i <= i1; ++i) {
@@ -33,9 +34,10 @@ void AddTerrain(const RoadMap& map, SceneTiles& tiles) {
     }
 }
 
-void AddRoads(const RoadMap& map, SceneTiles& tiles) {
+void AddRoads(const RoadMap& map, const SceneSelection& sel, SceneTiles& tiles) {
   const Vec2 o = tiles.origin();
-  for (const Lane& lane : map.lanes) {
+  for (int k : sel.lanes) {
+    const Lane& lane = map.lanes[k];
     if (!lane.drivable || lane.shape.size() < 2) continue;
     for (const Polyline& piece : SplitPolyline(lane.shape, kPieceLength)) {
       MeshBuilder& m = tiles.For(Mid(piece));
@@ -43,7 +45,8 @@ void AddRoads(const RoadMap& map, SceneTiles& tiles) {
       m.Strip(piece, lane.width + 0.05, o, 0.0f);
     }
   }
-  for (const Junction& j : map.junctions) {
+  for (int k : sel.junctions) {
+    const Junction& j = map.junctions[k];
     if (j.polygon.size() < 3 || j.type == JunctionType::Internal) continue;
     MeshBuilder& m = tiles.For(j.center);
     m.Set(kAsphalt, semantic::kRoad, material::kRoad);
@@ -51,9 +54,10 @@ void AddRoads(const RoadMap& map, SceneTiles& tiles) {
   }
 }
 
-void AddMarkings(const RoadMap& map, SceneTiles& tiles) {
+void AddMarkings(const RoadMap& map, const SceneSelection& sel, SceneTiles& tiles) {
   const Vec2 o = tiles.origin();
-  for (const LaneMarking& mk : map.markings) {
+  for (int k : sel.markings) {
+    const LaneMarking& mk = map.markings[k];
     const Rgb color = mk.color == MarkingColor::Yellow ? kYellowPaint : kWhitePaint;
     if (mk.type == MarkingType::Solid) {
       for (const Polyline& piece : SplitPolyline(mk.line, kPieceLength)) {
@@ -72,7 +76,8 @@ void AddMarkings(const RoadMap& map, SceneTiles& tiles) {
       m.Strip(dash, 0.15, o, kMarkingZ);
     }
   }
-  for (const StopLine& sl : map.stop_lines) {
+  for (int k : sel.stop_lines) {
+    const StopLine& sl = map.stop_lines[k];
     const Vec2 f(std::cos(sl.heading), std::sin(sl.heading));
     MeshBuilder& m = tiles.For(sl.center(), SceneLayer::kDetail);
     m.Set(kWhitePaint, semantic::kLaneMarking);
@@ -80,9 +85,10 @@ void AddMarkings(const RoadMap& map, SceneTiles& tiles) {
   }
 }
 
-void AddSidewalks(const RoadMap& map, SceneTiles& tiles) {
+void AddSidewalks(const RoadMap& map, const SceneSelection& sel, SceneTiles& tiles) {
   const Vec2 o = tiles.origin();
-  for (const Lane& lane : map.lanes) {
+  for (int k : sel.lanes) {
+    const Lane& lane = map.lanes[k];
     if (!lane.pedestrian || lane.drivable || lane.shape.size() < 2 || lane.edge < 0) continue;
     const EdgeKind kind = map.edges[lane.edge].kind;
     if (kind == EdgeKind::WalkingArea) {
@@ -107,9 +113,10 @@ void AddSidewalks(const RoadMap& map, SceneTiles& tiles) {
   }
 }
 
-void AddCrossings(const RoadMap& map, SceneTiles& tiles) {
+void AddCrossings(const RoadMap& map, const SceneSelection& sel, SceneTiles& tiles) {
   const Vec2 o = tiles.origin();
-  for (const Crossing& c : map.crossings) {
+  for (int k : sel.crossings) {
+    const Crossing& c = map.crossings[k];
     if (c.shape.size() < 2) continue;
     const double len = PolylineLength(c.shape);
     MeshBuilder& m = tiles.For(Mid(c.shape), SceneLayer::kDetail);
@@ -127,23 +134,44 @@ void AddCrossings(const RoadMap& map, SceneTiles& tiles) {
   }
 }
 
-}  // namespace
+Bounds Grown(const Bounds& b, double m) { return Bounds{b.min - Vec2(m, m), b.max + Vec2(m, m)}; }
 
-StaticScene BuildStaticScene(const RoadMap& map, const CameraConfig& config) {
+Bounds Clipped(const Bounds& a, const Bounds& b) { return Bounds{a.min.cwiseMax(b.min), a.max.cwiseMin(b.max)}; }
+
+// Everything the builders add inside `keep` (all of the town when null) from `sel`.
+StaticScene Build(const RoadMap& map, const CameraConfig& config, const SceneSelection& sel, const Bounds* keep,
+                  double occupancy_margin) {
   StaticScene scene;
-  scene.origin = Vec2(std::round(0.5 * (map.bounds.min.x() + map.bounds.max.x())),
-                      std::round(0.5 * (map.bounds.min.y() + map.bounds.max.y())));
-  scene.tile_size = 32.0;
+  scene.origin = SceneOrigin(map);
+  scene.tile_size = kSceneTileSize;
   SceneTiles tiles(scene.origin, scene.tile_size);
-  AddTerrain(map, tiles);
-  AddRoads(map, tiles);
-  AddMarkings(map, tiles);
-  AddSidewalks(map, tiles);
-  AddCrossings(map, tiles);
-  AddSignalHeads(map, config, tiles, scene.heads);
-  AddScenery(map, config, tiles, scene.street_lights);
+  const Bounds terrain = Grown(map.bounds, 160.0);
+  if (keep) tiles.KeepOnly(*keep);
+  AddTerrain(keep ? Clipped(terrain, *keep) : terrain, tiles);
+  AddRoads(map, sel, tiles);
+  AddMarkings(map, sel, tiles);
+  AddSidewalks(map, sel, tiles);
+  AddCrossings(map, sel, tiles);
+  AddSignalHeads(map, sel, config, tiles, scene.heads);
+  AddScenery(map, sel, config, Grown(keep ? *keep : map.bounds, occupancy_margin), tiles, scene.street_lights);
   tiles.Finish(scene.vertices, scene.tiles);
   return scene;
+}
+
+}  // namespace
+
+Vec2 SceneOrigin(const RoadMap& map) {
+  return Vec2(std::round(0.5 * (map.bounds.min.x() + map.bounds.max.x())),
+              std::round(0.5 * (map.bounds.min.y() + map.bounds.max.y())));
+}
+
+StaticScene BuildStaticScene(const RoadMap& map, const CameraConfig& config) {
+  return Build(map, config, SelectAll(map), nullptr, 200.0);
+}
+
+StaticScene BuildStaticScene(const RoadMap& map, const CameraConfig& config, const Bounds& area,
+                             const SceneSelection& sel, double occupancy_margin) {
+  return Build(map, config, sel, &area, occupancy_margin);
 }
 
 }  // namespace sd

@@ -10,6 +10,7 @@
 
 #include "core/road_map.hpp"
 #include "render/camera/camera_config.hpp"
+#include "render/camera/scene_chunk_index.hpp"
 #include "render/camera/scene_tiles.hpp"
 
 namespace sd {
@@ -31,7 +32,20 @@ struct StaticScene {
   std::size_t triangles() const { return vertices.size() / 3; }
 };
 
+constexpr double kSceneTileSize = 32.0;  // m
+
+// The scene's origin for `map`: the centre of its bounds, rounded to whole metres.
+Vec2 SceneOrigin(const RoadMap& map);
+
+// The whole town.
 StaticScene BuildStaticScene(const RoadMap& map, const CameraConfig& config);
+
+// The tiles inside `area` (map frame, m, tile-aligned: a scene chunk), from the elements `sel`
+// (those near the area, SceneChunkIndex). Scenery avoids what lies within `occupancy_margin` m
+// of the area; each tile is what the whole-town build puts there except where scenery would
+// have been displaced by a building placed from outside that margin.
+StaticScene BuildStaticScene(const RoadMap& map, const CameraConfig& config, const Bounds& area,
+                             const SceneSelection& sel, double occupancy_margin);
 
 // Heights used by the builders (m).
 constexpr float kKerbHeight = 0.15f;

@@ -133,7 +133,8 @@ TEST(CameraRenderer, VehicleAheadAppearsWhereProjectedInCameraAndBev) {
 TEST(CameraRenderer, RedHeadShowsRedWhereProjected) {
   const RoadMap map = test::SignalRoad();
   CameraRenderer r(map, TestConfig());
-  ASSERT_FALSE(r.scene().heads.empty());
+  const std::vector<SignalHead> heads = BuildStaticScene(map, TestConfig()).heads;  // what the renderer draws
+  ASSERT_FALSE(heads.empty());
   WorldState w = test::EgoBefore(map, 25);
   const CameraSpec& cam = r.config().rig.cameras[0];
   CameraImages im;
@@ -141,7 +142,7 @@ TEST(CameraRenderer, RedHeadShowsRedWhereProjected) {
     w.stop_lines[0] = state;
     r.Render(w, im);
     int seen = 0;
-    for (const SignalHead& head : r.scene().heads) {
+    for (const SignalHead& head : heads) {
       const auto red = ProjectWorldPoint(cam, w.ego.pose, head.red);
       const auto green = ProjectWorldPoint(cam, w.ego.pose, head.green);
       if (!red || red->x() < 1 || red->x() >= im.width - 1 || red->y() < 1 || red->y() >= im.height - 1) continue;
