@@ -4,8 +4,9 @@
 //   traffic_only:   SUMO alone (SetEgo + Step + Read)
 //   bev_render:     the 15-plane BEV from a recorded tick
 //   camera_env:     privileged_env plus the camera rig (default: three 320 x 160) every tick
-//   camera_render:  the camera rig alone (also reported as ms per camera, with the scene's
-//                   triangle count; runs with camera_env)
+//   camera_render:  the camera rig alone (also reported as ms per camera, with the resident
+//                   scene's triangle count and its chunks resident and built; runs with
+//                   camera_env)
 //   learner:        PPO minibatch samples per second (experiments/bench_learner.hpp), with the
 //                   config's BEV size, ppo.batch_size and ppo.threads; also learner_act, the
 //                   rollout's batched action draws (env steps/s at batch ppo.n_envs)

@@ -91,9 +91,9 @@ TEST(SceneChunkCache, CityScaleNetworkStaysBounded) {
   const auto t2 = std::chrono::steady_clock::now();
   EXPECT_GT(cache.chunks_built(), 60u);  // it moved over many chunks (4.25 km)
   EXPECT_LE(max_in_range, cache.capacity());
-  // The whole town would be ~ 118 x 87 chunks; the resident part stays within the capacity's
-  // worth of chunks (a 128 m chunk of this grid holds at most ~25,000 triangles).
-  EXPECT_LT(max_triangles, cache.capacity() * 25000u);
+  // The whole town is ~ 118 x 87 chunks (about 10 M triangles at ~1,000 a chunk); what is
+  // resident stays within the capacity's worth of chunks (measured: about 10,000).
+  EXPECT_LT(max_triangles, 100000u);
   const double index_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
   const double drive_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
   RecordProperty("index_ms", std::to_string(index_ms));

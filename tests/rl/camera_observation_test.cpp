@@ -25,9 +25,9 @@ TEST(DrivingEnvCameras, ObservationHoldsTheRigImagesOnTheirTicks) {
   c.weather.preset = "ClearNight";
   DrivingEnv env(c);
   ASSERT_NE(env.cameras(), nullptr);
-  EXPECT_GT(env.cameras()->stats().scene_triangles, 1000u);
   const Route route = BuildRoute(env.map(), {"A0B0", "B0B1", "B1B2"}, "r");
   const Observation& obs = env.Reset(3, route);
+  EXPECT_GT(env.cameras()->stats().scene_triangles, 1000u);  // the chunks around the ego, built for tick 0
   EXPECT_LT(env.world().weather.sun_altitude, 0.0);
   ASSERT_EQ(obs.cameras.count, 3);
   EXPECT_EQ(obs.cameras.rgb.size(), 3u * 160 * 320 * 3);
