@@ -133,8 +133,9 @@ class SumoBackend final : public TrafficSim {
     read_radius_ = std::max(config_.sense_radius, ContactReach(ego));
     Api::Vehicle::subscribeContext(kEgo, libsumo::CMD_GET_VEHICLE_VARIABLE, read_radius_, veh_vars);
     Api::Vehicle::subscribeContext(kEgo, libsumo::CMD_GET_PERSON_VARIABLE, read_radius_, ped_vars);
-    for (const TrafficLight& tl : map_.traffic_lights)
-      Api::TrafficLight::subscribe(tl.id, {libsumo::TL_RED_YELLOW_GREEN_STATE});
+    PickSignalsToRead(route);
+    for (int t : read_tls_)
+      Api::TrafficLight::subscribe(map_.traffic_lights[t].id, {libsumo::TL_RED_YELLOW_GREEN_STATE});
     tick_ = 0;
     respawn_every_ = std::max<std::int64_t>(1, std::llround(1.0 / config_.dt));
     reset_time_ = Api::Simulation::getTime();
@@ -211,13 +212,13 @@ class SumoBackend final : public TrafficSim {
     world.stop_lines.assign(map_.stop_lines.size(), SignalState::None);
     const libsumo::SubscriptionResults tls = Api::TrafficLight::getAllSubscriptionResults();
     tls_state_.resize(map_.traffic_lights.size());
-    for (std::size_t t = 0; t < map_.traffic_lights.size(); ++t) {
+    for (int t : read_tls_) {
       auto it = tls.find(map_.traffic_lights[t].id);
       if (it == tls.end()) continue;
       auto v = it->second.find(libsumo::TL_RED_YELLOW_GREEN_STATE);
       if (v != it->second.end()) tls_state_[t] = v->second->getString();
     }
-    for (std::size_t i = 0; i < map_.stop_lines.size(); ++i) {
+    for (int i : read_stop_lines_) {
       const StopLine& sl = map_.stop_lines[i];
       if (sl.tls < 0) continue;
       const std::string& s = tls_state_[sl.tls];
@@ -400,6 +401,33 @@ class SumoBackend final : public TrafficSim {
     }
   }
 
+  // The lights read every tick this episode: those with a stop line within kSignalReadRadius
+  // of the route (every light when the route is empty). The others' stop lines stay None, so
+  // the per-tick read follows the route, not the number of lights in the net.
+  void PickSignalsToRead(const Route& route) {
+    read_tls_.clear();
+    read_stop_lines_.clear();
+    std::vector<Vec2> samples;  // every ~10 m along the route
+    for (std::size_t k = 0; k < route.waypoints.size(); k += 10) samples.push_back(route.waypoints[k].position);
+    if (!route.waypoints.empty()) samples.push_back(route.waypoints.back().position);
+    std::vector<bool> read(map_.traffic_lights.size(), samples.empty());
+    if (!samples.empty()) {
+      Bounds b = Bounds::Of(samples);
+      const double r = kSignalReadRadius;
+      b.min -= Vec2(r, r);
+      b.max += Vec2(r, r);
+      for (const StopLine& sl : map_.stop_lines) {
+        if (sl.tls < 0 || read[sl.tls] || !b.Contains(sl.center())) continue;
+        read[sl.tls] = std::any_of(samples.begin(), samples.end(),
+                                   [&](const Vec2& p) { return (p - sl.center()).squaredNorm() <= r * r; });
+      }
+    }
+    for (int t = 0; t < static_cast<int>(read.size()); ++t)
+      if (read[t]) read_tls_.push_back(t);
+    for (int i = 0; i < static_cast<int>(map_.stop_lines.size()); ++i)
+      if (map_.stop_lines[i].tls >= 0 && read[map_.stop_lines[i].tls]) read_stop_lines_.push_back(i);
+  }
+
   int PickEdge(const std::vector<int>& pool) {
     std::uniform_int_distribution<std::size_t> pick(0, pool.size() - 1);
     return pool[pick(rng_)];
@@ -470,6 +498,10 @@ class SumoBackend final : public TrafficSim {
   const RoadMap& map_;                     // town_->map
   std::string additional_;
   std::vector<int> car_edges_, walk_edges_;
+  // m around the route whose lights are read: beyond the BEV's light distance and the cameras'
+  // draw distance at `high` (200 m), so nothing the ego senses shows a light as None.
+  static constexpr double kSignalReadRadius = 250.0;
+  std::vector<int> read_tls_, read_stop_lines_;  // this episode's (PickSignalsToRead)
   std::mt19937_64 rng_;
   std::unordered_map<std::string, int> uid_;
   std::unordered_map<std::string, int> background_uid_;  // WorldState::background uids
