@@ -40,6 +40,10 @@ struct PpoConfig {
   int checkpoint_every = 10;              // updates; episodes restart on these boundaries
   int eval_every = 20;                    // updates (0 = never)
   int threads = 2;                        // LibTorch intra-op threads
+  // Collect with the envs in two halves: each half's batched forward runs while the other
+  // half's workers step (double-buffered, as EnvPool's async mode). Deterministic, but the
+  // action draws come in another order than with false, so the results differ.
+  bool async_halves = true;
   std::uint64_t seed = 0;
   std::array<int, 2> vehicles = {100, 160};     // background vehicles per episode, uniform [min, max]
   std::array<int, 2> pedestrians = {120, 300};  // pedestrians per episode

@@ -1,6 +1,7 @@
 #include "rl/ppo_trainer.hpp"
 
 #include <ATen/CPUGeneratorImpl.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <array>
@@ -32,6 +33,14 @@ volatile std::sig_atomic_t g_stop_requested = 0;
 extern "C" void RequestStop(int signal) { g_stop_requested = signal; }
 
 double Seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+// CPU time (user + system) of this process, all its threads, s.
+double LearnerCpuSeconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  auto s = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return s(u.ru_utime) + s(u.ru_stime);
+}
 
 struct Counters {
   long update = 0;
@@ -151,13 +160,15 @@ class PpoRun {
   struct UpdateOutcome {
     PpoUpdateStats stats;
     double imitation_coef = 0;
-    double learn_s = 0;  // s spent in PpoUpdate
+    double learn_s = 0;      // s spent in PpoUpdate
+    double learn_cpu_s = 0;  // the learner's CPU time in it, core-s
   };
   // Where a rollout's collection time went, s (the rest is booking and copies).
   struct CollectTimes {
     double total_s = 0;
     double env_s = 0;     // waiting for the workers' steps and resets (env, autopilot label, IPC)
     double policy_s = 0;  // the learner's batched forward passes, action draws, bootstrap values
+    double learner_cpu_s = 0, worker_cpu_s = 0;  // CPU time of the learner, of all workers, core-s
   };
   // Means over the window of the last (up to 100) finished episodes.
   struct WindowMeans {
@@ -193,7 +204,9 @@ class PpoRun {
   void LogEpisode(int env, const EpisodeStat& e, const char* end);
   void ClearRolloutMarks();
   void CollectStep(int t);
-  std::vector<std::array<float, 2>> SampleActions(int t);
+  void CollectHalfStep(int t, int h);
+  void EndStep(int t, const std::vector<int>& ids, const std::vector<bool>& died);
+  std::vector<std::array<float, 2>> SampleActions(int t, const std::vector<int>& ids);
   void DropEpisode(int t, int i);
   bool BookStep(int t, int i, torch::Tensor rewards, std::vector<int>* truncated);
   void BootstrapTruncated(const std::vector<int>& truncated, torch::Tensor rewards);
@@ -220,6 +233,8 @@ class PpoRun {
   std::deque<EpisodeStat> window_;     // the last (up to 100) finished episodes
   std::vector<EpisodeSpec> spec_now_;  // per env: route, seed, traffic of the episode in progress
   std::vector<int> all_;               // 0 .. N-1
+  std::vector<int> halves_[2];         // 0 .. N/2-1 and N/2 .. N-1 (ppo.async_halves)
+  const bool async_;                   // ppo.async_halves with at least two envs
   Clock::time_point started_;
   double seconds_before_ = 0;  // train_seconds of the runs before a resume
   bool first_ = true;
@@ -248,9 +263,13 @@ PpoRun::PpoRun(const TrainerSetup& setup)
                                                     0x9e3779b97f4a7c15ULL)),
       running_(static_cast<std::size_t>(n_envs_)),
       ep_start_(static_cast<std::size_t>(n_envs_), 0),
-      spec_now_(static_cast<std::size_t>(n_envs_)) {
+      spec_now_(static_cast<std::size_t>(n_envs_)),
+      async_(c_.async_halves && n_envs_ >= 2) {
   n_.learning_rate = c_.learning_rate;
-  for (int i = 0; i < n_envs_; ++i) all_.push_back(i);
+  for (int i = 0; i < n_envs_; ++i) {
+    all_.push_back(i);
+    halves_[i < n_envs_ / 2 ? 0 : 1].push_back(i);
+  }
 }
 
 // The policy's initial parameters come from torch's global generator, seeded here.
@@ -375,12 +394,20 @@ PpoRun::CollectTimes PpoRun::Collect() {
   ClearRolloutMarks();
   collect_ = {};
   const auto t_collect = Clock::now();
-  for (int t = 0; t < n_steps_; ++t) CollectStep(t);
+  const double learner_cpu = LearnerCpuSeconds(), worker_cpu = venv_->WorkerCpuSeconds();
+  if (async_) {
+    for (int t = 0; t <= n_steps_; ++t)
+      for (int h = 0; h < 2; ++h) CollectHalfStep(t, h);
+  } else {
+    for (int t = 0; t < n_steps_; ++t) CollectStep(t);
+  }
   const auto t_last = Clock::now();
   const torch::Tensor last_values = LastValues();
   collect_.policy_s += Seconds(t_last, Clock::now());
   std::fill(ep_start_.begin(), ep_start_.end(), 0);
   collect_.total_s = Seconds(t_collect, Clock::now());
+  collect_.learner_cpu_s = LearnerCpuSeconds() - learner_cpu;
+  collect_.worker_cpu_s = std::max(0.0, venv_->WorkerCpuSeconds() - worker_cpu);
   buf_->ComputeGae(last_values, c_.gamma, c_.gae_lambda);
   return collect_;
 }
@@ -389,9 +416,11 @@ PpoRun::CollectTimes PpoRun::Collect() {
 PpoRun::UpdateOutcome PpoRun::Update() {
   UpdateOutcome u;
   const auto t_learn = Clock::now();
+  const double cpu = LearnerCpuSeconds();
   u.imitation_coef = ImitationCoef(c_, n_.env_steps);
   u.stats = PpoUpdate(policy_, optimizer_, *buf_, c_, gen_, u.imitation_coef, s_.sync);
   u.learn_s = Seconds(t_learn, Clock::now());
+  u.learn_cpu_s = LearnerCpuSeconds() - cpu;
   if (u.stats.kl_stop) {
     ++n_.kl_stops;
     if (c_.kl_stops_per_halving > 0 && n_.kl_stops % c_.kl_stops_per_halving == 0) {
@@ -426,19 +455,19 @@ void PpoRun::AppendTrainRow(const UpdateOutcome& u, const CollectTimes& ct, cons
       "update,env_steps,episodes,episode_return,episode_length,route_completion,policy_loss,value_loss,entropy,"
       "exploration_loss,kl,clip_fraction,explained_variance,epochs,learning_rate,collect_steps_per_s,"
       "learn_samples_per_s,steps_per_s,wall_seconds,worker_restarts,dropped_episodes,imitation_loss,imitation_coef,"
-      "params_hash,collect_seconds,collect_env_seconds,collect_policy_seconds,learn_seconds";
+      "params_hash,collect_seconds,collect_env_seconds,collect_policy_seconds,learn_seconds,collect_learner_cpu_"
+      "seconds,collect_worker_cpu_seconds,learn_cpu_seconds";
   char row[1024];
   const std::string hash = ParameterHash(*policy_);
   std::snprintf(row, sizeof(row),
                 "%ld,%lld,%ld,%.4f,%.1f,%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.4f,%.4f,%d,%.3g,%.1f,%.1f,%.1f,%.1f,%ld,%ld,%."
-                "6f,%.4g,%s,%.3f,%.3f,%"
-                ".3f,%.3f",
+                "6f,%.4g,%s,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f",
                 n_.update, static_cast<long long>(n_.env_steps), n_.episodes, w.mean.ret, w.length,
                 w.mean.route_completion, st.policy_loss, st.value_loss, st.entropy, st.exploration_loss, st.kl,
                 st.clip_fraction, st.explained_variance, st.epochs, n_.learning_rate, T * N / collect_s,
                 st.samples / std::max(u.learn_s, 1e-9), T * N / (collect_s + u.learn_s), n_.train_seconds,
                 n_.worker_restarts, n_.dropped_episodes, st.imitation_loss, u.imitation_coef, hash.c_str(), collect_s,
-                ct.env_s, ct.policy_s, u.learn_s);
+                ct.env_s, ct.policy_s, u.learn_s, ct.learner_cpu_s, ct.worker_cpu_s, u.learn_cpu_s);
   AppendCsv(csv_path_, header, row);
 }
 
@@ -543,15 +572,40 @@ void PpoRun::ClearRolloutMarks() {
 void PpoRun::CollectStep(int t) {
   StoreObservations(t, all_);
   const auto t0 = Clock::now();
-  const std::vector<std::array<float, 2>> actions = SampleActions(t);
+  const std::vector<std::array<float, 2>> actions = SampleActions(t, all_);
   const auto t1 = Clock::now();
   const std::vector<bool> died = venv_->Step(actions);
   collect_.policy_s += Seconds(t0, t1);
   collect_.env_s += Seconds(t1, Clock::now());
+  EndStep(t, all_, died);
+}
+
+// With async halves, one half's part of rollout step t (t = n_steps: only the first part):
+// wait for its step t - 1 and book it, then draw its actions for step t and start that step.
+// Half 0's forward thus runs while half 1's workers step, and the other way round.
+void PpoRun::CollectHalfStep(int t, int h) {
+  const std::vector<int>& ids = halves_[h];
+  if (t > 0) {
+    const auto t0 = Clock::now();
+    const std::vector<bool> died = venv_->FinishStep(ids);
+    collect_.env_s += Seconds(t0, Clock::now());
+    EndStep(t - 1, ids, died);
+  }
+  if (t == n_steps_) return;
+  StoreObservations(t, ids);
+  const auto t0 = Clock::now();
+  venv_->BeginStep(ids, SampleActions(t, ids));
+  collect_.policy_s += Seconds(t0, Clock::now());
+}
+
+// Books step t of the listed envs (died[k]: env ids[k]'s worker died), bootstraps their time
+// limits and resets those whose episode ended.
+void PpoRun::EndStep(int t, const std::vector<int>& ids, const std::vector<bool>& died) {
   std::vector<int> to_reset, truncated;
   const torch::Tensor rewards = buf_->rewards[t];
-  for (int i = 0; i < n_envs_; ++i) {
-    if (died[i]) {
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    const int i = ids[k];
+    if (died[k]) {
       DropEpisode(t, i);
       to_reset.push_back(i);
     } else if (BookStep(t, i, rewards, &truncated)) {
@@ -567,21 +621,22 @@ void PpoRun::CollectStep(int t) {
   for (int i : to_reset) ep_start_[i] = t + 1;
 }
 
-// Samples step t's actions for all envs, stores them with their log-probabilities, values and
-// Betas, and returns them as (acc, steer) in [-1, 1].
-std::vector<std::array<float, 2>> PpoRun::SampleActions(int t) {
-  std::vector<std::array<float, 2>> actions(static_cast<std::size_t>(n_envs_));
+// Samples step t's actions for the listed envs (a contiguous run), stores them with their
+// log-probabilities, values and Betas, and returns them as (acc, steer) in [-1, 1], per listed env.
+std::vector<std::array<float, 2>> PpoRun::SampleActions(int t, const std::vector<int>& ids) {
+  std::vector<std::array<float, 2>> actions(ids.size());
+  auto rows = [&](const torch::Tensor& x) { return x[t].slice(0, ids.front(), ids.back() + 1); };
   c10::InferenceMode no_autograd;  // lighter than NoGradGuard: no version counters, no views tracked
-  const PolicyOutput out = policy_->Forward(buf_->bev[t], buf_->measurements[t]);
+  const PolicyOutput out = policy_->Forward(rows(buf_->bev), rows(buf_->measurements));
   const torch::Tensor x = out.dist.Sample(gen_).to(s_.device);
-  buf_->actions[t].copy_(x);
-  buf_->log_probs[t].copy_(out.dist.LogProb(x).sum(1));
-  buf_->values[t].copy_(out.value);
-  buf_->old_alpha[t].copy_(out.dist.alpha);
-  buf_->old_beta[t].copy_(out.dist.beta);
+  rows(buf_->actions).copy_(x);
+  rows(buf_->log_probs).copy_(out.dist.LogProb(x).sum(1));
+  rows(buf_->values).copy_(out.value);
+  rows(buf_->old_alpha).copy_(out.dist.alpha);
+  rows(buf_->old_beta).copy_(out.dist.beta);
   const torch::Tensor a = (x * 2 - 1).to(torch::kCPU).contiguous();
   auto A = a.accessor<float, 2>();
-  for (int i = 0; i < n_envs_; ++i) actions[i] = {A[i][0], A[i][1]};
+  for (std::size_t k = 0; k < ids.size(); ++k) actions[k] = {A[k][0], A[k][1]};
   return actions;
 }
 

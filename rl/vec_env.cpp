@@ -13,7 +13,10 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <new>
+#include <sstream>
 #include <stdexcept>
 
 namespace sd {
@@ -141,9 +144,17 @@ std::vector<char> VecEnv::Exchange(const std::vector<int>& ids, char cmd) {
 }
 
 std::vector<char> VecEnv::Exchange(const std::vector<int>& ids, const std::vector<char>& cmds) {
+  return Await(ids, Send(ids, cmds));
+}
+
+std::vector<char> VecEnv::Send(const std::vector<int>& ids, const std::vector<char>& cmds) {
   std::vector<char> reply(ids.size(), 0);
   for (std::size_t k = 0; k < ids.size(); ++k)
     if (::write(workers_[ids[k]].control, &cmds[k], 1) != 1) reply[k] = 'D';
+  return reply;
+}
+
+std::vector<char> VecEnv::Await(const std::vector<int>& ids, std::vector<char> reply) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_);
   while (true) {
     std::vector<pollfd> fds;
@@ -234,21 +245,54 @@ std::vector<bool> VecEnv::Reset(const std::vector<int>& envs, const std::vector<
   return restarted;
 }
 
+double VecEnv::WorkerCpuSeconds() const {
+  static const double kTick = static_cast<double>(sysconf(_SC_CLK_TCK));
+  double sum = 0;
+  for (const Worker& w : workers_) {
+    if (w.pid <= 0) continue;
+    std::ifstream f("/proc/" + std::to_string(w.pid) + "/stat");
+    const std::string line((std::istreambuf_iterator<char>(f)), {});
+    const std::size_t close = line.rfind(')');  // the command name may hold spaces
+    if (close == std::string::npos) continue;
+    std::istringstream rest(line.substr(close + 2));  // fields from the 3rd (state) on
+    std::string field;
+    for (int k = 3; k < 14 && rest >> field; ++k) {
+    }
+    double utime = 0, stime = 0;
+    if (rest >> utime >> stime) sum += (utime + stime) / kTick;
+  }
+  return sum;
+}
+
 std::vector<bool> VecEnv::Step(const std::vector<std::array<float, 2>>& actions) {
   std::vector<int> ids;
-  for (int i = 0; i < size(); ++i) {
-    workers_[i].slot->action[0] = actions[i][0];
-    workers_[i].slot->action[1] = actions[i][1];
-    ids.push_back(i);
+  for (int i = 0; i < size(); ++i) ids.push_back(i);
+  BeginStep(ids, actions);
+  return FinishStep(ids);
+}
+
+void VecEnv::BeginStep(const std::vector<int>& envs, const std::vector<std::array<float, 2>>& actions) {
+  for (std::size_t k = 0; k < envs.size(); ++k) {
+    workers_[envs[k]].slot->action[0] = actions[k][0];
+    workers_[envs[k]].slot->action[1] = actions[k][1];
   }
-  const std::vector<char> reply = Exchange(ids, 'S');
-  std::vector<bool> died(ids.size(), false);
-  for (int i = 0; i < size(); ++i) {
-    if (reply[i] == 'K') continue;
-    if (reply[i] == 'E')
+  const std::vector<char> sent = Send(envs, std::vector<char>(envs.size(), 'S'));
+  in_flight_.resize(workers_.size(), 0);
+  for (std::size_t k = 0; k < envs.size(); ++k) in_flight_[envs[k]] = sent[k];
+}
+
+std::vector<bool> VecEnv::FinishStep(const std::vector<int>& envs) {
+  std::vector<char> sent(envs.size(), 0);
+  for (std::size_t k = 0; k < envs.size(); ++k) sent[k] = in_flight_.at(envs[k]);
+  const std::vector<char> reply = Await(envs, sent);
+  std::vector<bool> died(envs.size(), false);
+  for (std::size_t k = 0; k < envs.size(); ++k) {
+    const int i = envs[k];
+    if (reply[k] == 'K') continue;
+    if (reply[k] == 'E')
       throw std::runtime_error("env worker " + std::to_string(i) + " failed to step: " + workers_[i].slot->message);
     Restart(i, "died or stopped answering during a step");
-    died[i] = true;
+    died[k] = true;
   }
   return died;
 }

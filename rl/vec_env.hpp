@@ -48,6 +48,13 @@ class VecEnv {
   // Steps every env with its action (acc, steer in [-1, 1]). Returns per env true when its
   // worker died during the step and was restarted (its slot then holds no valid result).
   std::vector<bool> Step(const std::vector<std::array<float, 2>>& actions);
+  // Starts a step of the listed envs (actions[k] for envs[k]) and returns at once, so that the
+  // learner can work while they step; FinishStep waits for them. Other envs may be stepped or
+  // reset in between; the listed ones must not be until FinishStep.
+  void BeginStep(const std::vector<int>& envs, const std::vector<std::array<float, 2>>& actions);
+  // Waits for the step BeginStep started for `envs`. Returns per listed env true when its
+  // worker died during the step and was restarted (its slot then holds no valid result).
+  std::vector<bool> FinishStep(const std::vector<int>& envs);
   // Steps every env but those in `reset_envs`, which are reset with `specs` in the same
   // exchange (their actions are ignored), so the resets overlap the other envs' steps. Returns
   // per env true when its worker died and was restarted (no valid result; not reset).
@@ -67,6 +74,9 @@ class VecEnv {
   // Bytes of worker i's slot (the memfd's size).
   std::size_t slot_bytes(int i) const { return workers_[i].bytes; }
   int restarts() const { return restarts_; }
+  // CPU time (user + system) the live workers have used since they started, s (summed over
+  // the workers; /proc/PID/stat, 10 ms resolution; a restarted worker starts again at 0).
+  double WorkerCpuSeconds() const;
 
  private:
   struct Worker {
@@ -86,6 +96,10 @@ class VecEnv {
   std::vector<char> Exchange(const std::vector<int>& ids, char cmd);
   // The same with one command per listed worker.
   std::vector<char> Exchange(const std::vector<int>& ids, const std::vector<char>& cmds);
+  // Exchange's halves: Send writes the commands and returns per listed worker 0 (sent) or 'D';
+  // Await waits for the answers of those with 0 (predictor requests served on the way).
+  std::vector<char> Send(const std::vector<int>& ids, const std::vector<char>& cmds);
+  std::vector<char> Await(const std::vector<int>& ids, std::vector<char> reply);
   // Writes `spec` (and the expert flag) to worker i's slot, for an 'R'.
   void WriteSpec(int i, const EpisodeSpec& spec);
   // Runs the predictor requests of the workers whose reply is 'P' and lets them go on (reply
@@ -96,6 +110,7 @@ class VecEnv {
   ObservationShape shape_;
   double timeout_;
   std::vector<Worker> workers_;
+  std::vector<char> in_flight_;  // per worker, between BeginStep and FinishStep: 0 sent, 'D' failed
   int restarts_ = 0;
   bool expert_ = false;
   std::shared_ptr<PredictorServer> predictors_;
