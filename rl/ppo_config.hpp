@@ -42,8 +42,10 @@ struct PpoConfig {
   int threads = 2;                        // LibTorch intra-op threads
   // Collect with the envs in two halves: each half's batched forward runs while the other
   // half's workers step (double-buffered, as EnvPool's async mode). Deterministic, but the
-  // action draws come in another order than with false, so the results differ.
-  bool async_halves = true;
+  // action draws come in another order than with false, so the results differ. Off by default:
+  // measured slower on 2 cores (README "PPO throughput": the half-batch forward's two threads
+  // compete with the stepping workers, 53 % more learner CPU per update).
+  bool async_halves = false;
   std::uint64_t seed = 0;
   std::array<int, 2> vehicles = {100, 160};     // background vehicles per episode, uniform [min, max]
   std::array<int, 2> pedestrians = {120, 300};  // pedestrians per episode
