@@ -13,7 +13,10 @@
 // ranks and SIGKILL `odls_base_sigkill_timeout` (1 s) later. Rank 0 then stops its own cells,
 // records every running cell (its own and the other ranks') as interrupted at once, waits up to
 // 3 s for the reports of the other ranks and ends the job (MPI_Abort with 143 when a rank never
-// reported); --resume (with any N) reruns every cell not finished, each once.
+// reported); --resume (with any N) reruns every cell not finished, each once. That record is
+// written by a thread the moment the SIGTERM comes (experiments/study_signal_record.hpp), not
+// at rank 0's next wait: between two cells rank 0 may be busy writing files for longer than
+// the 1 s to the SIGKILL, which left a cell of the dead rank `running` in study.json.
 #pragma once
 
 #include <cstddef>

@@ -23,6 +23,7 @@
 #include "experiments/study_fingerprint.hpp"
 #include "experiments/study_process.hpp"
 #include "experiments/study_report.hpp"
+#include "experiments/study_signal_record.hpp"
 #include "experiments/study_training.hpp"
 
 namespace sd {
@@ -110,6 +111,7 @@ class StudyRunner {
   void OnRankEvent(const RankEvent& e);
   void RecordLostElsewhere();
   bool WaitingForRanks() const;
+  int NextSignal(double timeout_s);
   void Report();
   void Progress(std::size_t i);
   int ExitStatus() const;
@@ -127,6 +129,7 @@ class StudyRunner {
   std::string fingerprint_;
   json run_;
   std::unique_ptr<StudySignals> signals_;
+  std::unique_ptr<StudySignalRecord> record_;  // rank 0 of an MPI job: study.json at a signal, at once
   std::map<pid_t, Running> running_;
   int signal_ = 0;
   bool launch_ = true;  // false once a signal came
@@ -351,7 +354,7 @@ void StudyRunner::OnRankEvent(const RankEvent& e) {
   CellState& st = states_[e.cell];
   if (e.kind == RankEvent::Kind::kStarted) {
     st = CellState{};
-    st.status = CellStatus::kRunning;
+    st.status = signal_ ? CellStatus::kInterrupted : CellStatus::kRunning;  // a late report: being stopped
   } else {
     if (!LoadFinished(e.cell) && e.interrupted) st.status = CellStatus::kInterrupted;
     ++finished_now_;
@@ -367,14 +370,8 @@ void StudyRunner::RecordLostElsewhere() {
   if (!ranks_.distributed() || !ranks_.root()) return;
   for (const auto& [pid, r] : running_)
     if (r.step == 1) states_[r.cell].status = CellStatus::kInterrupted;
-  std::string names;
-  for (std::size_t i : ranks_.running_elsewhere()) {
-    states_[i].status = CellStatus::kInterrupted;
-    names += " " + cells_[i].cell.name;
-  }
-  std::fprintf(stderr, "study: recorded interrupted, running on other ranks:%s (--resume reruns them)\n",
-               names.empty() ? " none" : names.c_str());
-  Report();
+  for (std::size_t i : ranks_.running_elsewhere()) states_[i].status = CellStatus::kInterrupted;
+  Report();  // the record's note has named them
 }
 
 // Rank 0: whether to keep waiting for the reports of ranks > 0; after a signal at most
@@ -382,6 +379,25 @@ void StudyRunner::RecordLostElsewhere() {
 bool StudyRunner::WaitingForRanks() const {
   constexpr std::chrono::seconds kRankGrace{3};
   return ranks_.others_working() && (!signal_ || Clock::now() - stopped_at_ < kRankGrace);
+}
+
+// The next SIGINT/SIGTERM (0 none within `timeout_s`), from the wait or from the record's
+// thread; study.json is written with every running cell interrupted before anything else.
+int StudyRunner::NextSignal(double timeout_s) {
+  int sig = signals_->Wait(timeout_s);
+  if (!record_) return sig;
+  if (sig)
+    record_->WriteNow();
+  else
+    sig = record_->take();  // the thread has written it
+  return sig;
+}
+
+// study.json with every running cell interrupted: what is left of them once a signal came.
+json RunningInterrupted(json study) {
+  for (json& c : study["cells"])
+    if (c["status"] == CellStatusName(CellStatus::kRunning)) c["status"] = CellStatusName(CellStatus::kInterrupted);
+  return study;
 }
 
 void StudyRunner::Report() {
@@ -392,7 +408,17 @@ void StudyRunner::Report() {
       TrainingDone(t);  // trainings of other ranks finish too
       states_[i].training = TrainingRecord(plan_.trainings[t], tdone_[t]);
     }
-  WriteStudyReport(opt_.out_dir, StudyJson(s_, cells_, states_, fingerprint_, run_));
+  json study = StudyJson(s_, cells_, states_, fingerprint_, run_);
+  if (!record_) return WriteStudyReport(opt_.out_dir, study);
+  json lost = RunningInterrupted(study);
+  std::string names;
+  for (std::size_t i : ranks_.running_elsewhere()) names += " " + cells_[i].cell.name;
+  record_->Prepare(lost.dump(2) + "\n", "study: recorded interrupted, running on other ranks:" +
+                                            (names.empty() ? std::string(" none") : names) +
+                                            " (--resume reruns them)\n");
+  const bool stopping = signal_ || record_->caught();
+  WriteStudyReport(opt_.out_dir, stopping ? lost : study);
+  if (!stopping && record_->caught()) record_->WriteNow();  // the signal came while this was written
 }
 
 void StudyRunner::Progress(std::size_t i) {
@@ -444,10 +470,12 @@ int StudyRunner::Run() {
                                                .c_str(),
                  jobs_, opt_.out_dir.c_str());
   signals_ = std::make_unique<StudySignals>();
+  if (ranks_.distributed() && ranks_.root())
+    record_ = std::make_unique<StudySignalRecord>((fs::path(opt_.out_dir) / "study.json").string());
   Report();
   while (!queue_.empty() || !running_.empty() || WaitingForRanks()) {
     if (LaunchReady()) Report();  // study.json names the running cells
-    if (const int sig = signals_->Wait(ranks_.distributed() ? 0.2 : 1.0); sig && !signal_) {
+    if (const int sig = NextSignal(ranks_.distributed() ? 0.2 : 1.0); sig && !signal_) {
       signal_ = sig;
       stopped_at_ = Clock::now();
       launch_ = false;
@@ -461,6 +489,7 @@ int StudyRunner::Run() {
   }
   ranks_.Ended(signal_);
   Report();
+  record_.reset();
   signals_.reset();
   return ranks_.Status(ExitStatus());
 }
