@@ -311,6 +311,7 @@ void ReadPpo(YamlReader& y, ExperimentConfig& c) {
   ReadInt(y, "ppo.checkpoint_every", p.checkpoint_every, 1, kMaxCount, "updates");
   ReadInt(y, "ppo.eval_every", p.eval_every, 0, kMaxCount, "updates (0 = never)");
   ReadInt(y, "ppo.threads", p.threads, 1, 1024, "threads");
+  ReadInt(y, "ppo.collect_threads", p.collect_threads, 0, 1024, "threads (0 = ppo.threads)");
   y.Read("ppo.async_halves", p.async_halves);
   int seed = static_cast<int>(p.seed);
   ReadInt(y, "ppo.seed", seed, 0, std::numeric_limits<int>::max());

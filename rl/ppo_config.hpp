@@ -39,7 +39,10 @@ struct PpoConfig {
   std::int64_t total_steps = 10'000'000;  // env steps
   int checkpoint_every = 10;              // updates; episodes restart on these boundaries
   int eval_every = 20;                    // updates (0 = never)
-  int threads = 2;                        // LibTorch intra-op threads
+  int threads = 2;                        // LibTorch intra-op threads (the PPO update)
+  // Intra-op threads of the collection's small-batch forward passes (0: `threads`). With the
+  // workers stepping on the same cores, one thread avoids waiting on a descheduled sibling.
+  int collect_threads = 0;
   // Collect with the envs in two halves: each half's batched forward runs while the other
   // half's workers step (double-buffered, as EnvPool's async mode). Deterministic, but the
   // action draws come in another order than with false, so the results differ. Off by default:

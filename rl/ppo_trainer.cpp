@@ -395,6 +395,7 @@ PpoRun::CollectTimes PpoRun::Collect() {
   collect_ = {};
   const auto t_collect = Clock::now();
   const double learner_cpu = LearnerCpuSeconds(), worker_cpu = venv_->WorkerCpuSeconds();
+  at::set_num_threads(c_.collect_threads > 0 ? c_.collect_threads : c_.threads);
   if (async_) {
     for (int t = 0; t <= n_steps_; ++t)
       for (int h = 0; h < 2; ++h) CollectHalfStep(t, h);
@@ -406,6 +407,7 @@ PpoRun::CollectTimes PpoRun::Collect() {
   collect_.policy_s += Seconds(t_last, Clock::now());
   std::fill(ep_start_.begin(), ep_start_.end(), 0);
   collect_.total_s = Seconds(t_collect, Clock::now());
+  at::set_num_threads(c_.threads);
   collect_.learner_cpu_s = LearnerCpuSeconds() - learner_cpu;
   collect_.worker_cpu_s = std::max(0.0, venv_->WorkerCpuSeconds() - worker_cpu);
   buf_->ComputeGae(last_values, c_.gamma, c_.gae_lambda);

@@ -197,6 +197,7 @@ TEST(ExperimentConfig, EveryNumberIsBoundedWithItsUnit) {
       {"random_routes: {count: 2, min_length: .nan}", "random_routes.min_length", "m"},
       {"ppo: {gae_lambda: 2}", "ppo.gae_lambda", "[0, 1]"},
       {"ppo: {n_envs: 100000}", "ppo.n_envs", "worker processes"},
+      {"ppo: {collect_threads: -1}", "ppo.collect_threads", "ppo.threads"},
       {"ppo: {total_steps: 1e30}", "ppo.total_steps", "env steps"},
       {"ppo: {seed: -1}", "ppo.seed", "[0,"},
       {"ppo: {vehicles: [0, 2000000]}", "ppo.vehicles", "<= 100000"},
