@@ -67,8 +67,14 @@ void EpisodeMonitor::Reset(const Route& route, const WorldState& world) {
   completed_ = false;
 }
 
-void EpisodeMonitor::Emit(EventType type, const WorldState& world, int actor, double value) {
-  Event e{type, world.time(), world.ego.pose.x, world.ego.pose.y, actor, value};
+void EpisodeMonitor::Emit(EventType type, const WorldState& world, const Actor* actor, double value) {
+  Event e{type, world.time(), world.ego.pose.x, world.ego.pose.y};
+  e.value = value;
+  if (actor) {
+    e.actor = actor->uid;
+    e.actor_id = actor->id;
+    e.actor_type = actor->type;
+  }
   e.ego_speed = world.ego.speed();
   e.on_crossing = OverlappedCrossing(map_, world.ego.Box()) >= 0;
   tick_events_.push_back(e);
@@ -90,7 +96,7 @@ void EpisodeMonitor::CheckCollisions(const WorldState& world) {
       if ((a.center - ego_box.center).squaredNorm() > kContactCentreDistance * kContactCentreDistance) continue;
       if (!BoxesOverlap(ego_box, a.Box())) continue;
       if (!collisions_.Register(a.uid, ego_box.center, world.time())) continue;
-      Emit(a.kind == ActorKind::Vehicle ? EventType::CollisionVehicle : EventType::CollisionPedestrian, world, a.uid);
+      Emit(a.kind == ActorKind::Vehicle ? EventType::CollisionVehicle : EventType::CollisionPedestrian, world, &a);
       if (config_.end_on_collision) end_ = EpisodeEnd::Collision;
     }
   }
@@ -179,7 +185,7 @@ void EpisodeMonitor::CheckDeviation(const WorldState& world, const RouteProgress
   const bool growing = lat > prev_lateral_;
   prev_lateral_ = lat;
   if (lat > config_.deviation_limit && (config_.mode != "training" || growing) && !done()) {
-    Emit(EventType::RouteDeviation, world, -1, lat);
+    Emit(EventType::RouteDeviation, world, nullptr, lat);
     end_ = EpisodeEnd::Deviation;
   }
 }

@@ -70,7 +70,8 @@ class EpisodeMonitor {
   const MonitorConfig& config() const { return config_; }
 
  private:
-  void Emit(EventType type, const WorldState& world, int actor = -1, double value = 0);
+  // An event at the ego's place; `actor` (optional) is the other party of a collision.
+  void Emit(EventType type, const WorldState& world, const Actor* actor = nullptr, double value = 0);
   // The monitors Update runs, in order.
   void CheckCollisions(const WorldState& world);
   void CheckStopLines(const WorldState& world, const RouteProgress& p);

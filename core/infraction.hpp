@@ -31,6 +31,8 @@ struct Event {
   double value = 0;          // event-specific (e.g. metres driven outside lanes)
   double ego_speed = 0;      // m/s, the ego's speed at the event
   bool on_crossing = false;  // the ego's footprint overlapped a pedestrian crossing
+  std::string actor_id{};    // the actor's simulator id (Actor::id), "" none
+  std::string actor_type{};  // and its type id (Actor::type), "" none
 };
 
 using EventList = std::vector<Event>;

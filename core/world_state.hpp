@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/geometry.hpp"
@@ -27,6 +28,8 @@ struct Actor {
   bool braking = false;              // brake lights on
   int lane = -1;                     // vehicles: RoadMap lane the front is on (-1 unknown)
   double lane_s = 0;                 // vehicles: m of the front along that lane
+  std::string id{};                  // the simulator's own id (SUMO's vehicle or person id)
+  std::string type{};                // its vehicle or person type id (SUMO's vType)
   OrientedBox Box() const { return {center, yaw, 0.5 * length, 0.5 * width}; }
 };
 

@@ -45,6 +45,8 @@ std::string SumoSeconds(double seconds) {
 
 std::vector<std::string> SumoArgs(const std::string& net_file, const TrafficConfig& config, std::uint64_t seed,
                                   const std::string& additional_file) {
+  // --time-to-teleport moves stuck background vehicles only: the ego's type turns it off
+  // (ego_vehicle_type.hpp), as 120 s is less than the episode's 180 s blocked limit.
   std::vector<std::string> args = {"sumo",
                                    "-n",
                                    net_file,

@@ -25,6 +25,7 @@ SignalState SumoSignalChar(char c);
 // A time in s as SUMO's command line takes it: milliseconds, trailing zeros dropped ("0.1", "0.05").
 std::string SumoSeconds(double seconds);
 
+// `additional_file`: our additional files, comma-separated (after the scenario's own).
 std::vector<std::string> SumoArgs(const std::string& net_file, const TrafficConfig& config, std::uint64_t seed,
                                   const std::string& additional_file);
 

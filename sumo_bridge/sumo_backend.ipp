@@ -4,7 +4,8 @@
 // each include one of SUMO's two headers (they cannot share a translation unit).
 //
 // Tick phases (called by the env in this order): SetEgo (moveTo where SUMO has the ego, then
-// moveToXY + setSpeed: RefreshEgoLanes says why), Step
+// moveToXY + setSpeed: RefreshEgoLanes says why; near lanes shorter than a tick's travel only
+// the speed, and SUMO moves the ego: short_lane_zones.hpp), Step
 // (SUMO's simulationStep, background respawn), Read (context subscription around the ego,
 // signal states by subscription, and once a second every background vehicle's speed, time
 // loss and lane: WorldState::background, by getters with libsumo, by the variable subscription
@@ -21,7 +22,9 @@
 #include <vector>
 
 #include "core/config_error.hpp"
+#include "sumo_bridge/ego_vehicle_type.hpp"
 #include "sumo_bridge/population_limit.hpp"
+#include "sumo_bridge/short_lane_zones.hpp"
 #include "sumo_bridge/signal_programmes.hpp"
 #include "sumo_bridge/sumo_args.hpp"
 #include "sumo_bridge/town_loader.hpp"
@@ -45,14 +48,17 @@ class SumoBackend final : public TrafficSim {
       if (car && edge.length > 10) car_edges_.push_back(static_cast<int>(e));
       if (walk && edge.length > 10) walk_edges_.push_back(static_cast<int>(e));
     }
-    additional_ = WriteSignalProgrammes(map_, config_, std::to_string(reinterpret_cast<std::uintptr_t>(this)));
+    const std::string tag = std::to_string(reinterpret_cast<std::uintptr_t>(this));
+    additional_ = WriteSignalProgrammes(map_, config_, tag);
+    ego_type_file_ = WriteEgoVehicleType(tag);
   }
 
   ~SumoBackend() override {
     Api::Stop(conn_);
-    if (!additional_.empty()) {  // our temporary signal programmes
+    for (const std::string& ours : {additional_, ego_type_file_}) {  // our temporary files
+      if (ours.empty()) continue;
       std::error_code ec;
-      const std::filesystem::path file(additional_);
+      const std::filesystem::path file(ours);
       std::filesystem::remove(file, ec);
       std::filesystem::remove(file.parent_path(), ec);  // only if empty
     }
@@ -88,11 +94,13 @@ class SumoBackend final : public TrafficSim {
     uid_.clear();
     background_uid_.clear();
     sizes_.clear();
+    types_.clear();
     next_uid_ = 0;
     spawned_ = 0;
     route_ = &route;
+    zones_ = ShortLaneZones(map_, route, ego.length);
     ego_lane_.clear();  // not on the road until the first step
-    const std::vector<std::string> args = SumoArgs(net_file_, config_, seed, additional_);
+    const std::vector<std::string> args = SumoArgs(net_file_, config_, seed, OurAdditionalFiles());
     if (!conn_.running) {
       Api::Start(args, conn_);
     } else {
@@ -102,9 +110,10 @@ class SumoBackend final : public TrafficSim {
     if (config_.signal_mode == "off")
       for (const TrafficLight& tl : map_.traffic_lights) Api::TrafficLight::setProgram(tl.id, "off");
 
-    // The ego: a real vehicle with the planned route, moved by us every tick.
+    // The ego: a real vehicle with the planned route, moved by us every tick, never teleported
+    // (its type's base: ego_vehicle_type.hpp).
     Api::Route::add("sd_ego_route", route.edges);
-    Api::VehicleType::copy("DEFAULT_VEHTYPE", "sd_ego_type");
+    Api::VehicleType::copy(kEgoBaseType, "sd_ego_type");
     Api::VehicleType::setLength("sd_ego_type", ego.length);
     Api::VehicleType::setWidth("sd_ego_type", ego.width);
     Api::VehicleType::setMinGap("sd_ego_type", config_.ego_min_gap);
@@ -123,6 +132,7 @@ class SumoBackend final : public TrafficSim {
       if (d < best) best = d, s0 = w.s - 0.5 * ego.length;
     }
     DoSetEgo(ego, std::max(0.0, s0));
+    last_front_s_ = s0 + ego.length;  // the nearest waypoint is the centre's
     Api::Simulation::step();
 
     const std::vector<int> veh_vars = {libsumo::VAR_POSITION, libsumo::VAR_ANGLE,       libsumo::VAR_LENGTH,
@@ -145,6 +155,12 @@ class SumoBackend final : public TrafficSim {
     const Vec2 front = ego.pose.position() + ego.pose.forward() * (0.5 * ego.length);
     ego_front_ = front;
     RefreshEgoLanes();
+    const double front_s = route_s + 0.5 * ego.length, advance = front_s - last_front_s_;
+    last_front_s_ = front_s;
+    if (!ego_lane_.empty() && InShortLaneZone(zones_, front_s)) {
+      DriveEgoThroughZone(advance);
+      return;
+    }
     // The route's edge under the ego's front is a hint (the route may pass a place twice); the
     // lane is SUMO's choice from x, y (laneIndex -1): a lane hint wins over x, y in SUMO 1.15
     // (eclipse-sumo/sumo#6870), so in a blended lane change SUMO would put the ego on the route's
@@ -162,6 +178,16 @@ class SumoBackend final : public TrafficSim {
     }
   }
 
+  // Near a lane shorter than a tick's travel (short_lane_zones.hpp) SUMO moves the ego itself,
+  // along its route by the distance ours moved this tick (m; speed mode 0: exactly speed x dt).
+  void DriveEgoThroughZone(double advance) {
+    try {
+      Api::Vehicle::setSpeed(kEgo, std::max(0.0, advance) / config_.dt);
+    } catch (const libsumo::TraCIException&) {
+      // The ego left SUMO (arrived at its route end); the episode is about to end.
+    }
+  }
+
   // SUMO keeps the lanes a vehicle's back still covers (its "further lanes", each of which
   // counts the vehicle as a partial occupant) and a follower on one of them asks for the
   // vehicle's back there. For the moved ego that list can go stale: while the ego stays on
@@ -172,9 +198,10 @@ class SumoBackend final : public TrafficSim {
   // (bologna_acosta_peds, random_routes seed 5, --seeds 0, route 6 at t = 107 s, every time).
   // So each tick, before moveToXY, the ego is put back where SUMO has it (moveTo: off its lane
   // and on again at the same lane and position), which rebuilds that list from the ego's
-  // length; with it that episode drives to the end. Not the whole fix: with seeds 1 and 2 the
-  // same abort still comes on the same lane (87[1][1]_1) inside one simulationStep, after
-  // this refresh, in 2 of 24 episodes (README, "Real cities").
+  // length; with it that episode drives to the end. The same abort on 87[1][1]_1 inside one
+  // simulationStep (route 7, seed 1 of real_bologna.yaml) came from moveToXY re-inserting the
+  // ego beyond that 0.24 m lane: around such lanes SUMO drives the ego itself
+  // (short_lane_zones.hpp, DriveEgoThroughZone).
   void RefreshEgoLanes() {
     if (ego_lane_.empty()) return;
     try {
@@ -263,12 +290,17 @@ class SumoBackend final : public TrafficSim {
   }
   static constexpr int kBrakeLightBit = 1 << 3;  // SUMO VEH_SIGNAL_BRAKELIGHT
 
+  // Our additional files, comma-separated: the ego's type, then the signal programmes (if any).
+  std::string OurAdditionalFiles() const {
+    return additional_.empty() ? ego_type_file_ : ego_type_file_ + "," + additional_;
+  }
+
   void EnsureRunning() {
     if (conn_.running) {
       Api::Activate(conn_);
       return;
     }
-    Api::Start(SumoArgs(net_file_, config_, 0, additional_), conn_);
+    Api::Start(SumoArgs(net_file_, config_, 0, OurAdditionalFiles()), conn_);
   }
 
   // m between SUMO positions (front bumpers) within which an actor may have its centre within
@@ -324,6 +356,8 @@ class SumoBackend final : public TrafficSim {
       }
       a.length = size.first;
       a.width = size.second;
+      a.id = id;
+      a.type = TypeOf(a.uid, id, a.kind);
       if (const auto* spd = dynamic_cast<const libsumo::TraCIDouble*>(get(libsumo::VAR_SPEED))) a.speed = spd->value;
       if (const auto* sig = dynamic_cast<const libsumo::TraCIInt*>(get(libsumo::VAR_SIGNALS)))
         a.braking = (sig->value & kBrakeLightBit) != 0;
@@ -340,6 +374,14 @@ class SumoBackend final : public TrafficSim {
       const bool sensed = read_radius_ <= config_.sense_radius || (front - ego_front_).norm() <= config_.sense_radius;
       (sensed ? world.actors : world.contact_actors).push_back(a);
     }
+  }
+
+  // SUMO's vType id of actor `uid` (SUMO id `id`), asked once per actor: types never change.
+  const std::string& TypeOf(int uid, const std::string& id, ActorKind kind) {
+    if (static_cast<int>(types_.size()) <= uid) types_.resize(uid + 1);
+    std::string& type = types_[uid];
+    if (type.empty()) type = kind == ActorKind::Pedestrian ? Api::Person::getTypeID(id) : Api::Vehicle::getTypeID(id);
+    return type;
   }
 
   // Where SUMO has the ego (its context subscription holds it too): lane id and front position.
@@ -468,7 +510,8 @@ class SumoBackend final : public TrafficSim {
   TrafficConfig config_;
   std::shared_ptr<const TownModel> town_;  // shared with every env on this net
   const RoadMap& map_;                     // town_->map
-  std::string additional_;
+  std::string additional_;                 // our signal programmes ("" none)
+  std::string ego_type_file_;              // the ego's vehicle type (ego_vehicle_type.hpp)
   std::vector<int> car_edges_, walk_edges_;
   std::mt19937_64 rng_;
   std::unordered_map<std::string, int> uid_;
@@ -482,10 +525,13 @@ class SumoBackend final : public TrafficSim {
   Vec2 ego_front_{0, 0};             // m, map frame: the ego's SUMO position, as last set
   std::string ego_lane_;             // SUMO's lane of the ego after the last step ("" none)
   double ego_lane_pos_ = 0;          // m, its front's position on that lane
+  std::vector<ArcInterval> zones_;   // route arc (front bumper) where SUMO drives the ego itself
+  double last_front_s_ = 0;          // m, the ego's front along the route at the last SetEgo
   typename Api::Connection conn_;    // this backend's simulation (and server, for libtraci)
   const Route* route_ = nullptr;
   std::vector<std::string> tls_state_;
   std::vector<std::pair<double, double>> sizes_;  // length, width per uid
+  std::vector<std::string> types_;                // SUMO vType id per uid ("" not asked yet)
 };
 
 }  // namespace sd

@@ -94,6 +94,31 @@ TEST(EpisodeMonitor, DefaultsMatchTheSpec) {
   EXPECT_STREQ(EpisodeEndName(EpisodeEnd::Completed), "completed");
 }
 
+// The collision event carries the other party's own simulator id and type; events without an
+// actor carry none.
+TEST(EpisodeMonitor, CollisionEventNamesTheActorsIdAndType) {
+  Episode ep(DefaultLeaderboardMonitors());
+  ep.Reset(50);
+  Actor car;
+  car.uid = 4;
+  car.id = "flow_north.12";
+  car.type = "bold_driver";
+  car.center = {53, 0};
+  ep.world.actors = {car};
+  const EventList ev = ep.Step(50, 0, 0, 0);
+  ASSERT_EQ(Count(ev, EventType::CollisionVehicle), 1);
+  EXPECT_EQ(ev.front().actor, 4);
+  EXPECT_EQ(ev.front().actor_id, "flow_north.12");
+  EXPECT_EQ(ev.front().actor_type, "bold_driver");
+  EXPECT_EQ(ep.monitor->all_events().front().actor_id, "flow_north.12");
+  ep.world.actors.clear();
+  for (int i = 0; i < 2000 && !ep.monitor->done(); ++i) ep.Step(50, 0, 0, 0);  // stands: timeout or blocked
+  ASSERT_TRUE(ep.monitor->done());
+  EXPECT_EQ(ep.monitor->all_events().back().actor, -1);
+  EXPECT_EQ(ep.monitor->all_events().back().actor_id, "");
+  EXPECT_EQ(ep.monitor->all_events().back().actor_type, "");
+}
+
 TEST(EpisodeMonitor, ALongContactAndARetouchAreOneCollision) {
   Episode ep(DefaultLeaderboardMonitors());
   ep.Reset(50);
