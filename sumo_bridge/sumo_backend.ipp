@@ -99,6 +99,7 @@ class SumoBackend final : public TrafficSim {
     spawned_ = 0;
     route_ = &route;
     zones_ = ShortLaneZones(map_, route, ego.length);
+    in_zone_ = false;
     ego_lane_.clear();  // not on the road until the first step
     const std::vector<std::string> args = SumoArgs(net_file_, config_, seed, OurAdditionalFiles());
     if (!conn_.running) {
@@ -157,10 +158,14 @@ class SumoBackend final : public TrafficSim {
     RefreshEgoLanes();
     const double front_s = route_s + 0.5 * ego.length, advance = front_s - last_front_s_;
     last_front_s_ = front_s;
-    if (!ego_lane_.empty() && InShortLaneZone(zones_, front_s)) {
+    // SUMO may lag ours by a tick or two: it keeps driving until its own ego is wholly on its lane.
+    const bool sumo_back_on_lane = ego_lane_pos_ >= ego.length + 1.0;
+    if (!ego_lane_.empty() && (InShortLaneZone(zones_, front_s) || (in_zone_ && !sumo_back_on_lane))) {
+      in_zone_ = true;
       DriveEgoThroughZone(advance);
       return;
     }
+    in_zone_ = false;
     // The route's edge under the ego's front is a hint (the route may pass a place twice); the
     // lane is SUMO's choice from x, y (laneIndex -1): a lane hint wins over x, y in SUMO 1.15
     // (eclipse-sumo/sumo#6870), so in a blended lane change SUMO would put the ego on the route's
@@ -527,6 +532,7 @@ class SumoBackend final : public TrafficSim {
   double ego_lane_pos_ = 0;          // m, its front's position on that lane
   std::vector<ArcInterval> zones_;   // route arc (front bumper) where SUMO drives the ego itself
   double last_front_s_ = 0;          // m, the ego's front along the route at the last SetEgo
+  bool in_zone_ = false;             // SUMO drove the ego at the last SetEgo
   typename Api::Connection conn_;    // this backend's simulation (and server, for libtraci)
   const Route* route_ = nullptr;
   std::vector<std::string> tls_state_;
