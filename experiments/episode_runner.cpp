@@ -81,6 +81,8 @@ nlohmann::json EpisodeToJson(const EpisodeResult& r) {
                         {"actor", e.actor},
                         {"ego_speed", e.ego_speed},
                         {"on_crossing", e.on_crossing}});
+      if (!e.actor_id.empty()) events.back()["actor_id"] = e.actor_id;  // the other party's own ids
+      if (!e.actor_type.empty()) events.back()["actor_type"] = e.actor_type;
     }
   nlohmann::json j = {{"route", r.route},
                       {"seed", r.seed},

@@ -1,6 +1,7 @@
 // The user's own SUMO scenario as the background (experiments/scenario_config.hpp): the keys
 // read into the traffic config, bad ones named, and `batch` on a scenario the test writes
-// (tests/test_networks.hpp) giving the same summary twice for the same seed.
+// (tests/test_networks.hpp) giving the same summary twice for the same seed, its vehicles'
+// own ids and types in the events.
 #include "experiments/scenario_config.hpp"
 
 #include <gtest/gtest.h>
@@ -95,6 +96,36 @@ TEST(ScenarioConfig, BatchOnAScenarioDrivesAndRepeatsWithTheSameSeed) {
   const nlohmann::json& e = a["episodes"][0];
   EXPECT_GT(e["route_completion"].get<double>(), 0.5) << e.dump();
   EXPECT_NEAR(e["sumo_seconds"].get<double>(), e["steps"].get<long>() * 0.1, 1e-6) << e.dump();
+}
+
+// Two scenario vehicles of type "bold" inserted where the ego starts (one per lane of ab, SUMO's
+// insertion checks off) and held there by a stop: the collision event names the scenario's own
+// vehicle and its vType, as SUMO has them.
+TEST(ScenarioConfig, CollisionEventNamesTheScenarioVehicleAndItsType) {
+  const fs::path d = TempDir("scenario_collision");
+  sd_test::WriteScenario(d);
+  std::string blockers = "<routes>\n";
+  for (const char* lane : {"0", "1"})
+    blockers += std::string("  <vehicle id=\"scn_blocker") + lane + "\" type=\"bold\" depart=\"100\" departLane=\"" +
+                lane +
+                "\" departPos=\"5\" departSpeed=\"0\" insertionChecks=\"none\">\n    <route edges=\"ab bc\"/>\n" +
+                "    <stop lane=\"ab_" + lane + "\" endPos=\"6\" duration=\"20\"/>\n  </vehicle>\n";
+  Write(d / "blockers.rou.xml", blockers + "</routes>\n");
+  Write(d / "routes.yaml", "routes:\n  - id: ego_l\n    split: test\n    edges: [ab, bc, cd]\n");
+  const fs::path cfg = Write(d / "c.yaml",
+                             "scenario:\n  sumocfg: scenario.sumocfg\n  routes_file: routes.yaml\n"
+                             "  routes: [ego_l]\ntraffic: {route_files: [blockers.rou.xml]}\nseeds: [3]\n");
+  const RunResult r = Sumodrive("batch --quiet --config " + cfg.string() + " --out " + (d / "out").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const nlohmann::json s = Comparable(d / "out" / "summary.json");
+  int named = 0;
+  for (const nlohmann::json& e : s["episodes"][0]["events"]) {
+    if (e["type"] != "collision_vehicle") continue;
+    EXPECT_EQ(e.value("actor_id", "").rfind("scn_blocker", 0), 0u) << e.dump();
+    EXPECT_EQ(e.value("actor_type", ""), "bold") << e.dump();
+    ++named;
+  }
+  EXPECT_GT(named, 0) << s["episodes"][0].dump();
 }
 
 }  // namespace
