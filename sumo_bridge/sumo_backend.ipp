@@ -156,11 +156,11 @@ class SumoBackend final : public TrafficSim {
     Api::Activate(conn_);
     const Vec2 front = ego.pose.position() + ego.pose.forward() * (0.5 * ego.length);
     ego_front_ = front;
-    RefreshEgoLanes();
-    const double front_s = route_s + 0.5 * ego.length, advance = front_s - last_front_s_;
-    last_front_s_ = front_s;
     // SUMO may lag ours by a tick or two: it keeps driving until its own ego is wholly on its lane.
     const bool sumo_back_on_lane = ego_lane_pos_ >= ego.length + 1.0;
+    if (!sumo_back_on_lane) RefreshEgoLanes();
+    const double front_s = route_s + 0.5 * ego.length, advance = front_s - last_front_s_;
+    last_front_s_ = front_s;
     if (!ego_lane_.empty() && (InShortLaneZone(zones_, front_s) || (in_zone_ && !sumo_back_on_lane))) {
       in_zone_ = true;
       DriveEgoThroughZone(advance);
@@ -202,9 +202,13 @@ class SumoBackend final : public TrafficSim {
   // short internal lanes) a lane it has left may still hold it. SUMO then warns `Request
   // backPos of vehicle 'ego' for invalid lane` and aborts in MSVehicle::getBackPositionOnLane
   // (bologna_acosta_peds, random_routes seed 5, --seeds 0, route 6 at t = 107 s, every time).
-  // So each tick, before moveToXY, the ego is put back where SUMO has it (moveTo: off its lane
-  // and on again at the same lane and position), which rebuilds that list from the ego's
-  // length; with it that episode drives to the end. The same abort on 87[1][1]_1 inside one
+  // So before moveToXY, while the ego's back may reach behind its lane (SUMO's lane position of
+  // its front under its length + 1 m), the ego is put back where SUMO has it (moveTo: off its
+  // lane and on again at the same lane and position), which rebuilds that list from the ego's
+  // length; with it that episode drives to the end. Only then: on the tick of a moveTo SUMO's
+  // followers do not see the ego as their leader, and refreshing every tick let cars behind a
+  // standing ego drive into it (12 of 20 autopilot collisions over the README's seven configs,
+  // against 1 without the refresh). The same abort on 87[1][1]_1 inside one
   // simulationStep (route 7, seed 1 of real_bologna.yaml) came from moveToXY re-inserting the
   // ego beyond that 0.24 m lane: around such lanes SUMO drives the ego itself
   // (short_lane_zones.hpp, DriveEgoThroughZone).
