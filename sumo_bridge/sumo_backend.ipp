@@ -205,10 +205,9 @@ class SumoBackend final : public TrafficSim {
   // So before moveToXY, while the ego's back may reach behind its lane (SUMO's lane position of
   // its front under its length + 1 m), the ego is put back where SUMO has it (moveTo: off its
   // lane and on again at the same lane and position), which rebuilds that list from the ego's
-  // length; with it that episode drives to the end. Only then: on the tick of a moveTo SUMO's
-  // followers do not see the ego as their leader, and refreshing every tick let cars behind a
-  // standing ego drive into it (12 of 20 autopilot collisions over the README's seven configs,
-  // against 1 without the refresh). The same abort on 87[1][1]_1 inside one
+  // length; with it that episode drives to the end. Only then: refreshed every tick, SUMO's
+  // cars behind a standing ego drove into it as if it were not there (12 of 20 autopilot
+  // collisions over the README's seven autopilot configs, against 1 without the refresh). The same abort on 87[1][1]_1 inside one
   // simulationStep (route 7, seed 1 of real_bologna.yaml) came from moveToXY re-inserting the
   // ego beyond that 0.24 m lane: around such lanes SUMO drives the ego itself
   // (short_lane_zones.hpp, DriveEgoThroughZone).
