@@ -275,6 +275,19 @@ void ReadTrainTowns(YamlReader& y, ExperimentConfig& c) {
     }
 }
 
+// ppo.expert_envs (after n_envs and imitation_coef): 0 <= K < n_envs, and only with imitation.
+void ReadExpertEnvs(YamlReader& y, PpoConfig& p) {
+  if (!y.Read("ppo.expert_envs", p.expert_envs)) return;
+  if (p.expert_envs < 0 || p.expert_envs >= p.n_envs)
+    throw ConfigError(
+        y.file(), "ppo.expert_envs",
+        "expected 0 <= expert_envs < n_envs = " + std::to_string(p.n_envs) + ", got " + std::to_string(p.expert_envs),
+        "leave at least one env to the policy, e.g. ppo.expert_envs: 2 of 6");
+  if (p.expert_envs > 0 && p.imitation_coef <= 0)
+    throw ConfigError(y.file(), "ppo.expert_envs", "expert-driven envs feed the imitation term only",
+                      "set ppo.imitation_coef > 0, or ppo.expert_envs: 0");
+}
+
 void ReadPpo(YamlReader& y, ExperimentConfig& c) {
   PpoConfig& p = c.ppo;
   ReadNumbers(y, "ppo",
@@ -291,7 +304,8 @@ void ReadPpo(YamlReader& y, ExperimentConfig& c) {
                {"init_concentration", &p.init_concentration, 0, 1000, "", true},
                {"worker_timeout", &p.worker_timeout, 0, 86400, "s", true},
                {"time_budget", &p.time_budget, 0, 1e8, "s (0 = none)"},
-               {"imitation_coef", &p.imitation_coef, 0, 100, "(0 = off, as ROACH)"}});
+               {"imitation_coef", &p.imitation_coef, 0, 100, "(0 = off, as ROACH)"},
+               {"expert_env_policy_prob", &p.expert_env_policy_prob, 0, 1, "(a probability)"}});
   // Step counts may be written as 1.2e6.
   auto read_steps = [&](const char* key, std::int64_t& v, double lo) {
     double d = static_cast<double>(v);
@@ -308,6 +322,7 @@ void ReadPpo(YamlReader& y, ExperimentConfig& c) {
   ReadInt(y, "ppo.exploration_horizon", p.exploration_horizon, 0, kMaxCount, "steps");
   y.Read("ppo.normalize_advantage", p.normalize_advantage);
   ReadInt(y, "ppo.n_envs", p.n_envs, 1, 256, "worker processes");
+  ReadExpertEnvs(y, p);
   ReadInt(y, "ppo.checkpoint_every", p.checkpoint_every, 1, kMaxCount, "updates");
   ReadInt(y, "ppo.eval_every", p.eval_every, 0, kMaxCount, "updates (0 = never)");
   ReadInt(y, "ppo.threads", p.threads, 1, 1024, "threads");

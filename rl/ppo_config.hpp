@@ -33,6 +33,14 @@ struct PpoConfig {
   // `imitation_decay_steps` env steps (0 = constant). Not in ROACH; 0 = off (the paper).
   double imitation_coef = 0.0;
   std::int64_t imitation_decay_steps = 0;
+  // Expert-driven envs (DAgger's beta): envs 0 .. expert_envs-1 execute the autopilot's label
+  // instead of the policy's sample (each step the policy's sample instead with probability
+  // `expert_env_policy_prob`), so the labels cover states the policy rarely reaches (waiting
+  // at a red light or a stop sign). Their transitions enter the imitation term only (the
+  // rollout's policy_mask): not PPO's policy, value, entropy or exploration losses, the KL or
+  // the advantage normalisation. Needs imitation_coef > 0; 0 = off.
+  int expert_envs = 0;
+  double expert_env_policy_prob = 0.0;
 
   // The run.
   int n_envs = 6;

@@ -13,6 +13,7 @@
 #include <optional>
 #include <random>
 #include <sstream>
+#include <string>
 
 #include "core/config_error.hpp"
 #include "rl/policy_checkpoint.hpp"
@@ -90,6 +91,26 @@ void TruncateCsv(const std::string& path, long last_update) {
     } catch (const std::exception&) {
     }
   }
+  in.close();
+  const std::string tmp = path + ".tmp";
+  std::ofstream(tmp) << out.str();
+  fs::rename(tmp, path);
+}
+
+// episodes.csv's columns; `driver`: who chose the executed actions (policy or autopilot).
+constexpr const char* kEpisodesHeader =
+    "update,env,route,seed,vehicles,pedestrians,start_offset,length,return,route_completion,end,driver";
+
+// A run's episodes.csv from before the `driver` column: the column added, every row
+// `policy` (no env was expert-driven then), so that resumed rows line up with the header.
+void AddDriverColumn(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  if (!std::getline(in, line) || line.ends_with(",driver")) return;
+  std::stringstream out;
+  out << kEpisodesHeader << "\n";
+  while (std::getline(in, line))
+    if (!line.empty()) out << line << ",policy\n";
   in.close();
   const std::string tmp = path + ".tmp";
   std::ofstream(tmp) << out.str();
@@ -194,6 +215,8 @@ class PpoRun {
   void ClearRolloutMarks();
   void CollectStep(int t);
   std::vector<std::array<float, 2>> SampleActions(int t);
+  void DriveExpertEnvs(std::vector<std::array<float, 2>>* actions);
+  const char* Driver(int env) const { return env < c_.expert_envs ? "autopilot" : "policy"; }
   void DropEpisode(int t, int i);
   bool BookStep(int t, int i, torch::Tensor rewards, std::vector<int>* truncated);
   void BootstrapTruncated(const std::vector<int>& truncated, torch::Tensor rewards);
@@ -313,6 +336,7 @@ void PpoRun::Resume() {
   TruncateCsv(csv_path_, n_.update);
   TruncateCsv(eval_path_, n_.update);
   TruncateCsv(episodes_path_, n_.update);
+  AddDriverColumn(episodes_path_);
   if (!s_.quiet)
     std::fprintf(stderr, "sumodrive train: resuming %s at update %ld (%lld env steps)\n", s_.out_dir.c_str(), n_.update,
                  static_cast<long long>(n_.env_steps));
@@ -522,11 +546,10 @@ void PpoRun::ResetEnvs(const std::vector<int>& ids) {
 void PpoRun::LogEpisode(int env, const EpisodeStat& e, const char* end) {
   const EpisodeSpec& sp = spec_now_[env];
   char row[256];
-  std::snprintf(row, sizeof(row), "%ld,%d,%d,%llu,%d,%d,%.1f,%ld,%.3f,%.4f,%s", n_.update + 1, env, sp.route,
+  std::snprintf(row, sizeof(row), "%ld,%d,%d,%llu,%d,%d,%.1f,%ld,%.3f,%.4f,%s,%s", n_.update + 1, env, sp.route,
                 static_cast<unsigned long long>(sp.seed), sp.vehicles, sp.pedestrians, sp.start_offset, e.length, e.ret,
-                e.route_completion, end);
-  AppendCsv(episodes_path_,
-            "update,env,route,seed,vehicles,pedestrians,start_offset,length,return,route_completion,end", row);
+                e.route_completion, end, Driver(env));
+  AppendCsv(episodes_path_, kEpisodesHeader, row);
 }
 
 void PpoRun::ClearRolloutMarks() {
@@ -536,6 +559,8 @@ void PpoRun::ClearRolloutMarks() {
   buf_->explore_alpha.fill_(1);
   buf_->explore_beta.fill_(1);
   buf_->expert_mask.fill_(0);
+  buf_->policy_mask.fill_(1);
+  if (c_.expert_envs > 0) buf_->policy_mask.slice(1, 0, c_.expert_envs).fill_(0);  // imitation only
 }
 
 // Rollout step t: act in every env, book the results, bootstrap time limits, reset the envs
@@ -543,7 +568,8 @@ void PpoRun::ClearRolloutMarks() {
 void PpoRun::CollectStep(int t) {
   StoreObservations(t, all_);
   const auto t0 = Clock::now();
-  const std::vector<std::array<float, 2>> actions = SampleActions(t);
+  std::vector<std::array<float, 2>> actions = SampleActions(t);
+  DriveExpertEnvs(&actions);
   const auto t1 = Clock::now();
   const std::vector<bool> died = venv_->Step(actions);
   collect_.policy_s += Seconds(t0, t1);
@@ -565,6 +591,20 @@ void PpoRun::CollectStep(int t) {
   collect_.policy_s += Seconds(t2, t3);
   collect_.env_s += Seconds(t3, Clock::now());
   for (int i : to_reset) ep_start_[i] = t + 1;
+}
+
+// The expert-driven envs (0 .. expert_envs-1) execute the autopilot's label for their current
+// state instead of the policy's sample (kept in the rollout, which masks them out of PPO's
+// terms), except with probability expert_env_policy_prob per step (a draw from the learner's
+// generator, only when that probability is positive).
+void PpoRun::DriveExpertEnvs(std::vector<std::array<float, 2>>* actions) {
+  for (int i = 0; i < c_.expert_envs; ++i) {
+    if (c_.expert_env_policy_prob > 0 &&
+        std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < c_.expert_env_policy_prob)
+      continue;
+    const float* e = venv_->slot(i).expert_action;
+    (*actions)[i] = {e[0], e[1]};
+  }
 }
 
 // Samples step t's actions for all envs, stores them with their log-probabilities, values and
@@ -607,7 +647,7 @@ bool PpoRun::BookStep(int t, int i, torch::Tensor rewards, std::vector<int>* tru
   if (sl.terminated) buf_->MarkExploration(i, t, ep_start_[i], end, c_.exploration_horizon);
   if (sl.truncated) truncated->push_back(i);
   LogEpisode(i, running_[i], EpisodeEndName(end));
-  window_.push_back(running_[i]);
+  if (i >= c_.expert_envs) window_.push_back(running_[i]);  // the policy's episodes only
   if (window_.size() > 100) window_.pop_front();
   ++n_.episodes;
   return true;
@@ -667,6 +707,13 @@ void PpoRun::CurrentObservations(const std::vector<int>& ids, torch::Tensor* bev
 
 int TrainPpo(const TrainerSetup& s) {
   if (s.num_routes <= 0) throw ConfigError("", "routes", "no training routes", "give the config routes to train on");
+  if (s.ppo.expert_envs < 0 || s.ppo.expert_envs >= s.ppo.n_envs)
+    throw ConfigError("", "ppo.expert_envs",
+                      "expected 0 <= expert_envs < n_envs, got " + std::to_string(s.ppo.expert_envs),
+                      "leave at least one env to the policy");
+  if (s.ppo.expert_envs > 0 && s.ppo.imitation_coef <= 0)
+    throw ConfigError("", "ppo.expert_envs", "expert-driven envs feed the imitation term only",
+                      "set ppo.imitation_coef > 0 or ppo.expert_envs: 0");
   at::set_num_threads(s.ppo.threads);
   fs::create_directories(s.out_dir);
   return PpoRun(s).Run();

@@ -7,15 +7,38 @@
 namespace sd {
 namespace {
 
+// The minibatch's PPO mask (1 = the sample enters PPO's terms): policy_mask, or all ones.
+torch::Tensor PolicyMask(const PpoMinibatch& mb) {
+  if (mb.policy_mask.defined() && mb.policy_mask.numel() > 0) return mb.policy_mask.to(mb.advantages.dtype());
+  return torch::ones_like(mb.advantages);
+}
+
+// Mean of the per-sample `x` over the samples of `mask`; `count` = their number (at least 1).
+torch::Tensor MaskedMean(const torch::Tensor& x, const torch::Tensor& mask, const torch::Tensor& count) {
+  return (x * mask).sum() / count;
+}
+
+// The advantages normalised with the mean and unbiased std of the masked samples (left as
+// they are with one masked sample or none, or when already normalised or not asked for).
+torch::Tensor NormalizedAdvantages(const PpoMinibatch& mb, const PpoConfig& c, const torch::Tensor& mask) {
+  if (!c.normalize_advantage || mb.advantages_normalized) return mb.advantages;
+  const double n = mask.sum().item<double>();
+  if (n <= 1) return mb.advantages;
+  const torch::Tensor mean = (mb.advantages * mask).sum() / n;
+  const torch::Tensor var = ((mb.advantages - mean) * mask).pow(2).sum() / (n - 1);
+  return (mb.advantages - mean) / (var.sqrt() + 1e-8);
+}
+
 // DD-PPO (rl/gradient_sync.hpp): the minibatch's advantages normalised with the mean and
-// unbiased std of every rank's minibatch together.
+// unbiased std of every rank's minibatch together (its PPO-masked samples).
 void NormalizeAdvantagesOverRanks(GradientSync& sync, PpoMinibatch* mb) {
   if (sync.ranks() <= 1) return;
-  const torch::Tensor a = mb->advantages.to(torch::kFloat64);
-  std::array<double, 3> m = {static_cast<double>(a.numel()), a.sum().item<double>(), (a * a).sum().item<double>()};
-  sync.AllReduceSum(std::span<double>(m));
-  const double mean = m[1] / m[0];
-  const double var = m[0] > 1 ? std::max(0.0, (m[2] - m[0] * mean * mean) / (m[0] - 1)) : 0.0;
+  const torch::Tensor m = PolicyMask(*mb).to(torch::kFloat64);
+  const torch::Tensor a = mb->advantages.to(torch::kFloat64) * m;
+  std::array<double, 3> v = {m.sum().item<double>(), a.sum().item<double>(), (a * a).sum().item<double>()};
+  sync.AllReduceSum(std::span<double>(v));
+  const double mean = v[0] > 0 ? v[1] / v[0] : 0.0;
+  const double var = v[0] > 1 ? std::max(0.0, (v[2] - v[0] * mean * mean) / (v[0] - 1)) : 0.0;
   mb->advantages = (mb->advantages - mean) / (std::sqrt(var) + 1e-8);
   mb->advantages_normalized = true;
 }
@@ -66,24 +89,24 @@ PpoMinibatch Gather(const RolloutBuffer& r, const torch::Tensor& idx) {
   mb.explore_mask = flat(r.explore_mask);
   mb.expert_actions = flat(r.expert_actions);
   mb.expert_mask = flat(r.expert_mask);
+  mb.policy_mask = flat(r.policy_mask);
   return mb;
 }
 
 PpoLossTerms PpoLoss(RoachPolicy& policy, const PpoMinibatch& mb, const PpoConfig& c, double imitation_coef) {
   const PolicyOutput out = policy->Forward(mb.bev, mb.measurements);
   const torch::Tensor log_prob = out.dist.LogProb(mb.actions).sum(1);
-  torch::Tensor adv = mb.advantages;
-  if (c.normalize_advantage && !mb.advantages_normalized && adv.numel() > 1)
-    adv = (adv - adv.mean()) / (adv.std() + 1e-8);
+  const torch::Tensor m = PolicyMask(mb), n = m.sum().clamp_min(1.0);
+  const torch::Tensor adv = NormalizedAdvantages(mb, c, m);
   const torch::Tensor ratio = torch::exp(log_prob - mb.log_probs);
   const torch::Tensor s1 = ratio * adv;
   const torch::Tensor s2 = torch::clamp(ratio, 1.0 - c.clip_range, 1.0 + c.clip_range) * adv;
   PpoLossTerms t;
-  t.policy = -torch::min(s1, s2).mean();
-  t.value = torch::mse_loss(out.value, mb.returns);
-  t.entropy = out.dist.Entropy().sum(1).mean();
+  t.policy = -MaskedMean(torch::min(s1, s2), m, n);
+  t.value = MaskedMean((out.value - mb.returns).pow(2), m, n);
+  t.entropy = MaskedMean(out.dist.Entropy().sum(1), m, n);
   const BetaDistribution suggested{mb.explore_alpha, mb.explore_beta};
-  t.exploration = (BetaKl(out.dist, suggested) * mb.explore_mask).sum(1).mean();
+  t.exploration = MaskedMean((BetaKl(out.dist, suggested) * mb.explore_mask).sum(1), m, n);
   t.total = t.policy + c.value_coef * t.value - c.entropy_coef * t.entropy + c.exploration_coef * t.exploration;
   if (mb.expert_mask.defined() && mb.expert_mask.numel() > 0) {
     const torch::Tensor labelled = mb.expert_mask.sum().clamp_min(1.0);
@@ -95,8 +118,9 @@ PpoLossTerms PpoLoss(RoachPolicy& policy, const PpoMinibatch& mb, const PpoConfi
   {
     torch::NoGradGuard no_grad;
     const BetaDistribution old{mb.old_alpha, mb.old_beta};
-    t.kl = BetaKl(old, BetaDistribution{out.dist.alpha.detach(), out.dist.beta.detach()}).sum(1).mean();
-    t.clip_fraction = ((ratio.detach() - 1).abs() > c.clip_range).to(torch::kFloat32).mean();
+    const BetaDistribution now{out.dist.alpha.detach(), out.dist.beta.detach()};
+    t.kl = MaskedMean(BetaKl(old, now).sum(1), m, n);
+    t.clip_fraction = MaskedMean(((ratio.detach() - 1).abs() > c.clip_range).to(torch::kFloat32), m, n);
   }
   return t;
 }
@@ -156,7 +180,7 @@ PpoUpdateStats PpoUpdate(RoachPolicy& policy, torch::optim::Adam& optimizer, Rol
   }
   {
     torch::NoGradGuard no_grad;
-    const torch::Tensor mask = rollout.valid.reshape({-1}) > 0;
+    const torch::Tensor mask = (rollout.valid * rollout.policy_mask).reshape({-1}) > 0;
     const torch::Tensor v = rollout.values.reshape({-1}).masked_select(mask);
     const torch::Tensor r = rollout.returns.reshape({-1}).masked_select(mask);
     const double var_r = r.var().item<double>();

@@ -24,12 +24,16 @@ struct PpoMinibatch {
   torch::Tensor bev, measurements, actions, log_probs, advantages, returns, old_alpha, old_beta;
   torch::Tensor explore_alpha, explore_beta, explore_mask;
   torch::Tensor expert_actions, expert_mask;
+  torch::Tensor policy_mask;           // 1: enters PPO's terms; 0: imitation only (undefined: all 1)
   bool advantages_normalized = false;  // already normalised over every rank's minibatch (DD-PPO)
 };
 
 // The minibatch of `rollout` at flat indices `idx` (into T x N).
 PpoMinibatch Gather(const RolloutBuffer& rollout, const torch::Tensor& idx);
 // `imitation_coef` weighs the imitation term (see PpoConfig; ImitationCoef gives the schedule).
+// The policy, value, entropy and exploration terms, the KL, the clip fraction and the
+// advantage normalisation are means over the samples of `mb.policy_mask`; the imitation term
+// over every labelled sample.
 PpoLossTerms PpoLoss(RoachPolicy& policy, const PpoMinibatch& mb, const PpoConfig& config, double imitation_coef = 0.0);
 
 struct PpoUpdateStats {

@@ -21,6 +21,7 @@ RolloutBuffer::RolloutBuffer(int t, int n, int c, int h, int w, int m, torch::De
   explore_mask = torch::zeros({t, n, 2}, f);
   expert_actions = torch::full({t, n, 2}, 0.5, f);
   expert_mask = torch::zeros({t, n}, f);
+  policy_mask = torch::ones({t, n}, f);
   advantages = torch::zeros({t, n}, f);
   returns = torch::zeros({t, n}, f);
 }

@@ -27,8 +27,11 @@ struct RolloutBuffer {
   torch::Tensor dones;                // (T, N) 1 where the episode ended after this step
   torch::Tensor valid;                // (T, N) 0 for transitions of a dropped episode (dead worker)
   torch::Tensor explore_alpha, explore_beta, explore_mask;  // (T, N, 2)
-  torch::Tensor expert_actions;       // (T, N, 2) the autopilot's action in [0, 1] (imitation loss)
-  torch::Tensor expert_mask;          // (T, N) 1 where expert_actions holds a label
+  torch::Tensor expert_actions;  // (T, N, 2) the autopilot's action in [0, 1] (imitation loss)
+  torch::Tensor expert_mask;     // (T, N) 1 where expert_actions holds a label
+  // (T, N) 1 where the transition enters PPO's losses, KL and advantage normalisation; 0 for
+  // the steps of an expert-driven env (PpoConfig::expert_envs), which feed imitation only.
+  torch::Tensor policy_mask;
   torch::Tensor advantages, returns;  // (T, N), after ComputeGae
 
   // GAE with `last_values` (N) = V(observation after the last step).

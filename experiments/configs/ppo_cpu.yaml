@@ -15,6 +15,10 @@
 #    action), weight 1, kept nearly constant over the hour (decay over 10 M steps). Pure PPO
 #    from scratch reached DS 0.23 in two hours here (README); the autopilot's labels on the
 #    policy's own states (DAgger-style) taught it to follow routes through turns within 100 k steps;
+#  - 2 of the 6 envs driven by the autopilot (expert_envs; DAgger's expert roll-ins, not in
+#    ROACH): their states (waiting at red lights and stop signs, going at green) feed the
+#    imitation term only; the policy alone almost never waits at a red light (the episode ends
+#    at the first red it runs), so those labels were rare (README "PPO expert (ROACH)");
 #  - target_kl 0.03 instead of 0.015: at 0.015 half the updates stopped after one epoch;
 #  - a time budget of 3600 s (one invocation) instead of 10 M steps; no evaluation between
 #    updates (it would take minutes of the hour): the last checkpoint is the result.
@@ -41,5 +45,6 @@ ppo:
   start_offset: [0, 150]  # start part-way along the route: more junctions per step
   imitation_coef: 1.0
   imitation_decay_steps: 10000000
+  expert_envs: 2  # envs 0 and 1 (town01, town02) drive by the autopilot's labels: imitation only
   target_kl: 0.03
   time_budget: 3600
