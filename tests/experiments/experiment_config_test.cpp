@@ -201,6 +201,11 @@ TEST(ExperimentConfig, EveryNumberIsBoundedWithItsUnit) {
       {"ppo: {seed: -1}", "ppo.seed", "[0,"},
       {"ppo: {vehicles: [0, 2000000]}", "ppo.vehicles", "<= 100000"},
       {"ppo: {eval: {limit: 0}}", "ppo.eval.limit", "routes"},
+      {"ppo: {imitation_coef: 1, expert_envs: -1}", "ppo.expert_envs", "0 <= expert_envs < n_envs = 6"},
+      {"ppo: {n_envs: 2, imitation_coef: 1, expert_envs: 2}", "ppo.expert_envs", "n_envs = 2, got 2"},
+      {"ppo: {n_envs: 2, expert_envs: 1}", "ppo.expert_envs", "ppo.imitation_coef > 0"},
+      {"ppo: {expert_env_policy_prob: 1.5}", "ppo.expert_env_policy_prob", "[0, 1]"},
+      {"ppo: {expert_env_policy_prob: -0.1}", "ppo.expert_env_policy_prob", "[0, 1]"},
   };
   for (const auto& [yaml, key, unit] : cases) {
     const auto [got_key, message] = Refusal("network: town01\n" + yaml + "\n");

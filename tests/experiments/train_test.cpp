@@ -136,6 +136,48 @@ TEST(Train, ImitationLabelsComeFromTheWorkersAutopilotAndDecay) {
   EXPECT_NE(Column(im, 1, "params_hash"), Column(plain, 1, "params_hash"));
 }
 
+// ppo.expert_envs: 1 of 2: env 0 executes the autopilot's labels. Its episodes are logged as
+// driver=autopilot and kept out of the window's means in train_log.csv, and "2 updates, stop,
+// resume for 1" still equals "3 updates".
+TEST(Train, ExpertEnvsDriveByTheAutopilotAndResumeExactly) {
+  const fs::path d = TempDir("train_expert_envs");
+  std::ifstream in(kTiny);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  const fs::path cfg = Write(d / "expert.yaml", text + "  imitation_coef: 1.0\n  expert_envs: 1\n");
+  const std::string train = "train --quiet --config " + cfg.string() + " --out ";
+  auto r = Sumodrive(train + (d / "a").string() + " --updates 3");
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = Sumodrive(train + (d / "b").string() + " --updates 2");
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = Sumodrive(train + (d / "b").string() + " --updates 3 --resume");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto ta = ReadCsv(d / "a" / "train_log.csv"), tb = ReadCsv(d / "b" / "train_log.csv");
+  ASSERT_EQ(ta.size(), 4u);
+  ASSERT_EQ(tb.size(), 4u);
+  for (std::size_t u = 1; u <= 3; ++u) EXPECT_EQ(Column(ta, u, "params_hash"), Column(tb, u, "params_hash")) << u;
+  const auto ep = ReadCsv(d / "a" / "episodes.csv");
+  EXPECT_EQ(ep, ReadCsv(d / "b" / "episodes.csv"));
+  ASSERT_GT(ep.size(), 1u);
+  ASSERT_EQ(ep[0].back(), "driver");
+  int autopilot = 0, policy = 0;
+  double policy_return = 0, all_return = 0;
+  for (std::size_t k = 1; k < ep.size(); ++k) {
+    const bool expert = Column(ep, k, "env") == "0";
+    EXPECT_EQ(Column(ep, k, "driver"), expert ? "autopilot" : "policy") << k;
+    const double ret = std::stod(Column(ep, k, "return"));
+    all_return += ret;
+    if (!expert) policy_return += ret;
+    ++(expert ? autopilot : policy);
+  }
+  ASSERT_GT(autopilot, 0);
+  ASSERT_GT(policy, 0);
+  // The window (under 100 episodes here) holds the policy's episodes only, and that matters:
+  // the autopilot's episodes have another mean return.
+  const double window = std::stod(Column(ta, 3, "episode_return"));
+  EXPECT_NEAR(window, policy_return / policy, 2e-3);
+  EXPECT_GT(std::abs(window - all_return / (autopilot + policy)), 1e-2);
+}
+
 TEST(Train, BatchEvaluatesAPpoCheckpointWithItsObservation) {
   const fs::path d = TempDir("train_batch");
   auto r = Sumodrive("train --quiet --config " + kTiny + " --out " + (d / "run").string() + " --updates 1");

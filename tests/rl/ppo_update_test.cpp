@@ -158,6 +158,54 @@ TEST(PpoUpdate, ImitationPullsTheModeTowardsTheLabelsOnlyWhereLabelled) {
   EXPECT_EQ(ParameterHash(*p1), ParameterHash(*p2));
 }
 
+// Expert-driven envs (policy_mask 0) feed the imitation term only: PPO's terms over a
+// minibatch with them equal those over the policy-driven samples alone, even when the expert
+// samples' advantages, returns, ratios and exploration marks are extreme; the imitation term
+// (and with it the total) changes.
+TEST(PpoUpdate, ExpertDrivenSamplesChangeTheImitationTermOnly) {
+  torch::manual_seed(0);
+  PolicyShape shape;
+  shape.height = shape.width = 32;
+  shape.init_concentration = 3.0;  // Beta(3, 3): labels near the edge are less likely (uniform: all equal)
+  RoachPolicy policy(shape);
+  const int T = 16, N = 4;
+  RolloutBuffer b = FixedBatch(policy, T, N);
+  torch::manual_seed(7);
+  b.log_probs += 0.3 * torch::randn(b.log_probs.sizes());  // ratios away from 1, some clipped
+  b.old_alpha *= 1.3;                                      // a non-zero KL
+  b.expert_actions = torch::rand(b.expert_actions.sizes()).clamp(0.05, 0.95);
+  b.expert_mask.fill_(1);
+  b.MarkExploration(0, T - 1, 0, EpisodeEnd::Collision, 8);
+  b.MarkExploration(3, T - 1, 0, EpisodeEnd::Deviation, 8);
+  for (int e : {0, 1}) {  // envs 0 and 1 expert-driven, with values that would dominate PPO's terms
+    b.policy_mask.select(1, e).fill_(0);
+    b.advantages.select(1, e).fill_(1000);
+    b.returns.select(1, e).fill_(-500);
+    b.log_probs.select(1, e).fill_(-20);
+    b.expert_actions.select(1, e).fill_(0.97);  // labels unlike the policy-driven envs'
+  }
+  const torch::Tensor all = torch::arange(T * N, torch::kLong);
+  const torch::Tensor policy_only = (torch::arange(T, torch::kLong) * N).unsqueeze(1) + torch::tensor({2L, 3L});
+  PpoConfig c;
+  const PpoLossTerms with = PpoLoss(policy, Gather(b, all), c, 1.0);
+  const PpoLossTerms without = PpoLoss(policy, Gather(b, policy_only.reshape({-1})), c, 1.0);
+  auto d = [](const torch::Tensor& x) { return x.item<double>(); };
+  EXPECT_GT(std::abs(d(without.policy)), 1e-3);  // the terms compared are not trivially zero
+  EXPECT_GT(d(without.exploration), 1e-3);
+  EXPECT_GT(d(without.kl), 1e-3);
+  EXPECT_GT(d(without.clip_fraction), 0.0);
+  for (auto term : {&PpoLossTerms::policy, &PpoLossTerms::value, &PpoLossTerms::entropy, &PpoLossTerms::exploration,
+                    &PpoLossTerms::kl, &PpoLossTerms::clip_fraction})
+    EXPECT_NEAR(d(with.*term), d(without.*term), 1e-5 * (1 + std::abs(d(without.*term))));
+  EXPECT_GT(std::abs(d(with.imitation) - d(without.imitation)), 1e-3);  // the expert samples' labels count
+  EXPECT_NEAR(d(with.total) - d(without.total), d(with.imitation) - d(without.imitation), 1e-4);
+  // Unmasked, the same samples do change PPO's terms.
+  b.policy_mask.fill_(1);
+  const PpoLossTerms unmasked = PpoLoss(policy, Gather(b, all), c, 1.0);
+  EXPECT_GT(std::abs(d(unmasked.value) - d(without.value)), 1.0);
+  EXPECT_EQ(d(unmasked.imitation), d(with.imitation));
+}
+
 TEST(PpoUpdate, ImitationWeightDecaysLinearlyToZero) {
   PpoConfig c;
   EXPECT_EQ(ImitationCoef(c, 0), 0.0);  // off by default (ROACH)
