@@ -14,6 +14,7 @@
 #include <optional>
 #include <random>
 #include <sstream>
+#include <string>
 
 #include "core/config_error.hpp"
 #include "rl/policy_checkpoint.hpp"
@@ -99,6 +100,26 @@ void TruncateCsv(const std::string& path, long last_update) {
     } catch (const std::exception&) {
     }
   }
+  in.close();
+  const std::string tmp = path + ".tmp";
+  std::ofstream(tmp) << out.str();
+  fs::rename(tmp, path);
+}
+
+// episodes.csv's columns; `driver`: who chose the executed actions (policy or autopilot).
+constexpr const char* kEpisodesHeader =
+    "update,env,route,seed,vehicles,pedestrians,start_offset,length,return,route_completion,end,driver";
+
+// A run's episodes.csv from before the `driver` column: the column added, every row
+// `policy` (no env was expert-driven then), so that resumed rows line up with the header.
+void AddDriverColumn(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  if (!std::getline(in, line) || line.ends_with(",driver")) return;
+  std::stringstream out;
+  out << kEpisodesHeader << "\n";
+  while (std::getline(in, line))
+    if (!line.empty()) out << line << ",policy\n";
   in.close();
   const std::string tmp = path + ".tmp";
   std::ofstream(tmp) << out.str();
@@ -207,6 +228,8 @@ class PpoRun {
   void CollectHalfStep(int t, int h);
   void EndStep(int t, const std::vector<int>& ids, const std::vector<bool>& died);
   std::vector<std::array<float, 2>> SampleActions(int t, const std::vector<int>& ids);
+  void DriveExpertEnvs(const std::vector<int>& ids, std::vector<std::array<float, 2>>* actions);
+  const char* Driver(int env) const { return env < c_.expert_envs ? "autopilot" : "policy"; }
   void DropEpisode(int t, int i);
   bool BookStep(int t, int i, torch::Tensor rewards, std::vector<int>* truncated);
   void BootstrapTruncated(const std::vector<int>& truncated, torch::Tensor rewards);
@@ -332,6 +355,7 @@ void PpoRun::Resume() {
   TruncateCsv(csv_path_, n_.update);
   TruncateCsv(eval_path_, n_.update);
   TruncateCsv(episodes_path_, n_.update);
+  AddDriverColumn(episodes_path_);
   if (!s_.quiet)
     std::fprintf(stderr, "sumodrive train: resuming %s at update %ld (%lld env steps)\n", s_.out_dir.c_str(), n_.update,
                  static_cast<long long>(n_.env_steps));
@@ -553,11 +577,10 @@ void PpoRun::ResetEnvs(const std::vector<int>& ids) {
 void PpoRun::LogEpisode(int env, const EpisodeStat& e, const char* end) {
   const EpisodeSpec& sp = spec_now_[env];
   char row[256];
-  std::snprintf(row, sizeof(row), "%ld,%d,%d,%llu,%d,%d,%.1f,%ld,%.3f,%.4f,%s", n_.update + 1, env, sp.route,
+  std::snprintf(row, sizeof(row), "%ld,%d,%d,%llu,%d,%d,%.1f,%ld,%.3f,%.4f,%s,%s", n_.update + 1, env, sp.route,
                 static_cast<unsigned long long>(sp.seed), sp.vehicles, sp.pedestrians, sp.start_offset, e.length, e.ret,
-                e.route_completion, end);
-  AppendCsv(episodes_path_,
-            "update,env,route,seed,vehicles,pedestrians,start_offset,length,return,route_completion,end", row);
+                e.route_completion, end, Driver(env));
+  AppendCsv(episodes_path_, kEpisodesHeader, row);
 }
 
 void PpoRun::ClearRolloutMarks() {
@@ -567,6 +590,8 @@ void PpoRun::ClearRolloutMarks() {
   buf_->explore_alpha.fill_(1);
   buf_->explore_beta.fill_(1);
   buf_->expert_mask.fill_(0);
+  buf_->policy_mask.fill_(1);
+  if (c_.expert_envs > 0) buf_->policy_mask.slice(1, 0, c_.expert_envs).fill_(0);  // imitation only
 }
 
 // Rollout step t: act in every env, book the results, bootstrap time limits, reset the envs
@@ -574,7 +599,8 @@ void PpoRun::ClearRolloutMarks() {
 void PpoRun::CollectStep(int t) {
   StoreObservations(t, all_);
   const auto t0 = Clock::now();
-  const std::vector<std::array<float, 2>> actions = SampleActions(t, all_);
+  std::vector<std::array<float, 2>> actions = SampleActions(t, all_);
+  DriveExpertEnvs(all_, &actions);
   const auto t1 = Clock::now();
   const std::vector<bool> died = venv_->Step(actions);
   collect_.policy_s += Seconds(t0, t1);
@@ -596,7 +622,9 @@ void PpoRun::CollectHalfStep(int t, int h) {
   if (t == n_steps_) return;
   StoreObservations(t, ids);
   const auto t0 = Clock::now();
-  venv_->BeginStep(ids, SampleActions(t, ids));
+  std::vector<std::array<float, 2>> actions = SampleActions(t, ids);
+  DriveExpertEnvs(ids, &actions);
+  venv_->BeginStep(ids, actions);
   collect_.policy_s += Seconds(t0, Clock::now());
 }
 
@@ -621,6 +649,23 @@ void PpoRun::EndStep(int t, const std::vector<int>& ids, const std::vector<bool>
   collect_.policy_s += Seconds(t2, t3);
   collect_.env_s += Seconds(t3, Clock::now());
   for (int i : to_reset) ep_start_[i] = t + 1;
+}
+
+// The expert-driven envs (0 .. expert_envs-1) among the listed ones execute the autopilot's
+// label for their current state instead of the policy's sample (kept in the rollout, which
+// masks them out of PPO's terms), except with probability expert_env_policy_prob per step (a
+// draw from the learner's generator, only when that probability is positive). actions[k] is
+// env ids[k]'s.
+void PpoRun::DriveExpertEnvs(const std::vector<int>& ids, std::vector<std::array<float, 2>>* actions) {
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    const int i = ids[k];
+    if (i >= c_.expert_envs) continue;
+    if (c_.expert_env_policy_prob > 0 &&
+        std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < c_.expert_env_policy_prob)
+      continue;
+    const float* e = venv_->slot(i).expert_action;
+    (*actions)[k] = {e[0], e[1]};
+  }
 }
 
 // Samples step t's actions for the listed envs (a contiguous run), stores them with their
@@ -664,7 +709,7 @@ bool PpoRun::BookStep(int t, int i, torch::Tensor rewards, std::vector<int>* tru
   if (sl.terminated) buf_->MarkExploration(i, t, ep_start_[i], end, c_.exploration_horizon);
   if (sl.truncated) truncated->push_back(i);
   LogEpisode(i, running_[i], EpisodeEndName(end));
-  window_.push_back(running_[i]);
+  if (i >= c_.expert_envs) window_.push_back(running_[i]);  // the policy's episodes only
   if (window_.size() > 100) window_.pop_front();
   ++n_.episodes;
   return true;
@@ -724,6 +769,13 @@ void PpoRun::CurrentObservations(const std::vector<int>& ids, torch::Tensor* bev
 
 int TrainPpo(const TrainerSetup& s) {
   if (s.num_routes <= 0) throw ConfigError("", "routes", "no training routes", "give the config routes to train on");
+  if (s.ppo.expert_envs < 0 || s.ppo.expert_envs >= s.ppo.n_envs)
+    throw ConfigError("", "ppo.expert_envs",
+                      "expected 0 <= expert_envs < n_envs, got " + std::to_string(s.ppo.expert_envs),
+                      "leave at least one env to the policy");
+  if (s.ppo.expert_envs > 0 && s.ppo.imitation_coef <= 0)
+    throw ConfigError("", "ppo.expert_envs", "expert-driven envs feed the imitation term only",
+                      "set ppo.imitation_coef > 0 or ppo.expert_envs: 0");
   at::set_num_threads(s.ppo.threads);
   fs::create_directories(s.out_dir);
   return PpoRun(s).Run();
