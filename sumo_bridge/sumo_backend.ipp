@@ -158,7 +158,7 @@ class SumoBackend final : public TrafficSim {
     ego_front_ = front;
     // SUMO may lag ours by a tick or two: it keeps driving until its own ego is wholly on its lane.
     const bool sumo_back_on_lane = ego_lane_pos_ >= ego.length + 1.0;
-    if (!sumo_back_on_lane) RefreshEgoLanes();
+    if (!sumo_back_on_lane && ego.vx > kRefreshMinSpeed) RefreshEgoLanes();
     const double front_s = route_s + 0.5 * ego.length, advance = front_s - last_front_s_;
     last_front_s_ = front_s;
     if (!ego_lane_.empty() && (InShortLaneZone(zones_, front_s) || (in_zone_ && !sumo_back_on_lane))) {
@@ -205,12 +205,16 @@ class SumoBackend final : public TrafficSim {
   // So before moveToXY, while the ego's back may reach behind its lane (SUMO's lane position of
   // its front under its length + 1 m), the ego is put back where SUMO has it (moveTo: off its
   // lane and on again at the same lane and position), which rebuilds that list from the ego's
-  // length; with it that episode drives to the end. Only then: refreshed every tick, SUMO's
-  // cars behind a standing ego drove into it as if it were not there (12 of 20 autopilot
-  // collisions over the README's seven autopilot configs, against 1 without the refresh). The same abort on 87[1][1]_1 inside one
-  // simulationStep (route 7, seed 1 of real_bologna.yaml) came from moveToXY re-inserting the
-  // ego beyond that 0.24 m lane: around such lanes SUMO drives the ego itself
-  // (short_lane_zones.hpp, DriveEgoThroughZone).
+  // length; with it that episode drives to the end. Only then, and only while the ego moves
+  // faster than kRefreshMinSpeed (standing or creeping it leaves no lane behind): refreshed
+  // every tick, SUMO's cars behind a standing or creeping ego drove into it as if it were not
+  // there (12 of 20 autopilot collisions over the README's seven autopilot configs, against 1
+  // without the refresh; refreshed only while its back may reach behind its lane, demo
+  // town01_test_03 seed 0 kept its collision at 0.39 m/s on a crossing).
+  // The same abort on 87[1][1]_1 inside one simulationStep (route 7, seed 1 of
+  // real_bologna.yaml) came from moveToXY re-inserting the ego beyond that 0.24 m lane: around
+  // such lanes SUMO drives the ego itself (short_lane_zones.hpp, DriveEgoThroughZone).
+  static constexpr double kRefreshMinSpeed = 1.0;  // m/s
   void RefreshEgoLanes() {
     if (ego_lane_.empty()) return;
     try {

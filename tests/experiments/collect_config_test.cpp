@@ -37,6 +37,27 @@ TEST(CollectConfig, ShippedConfigReadsAsDocumented) {
   EXPECT_FALSE(c.config_text.empty());
 }
 
+// The online-perception config: the policies' 96 px geometry, the demo's fixed traffic, no
+// perturbation, every frame evaluated; with a policy driving, its checkpoint's geometry.
+TEST(CollectConfig, OnlineConfigDrivesUnperturbedAtThePolicysGeometry) {
+  std::int64_t frames = 0;
+  const std::string file = std::string(SD_SOURCE_DIR) + "/experiments/configs/collect_online.yaml";
+  const CollectConfig c = LoadCollectConfig(file, &frames);
+  EXPECT_EQ(frames, 3000);
+  ASSERT_EQ(c.towns.size(), 3u);
+  EXPECT_EQ(c.towns[0].env.bev.width, 96);
+  EXPECT_FALSE(c.perturbation.enabled);
+  EXPECT_EQ(c.validation_every, 0);
+  EXPECT_EQ(c.vehicles[0], 60);
+  EXPECT_EQ(c.vehicles[1], 60);
+  EXPECT_EQ(c.driver, nullptr);
+  const CollectConfig p =
+      LoadCollectConfig(file, &frames, "ppo:" + std::string(SD_SOURCE_DIR) + "/experiments/models/agent_ppo.pt");
+  EXPECT_NE(p.driver, nullptr);
+  EXPECT_NE(p.config_text, c.config_text) << "the driver is part of the resume check";
+  EXPECT_DOUBLE_EQ(p.towns[0].env.bev.pixels_per_meter, 2.5);
+}
+
 TEST(CollectConfig, BadKeysNameTheKey) {
   const auto dir = sd_test::TempDir("collect_config");
   auto key_of = [&](const std::string& text) {

@@ -269,7 +269,8 @@ TEST(ExperimentConfig, RunNameCannotLeaveTheRunsFolder) {
 namespace sd {
 namespace {
 
-// The ranges admit every shipped study (collect.yaml has a section of its own, read by collect).
+// The ranges admit every shipped study (collect*.yaml have a section of their own, read by
+// collect: tests/experiments/collect_config_test.cpp).
 TEST(ExperimentConfig, ShippedConfigsAreInRange) {
   int read = 0;
   for (const auto& f : fs::directory_iterator(fs::path(SD_SOURCE_DIR) / "experiments/configs")) {
@@ -277,7 +278,7 @@ TEST(ExperimentConfig, ShippedConfigsAreInRange) {
     if (f.path().extension() != ".yaml" || name.rfind("perception_", 0) == 0) continue;
     YamlReader y(f.path().string());
     EXPECT_NO_THROW(ReadExperimentConfig(y)) << name;
-    if (name != "collect.yaml") {
+    if (name.rfind("collect", 0) != 0) {
       EXPECT_NO_THROW(y.RejectUnused()) << name;
     }
     ++read;
