@@ -19,27 +19,34 @@ inline std::string ReadText(const std::filesystem::path& file) {
 
 inline void WriteText(const std::filesystem::path& file, const std::string& text) { std::ofstream(file) << text; }
 
-// An L of three two-way streets (150 m each, a-b-c-d; a-b has 2 lanes per direction, the
-// others 1), a traffic light at c, no turnarounds: `dir`/`name`.net.xml.
-inline std::filesystem::path WriteLNet(const std::filesystem::path& dir, const std::string& name) {
-  WriteText(dir / (name + ".nod.xml"),
-            "<nodes>\n  <node id=\"a\" x=\"0\" y=\"0\"/>\n  <node id=\"b\" x=\"150\" y=\"0\"/>\n"
-            "  <node id=\"c\" x=\"300\" y=\"0\" type=\"traffic_light\"/>\n  <node id=\"d\" x=\"300\" y=\"150\"/>\n"
-            "  <node id=\"e\" x=\"450\" y=\"0\"/>\n</nodes>\n");
-  WriteText(
-      dir / (name + ".edg.xml"),
-      "<edges>\n  <edge id=\"ab\" from=\"a\" to=\"b\" numLanes=\"2\" speed=\"13.9\"/>\n"
-      "  <edge id=\"ba\" from=\"b\" to=\"a\" numLanes=\"2\" speed=\"13.9\"/>\n"
-      "  <edge id=\"bc\" from=\"b\" to=\"c\" speed=\"13.9\"/>\n  <edge id=\"cb\" from=\"c\" to=\"b\" speed=\"13.9\"/>\n"
-      "  <edge id=\"cd\" from=\"c\" to=\"d\" speed=\"13.9\"/>\n  <edge id=\"dc\" from=\"d\" to=\"c\" speed=\"13.9\"/>\n"
-      "  <edge id=\"ce\" from=\"c\" to=\"e\" speed=\"13.9\"/>\n  <edge id=\"ec\" from=\"e\" to=\"c\" speed=\"13.9\"/>\n"
-      "</edges>\n");
+// `dir`/`name`.net.xml from the given nodes and edges files' text (netconvert, no turnarounds);
+// throws when netconvert fails.
+inline std::filesystem::path Netconvert(const std::filesystem::path& dir, const std::string& name,
+                                        const std::string& nodes, const std::string& edges) {
+  WriteText(dir / (name + ".nod.xml"), nodes);
+  WriteText(dir / (name + ".edg.xml"), edges);
   const std::filesystem::path net = dir / (name + ".net.xml");
   const std::string cmd = "netconvert --no-turnarounds true --no-warnings true --xml-validation never -n " +
                           (dir / (name + ".nod.xml")).string() + " -e " + (dir / (name + ".edg.xml")).string() +
                           " -o " + net.string() + " >/dev/null 2>&1";
   if (std::system(cmd.c_str()) != 0) throw std::runtime_error("netconvert failed: " + cmd);
   return net;
+}
+
+// An L of three two-way streets (150 m each, a-b-c-d; a-b has 2 lanes per direction, the
+// others 1), a traffic light at c, no turnarounds: `dir`/`name`.net.xml.
+inline std::filesystem::path WriteLNet(const std::filesystem::path& dir, const std::string& name) {
+  return Netconvert(
+      dir, name,
+      "<nodes>\n  <node id=\"a\" x=\"0\" y=\"0\"/>\n  <node id=\"b\" x=\"150\" y=\"0\"/>\n"
+      "  <node id=\"c\" x=\"300\" y=\"0\" type=\"traffic_light\"/>\n  <node id=\"d\" x=\"300\" y=\"150\"/>\n"
+      "  <node id=\"e\" x=\"450\" y=\"0\"/>\n</nodes>\n",
+      "<edges>\n  <edge id=\"ab\" from=\"a\" to=\"b\" numLanes=\"2\" speed=\"13.9\"/>\n"
+      "  <edge id=\"ba\" from=\"b\" to=\"a\" numLanes=\"2\" speed=\"13.9\"/>\n"
+      "  <edge id=\"bc\" from=\"b\" to=\"c\" speed=\"13.9\"/>\n  <edge id=\"cb\" from=\"c\" to=\"b\" speed=\"13.9\"/>\n"
+      "  <edge id=\"cd\" from=\"c\" to=\"d\" speed=\"13.9\"/>\n  <edge id=\"dc\" from=\"d\" to=\"c\" speed=\"13.9\"/>\n"
+      "  <edge id=\"ce\" from=\"c\" to=\"e\" speed=\"13.9\"/>\n  <edge id=\"ec\" from=\"e\" to=\"c\" speed=\"13.9\"/>\n"
+      "</edges>\n");
 }
 
 // Replaces the first `from` in `file` by `to` (throws when absent, so an edit never silently misses).

@@ -21,18 +21,13 @@ namespace {
 // A one-way street A (100 m) - T (0.3 m) - B (100 m).
 std::string ShortEdgeNet() {
   const std::filesystem::path dir = sd_test::TestTempDir("short_lane_zones");
-  sd_test::WriteText(dir / "s.nod.xml",
-                     "<nodes>\n  <node id=\"n0\" x=\"0\" y=\"0\"/>\n  <node id=\"n1\" x=\"100\" y=\"0\"/>\n"
-                     "  <node id=\"n2\" x=\"100.3\" y=\"0\"/>\n  <node id=\"n3\" x=\"200\" y=\"0\"/>\n</nodes>\n");
-  sd_test::WriteText(dir / "s.edg.xml",
-                     "<edges>\n  <edge id=\"A\" from=\"n0\" to=\"n1\"/>\n  <edge id=\"T\" from=\"n1\" to=\"n2\"/>\n"
-                     "  <edge id=\"B\" from=\"n2\" to=\"n3\"/>\n</edges>\n");
-  const std::filesystem::path net = dir / "s.net.xml";
-  const std::string cmd = "netconvert --no-turnarounds true --no-warnings true --xml-validation never -n " +
-                          (dir / "s.nod.xml").string() + " -e " + (dir / "s.edg.xml").string() + " -o " + net.string() +
-                          " >/dev/null 2>&1";
-  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  return net.string();
+  return sd_test::Netconvert(
+             dir, "s",
+             "<nodes>\n  <node id=\"n0\" x=\"0\" y=\"0\"/>\n  <node id=\"n1\" x=\"100\" y=\"0\"/>\n"
+             "  <node id=\"n2\" x=\"100.3\" y=\"0\"/>\n  <node id=\"n3\" x=\"200\" y=\"0\"/>\n</nodes>\n",
+             "<edges>\n  <edge id=\"A\" from=\"n0\" to=\"n1\"/>\n  <edge id=\"T\" from=\"n1\" to=\"n2\"/>\n"
+             "  <edge id=\"B\" from=\"n2\" to=\"n3\"/>\n</edges>\n")
+      .string();
 }
 
 TEST(ShortLaneZones, OpenBeforeAShortEdgeAndCloseOnceTheBackHasLeftIt) {

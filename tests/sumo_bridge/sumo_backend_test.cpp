@@ -346,21 +346,16 @@ namespace {
 std::filesystem::path TinyEdgeNet() {
   const std::filesystem::path dir = sd_test::TestTempRootPath() / "tiny_edges";
   std::filesystem::create_directories(dir);
-  sd_test::WriteText(dir / "t.nod.xml",
-                     "<nodes>\n  <node id=\"n0\" x=\"-300\" y=\"0\"/>\n  <node id=\"n1\" x=\"-100\" y=\"0\"/>\n"
-                     "  <node id=\"n2\" x=\"0\" y=\"0\"/>\n  <node id=\"n3\" x=\"0.3\" y=\"0\"/>\n"
-                     "  <node id=\"n4\" x=\"0.6\" y=\"0\"/>\n  <node id=\"n5\" x=\"200\" y=\"0\"/>\n</nodes>\n");
-  sd_test::WriteText(dir / "t.edg.xml",
-                     "<edges>\n  <edge id=\"Z\" from=\"n0\" to=\"n1\" speed=\"13.89\"/>\n"
-                     "  <edge id=\"A\" from=\"n1\" to=\"n2\" speed=\"13.89\"/>\n"
-                     "  <edge id=\"T1\" from=\"n2\" to=\"n3\" speed=\"13.89\"/>\n"
-                     "  <edge id=\"T2\" from=\"n3\" to=\"n4\" speed=\"13.89\"/>\n"
-                     "  <edge id=\"B\" from=\"n4\" to=\"n5\" speed=\"13.89\"/>\n</edges>\n");
-  const std::filesystem::path net = dir / "tiny.net.xml";
-  const std::string cmd = "netconvert --no-turnarounds true --no-warnings true --xml-validation never -n " +
-                          (dir / "t.nod.xml").string() + " -e " + (dir / "t.edg.xml").string() + " -o " + net.string() +
-                          " >/dev/null 2>&1";
-  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const std::filesystem::path net =
+      sd_test::Netconvert(dir, "tiny",
+                          "<nodes>\n  <node id=\"n0\" x=\"-300\" y=\"0\"/>\n  <node id=\"n1\" x=\"-100\" y=\"0\"/>\n"
+                          "  <node id=\"n2\" x=\"0\" y=\"0\"/>\n  <node id=\"n3\" x=\"0.3\" y=\"0\"/>\n"
+                          "  <node id=\"n4\" x=\"0.6\" y=\"0\"/>\n  <node id=\"n5\" x=\"200\" y=\"0\"/>\n</nodes>\n",
+                          "<edges>\n  <edge id=\"Z\" from=\"n0\" to=\"n1\" speed=\"13.89\"/>\n"
+                          "  <edge id=\"A\" from=\"n1\" to=\"n2\" speed=\"13.89\"/>\n"
+                          "  <edge id=\"T1\" from=\"n2\" to=\"n3\" speed=\"13.89\"/>\n"
+                          "  <edge id=\"T2\" from=\"n3\" to=\"n4\" speed=\"13.89\"/>\n"
+                          "  <edge id=\"B\" from=\"n4\" to=\"n5\" speed=\"13.89\"/>\n</edges>\n");
   return net;
 }
 
