@@ -12,6 +12,7 @@
 #include "sumo_bridge/net_reader.hpp"
 #include "sumo_bridge/sumo_sim.hpp"
 #include "tests/shared_data.hpp"
+#include "tests/sumo_bridge/scripted_ego.hpp"
 #include "tests/temp_dir.hpp"
 #include "tests/test_networks.hpp"
 
@@ -71,32 +72,13 @@ TEST(ShortLaneZones, EgoCrossesBolognasQuarterMetreEdgeWithFollowers) {
   c.route_files = {(dir / "follow.rou.xml").string()};
   auto sim = MakeTrafficSim(net, c);
   const Route route = BuildRoute(sim->map(), edges, "bologna_short");
-  Polyline line;
-  for (const RouteWaypoint& w : route.waypoints) line.push_back(w.position);
-  EgoState ego;
-  double s = 5;  // m, the ego's centre along the route
-  auto place = [&] {
-    ego.pose = PoseAtArcLength(line, s);
-    ego.vx = 8.0;
-  };
-  place();
-  sim->Reset(0, route, ego);
-  const std::vector<ArcInterval> zones = ShortLaneZones(sim->map(), route, ego.length);
-  WorldState world;
+  const std::vector<ArcInterval> zones = ShortLaneZones(sim->map(), route, EgoState{}.length);
   int in_zone = 0;
-  for (int t = 0; t < 400 && s + 0.5 * ego.length + 5 < route.length; ++t) {
-    s += 0.8;
-    place();
-    sim->SetEgo(ego, s);
-    sim->Step();
-    sim->Read(world);
-    const std::string lane = libsumo::Vehicle::getLaneID("ego");
-    ASSERT_FALSE(lane.empty()) << "tick " << t << ": SUMO has the ego on no lane";
+  sd_test::DriveScriptedEgo(*sim, route, 0, 5, 8.0, 400, 5, [&](const sd_test::ScriptedEgoTick& k) {
     const libsumo::TraCIPosition p = libsumo::Vehicle::getPosition("ego");
-    const Vec2 front = ego.pose.position() + ego.pose.forward() * (0.5 * ego.length);
-    EXPECT_LT(std::hypot(p.x - front.x(), p.y - front.y()), 1.5) << "tick " << t << " on " << lane;
-    in_zone += InShortLaneZone(zones, s + 0.5 * ego.length);
-  }
+    EXPECT_LT(std::hypot(p.x - k.front.x(), p.y - k.front.y()), 1.5) << "tick " << k.t << " on " << k.lane;
+    in_zone += InShortLaneZone(zones, k.s + 0.5 * k.ego->length);
+  });
   EXPECT_GT(in_zone, 5) << "the ego never drove through the zone of 87[1][1]";
 }
 

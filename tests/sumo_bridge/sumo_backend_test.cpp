@@ -10,6 +10,7 @@
 #include "core/config_error.hpp"
 #include "core/route_builder.hpp"
 #include "sumo_bridge/sumo_sim.hpp"
+#include "tests/sumo_bridge/scripted_ego.hpp"
 #include "tests/temp_dir.hpp"
 #include "tests/test_networks.hpp"
 
@@ -368,36 +369,18 @@ TEST(SumoBackend, EgoStaysOnItsRouteLanesOverEdgesShorterThanItself) {
   c.pedestrians = 0;
   auto sim = MakeTrafficSim(TinyEdgeNet().string(), c);
   const Route route = BuildRoute(sim->map(), {"A", "T1", "T2", "B"}, "tiny");
-  Polyline line;
-  for (const RouteWaypoint& w : route.waypoints) line.push_back(w.position);
-  EgoState ego;
-  double s = 60;  // m along the route: the ego's centre
-  auto place = [&] {
-    ego.pose = PoseAtArcLength(line, s);
-    ego.vx = 2.0;
-  };
-  place();
-  sim->Reset(1, route, ego);
-  WorldState world;
   int followers = 0;
-  for (int t = 0; t < 400; ++t) {  // 40 s at 2 m/s: s from 60 m on A over T1, T2 to 12 m on B
-    s += 0.2;
-    place();
-    sim->SetEgo(ego, s);
-    sim->Step();
-    sim->Read(world);
-    const std::string lane = libsumo::Vehicle::getLaneID("ego");
-    ASSERT_FALSE(lane.empty()) << "tick " << t << ": SUMO has the ego on no lane";
-    const std::string edge = libsumo::Lane::getEdgeID(lane);
+  // 40 s at 2 m/s: the ego's centre from 60 m on A over T1, T2 to 12 m on B.
+  sd_test::DriveScriptedEgo(*sim, route, 1, 60, 2.0, 400, 0, [&](const sd_test::ScriptedEgoTick& k) {
+    const std::string edge = libsumo::Lane::getEdgeID(k.lane);
     EXPECT_TRUE(edge[0] == ':' || std::find(route.edges.begin(), route.edges.end(), edge) != route.edges.end())
-        << "tick " << t << ": ego on " << lane;
+        << "tick " << k.t << ": ego on " << k.lane;
     const libsumo::TraCIPosition p = libsumo::Vehicle::getPosition("ego");
-    const Vec2 front = ego.pose.position() + ego.pose.forward() * (0.5 * ego.length);
-    EXPECT_LT(std::hypot(p.x - front.x(), p.y - front.y()), 0.5) << "tick " << t;
+    EXPECT_LT(std::hypot(p.x - k.front.x(), p.y - k.front.y()), 0.5) << "tick " << k.t;
     for (const std::string& id : libsumo::Simulation::getStartingTeleportIDList()) EXPECT_NE(id, "ego");
-    for (const Actor& a : world.actors)
-      followers += a.kind == ActorKind::Vehicle && ToFrame(ego.pose, a.center).x() < 0;
-  }
+    for (const Actor& a : k.world->actors)
+      followers += a.kind == ActorKind::Vehicle && ToFrame(k.ego->pose, a.center).x() < 0;
+  });
   EXPECT_GT(followers, 0) << "no car ever followed the ego";
 }
 
