@@ -48,6 +48,13 @@ Vec2 PredictCentre(const RoadMap& map, const Actor& a, double d) {
   return front - dir * (0.5 * a.length);
 }
 
+// Vehicle `a`'s box after driving `d` metres (PredictCentre), headed along its next half metre.
+OrientedBox PredictBox(const RoadMap& map, const Actor& a, double d) {
+  const Vec2 c = PredictCentre(map, a, d), dir = PredictCentre(map, a, d + 0.5) - c;
+  const double yaw = dir.norm() > 1e-6 ? std::atan2(dir.y(), dir.x()) : a.yaw;
+  return {c, yaw, 0.5 * a.length, 0.5 * a.width};
+}
+
 // Where (m from its first point) a crossing's centreline meets the route at route s `s`.
 double PathAt(const Route& route, const Polyline& crossing, double s) {
   const auto& wps = route.waypoints;
@@ -73,6 +80,11 @@ bool WalksInto(Vec2 at, Vec2 vel, double centre, double reach, double half, doub
   slab(at.x(), vel.x(), centre - reach, centre + reach);
   slab(at.y(), vel.y(), -half, half);
   return lo < hi;
+}
+
+// m vehicle `a` drives in `dt` s, accelerating at `accel` m/s^2, at most 14 m/s on average.
+double Travel(const Actor& a, double accel, double dt) {
+  return std::min(a.speed * dt + 0.5 * accel * dt * dt, 14.0 * dt);
 }
 
 // Time (s) to drive d metres from speed v, accelerating at a (m/s^2).
@@ -211,6 +223,12 @@ struct Autopilot::Tick {
       if (stop.s >= before && stop.s <= wps[k].s) return stop.s;
     return before;
   }
+  // The path's waypoint at (or just after) route s `s`.
+  const RouteWaypoint& WaypointAt(double s) const {
+    const auto it =
+        std::lower_bound(wps.begin(), wps.end(), s, [](const RouteWaypoint& w, double x) { return w.s < x; });
+    return wps[std::clamp(static_cast<int>(it - wps.begin()), 0, n - 1)];
+  }
   // m the driven path lies left of the route's centreline at route s `s` (rounded corners).
   double PathOffset(double s) const {
     const auto it =
@@ -277,6 +295,26 @@ struct Autopilot::Tick {
       p = c->foot_out + ego.length + 0.2;
     }
     return want;
+  }
+  // Inside a junction away from SUMO's waiting place, a vehicle joining the ego's path (headed
+  // along it where it meets it: it turns into the ego's exit behind or beside the ego) whose
+  // predicted sweep covers where a yield would halt the ego: stopping there leaves the ego in
+  // its way (SUMO's car does not brake for it), so the ego goes on and the car follows. On
+  // town02_test_00 seed 1 the ego stopped 2 m before its left turn's exit for a car turning
+  // right into the same exit behind it, which drove into the ego's rear (at 196.5 s).
+  bool JoinsThroughHalt(const Actor& a, double accel, double horizon, double conflict_dt,
+                        double conflict_route_s) const {
+    if (!in_junction || wait_point >= 0) return false;
+    const double heading = PredictBox(map, a, Travel(a, accel, conflict_dt)).yaw;
+    if (std::abs(WrapAngle(heading - WaypointAt(conflict_route_s).yaw)) > 0.6) return false;
+    const double halt_front = std::max(front_s + v * v / (2 * config.hard_decel),
+                                       conflict_route_s - 3.0 - config.stop_margin);  // YieldBefore's margin
+    const RouteWaypoint& at = WaypointAt(halt_front - half);
+    const double m = config.vehicle_margin;
+    const OrientedBox halted{at.position, at.yaw, half + m, 0.5 * ego.width + m};
+    for (double dt = 0.0; dt <= horizon; dt += 0.25)
+      if (BoxesOverlap(halted, PredictBox(map, a, Travel(a, accel, dt)))) return true;
+    return false;
   }
   // A conflict inside the junction ahead is waited out at its entry (the stop line), so the
   // ego never stands on a crossing or in the junction; otherwise just before the conflict,
@@ -521,17 +559,23 @@ void Autopilot::YieldToPredicted(Tick& t, const Actor& a, const Polyline& path, 
   const double accel = ped ? 0.0 : 1.5;
   const Vec2 dir(std::cos(a.yaw), std::sin(a.yaw));
   const double ego_v = std::max(t.v, 3.0);
-  const double horizon_t = t.in_junction && !ped ? 0.6 * config_.yield_horizon : config_.yield_horizon;
+  // Inside a junction a moving ego looks less far ahead (it is committed). Standing or
+  // creeping there away from SUMO's waiting place it goes on only into a full horizon's gap,
+  // timed by when its rear clears the conflict (starting at 2 m/s^2), not creep on into the
+  // path of a car just beyond the short horizon (town03_test_03 seed 2, 156-159 s).
+  const bool slow_inside = !ped && t.in_junction && t.wait_point < 0 && t.v < 3.0;
+  const double horizon_t = t.in_junction && !ped && !slow_inside ? 0.6 * config_.yield_horizon : config_.yield_horizon;
   for (double dt = 0.5; dt <= horizon_t; dt += 0.5) {
-    const double travel = std::min(a.speed * dt + 0.5 * accel * dt * dt, 14.0 * dt);
+    const double travel = Travel(a, accel, dt);
     const Vec2 p = ped ? Vec2(a.center + dir * travel) : PredictCentre(t.map, a, travel);
     const PolylineProjection q = ProjectOntoPolyline(path, p);
     if (q.distance() > (ped ? Corridor(t, a) : config_.yield_distance)) continue;
     if (q.s <= 1e-3 || q.s >= path_length - 1e-3) continue;
     const double conflict_s = t.wps[t.idx].s + q.s - t.ego_s;  // from the ego centre
     if (conflict_s < t.half) continue;                         // already beside us
-    const double ego_t = (conflict_s - t.half) / ego_v;
+    const double ego_t = slow_inside ? TimeToDrive(conflict_s + t.half, t.v, 2.0) : (conflict_s - t.half) / ego_v;
     if (ped || dt < ego_t + 1.5) {
+      if (!ped && t.JoinsThroughHalt(a, accel, horizon_t, dt, t.ego_s + conflict_s)) return;
       t.YieldBefore(t.ego_s + conflict_s, ped ? 2.0 : 3.0, ped ? "yield_pedestrian" : "yield_vehicle", ped, !ped);
       return;
     }
