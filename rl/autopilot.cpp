@@ -296,6 +296,16 @@ struct Autopilot::Tick {
     }
     return want;
   }
+  // Whether vehicle `a`'s predicted sweep over `horizon` s comes within config.vehicle_margin
+  // of the ego halted with its front at route s `halt_front`.
+  bool SweepCovers(const Actor& a, double accel, double horizon, double halt_front) const {
+    const RouteWaypoint& at = WaypointAt(halt_front - half);
+    const double m = config.vehicle_margin;
+    const OrientedBox halted{at.position, at.yaw, half + m, 0.5 * ego.width + m};
+    for (double dt = 0.0; dt <= horizon; dt += 0.25)
+      if (BoxesOverlap(halted, PredictBox(map, a, Travel(a, accel, dt)))) return true;
+    return false;
+  }
   // Inside a junction away from SUMO's waiting place, a vehicle joining the ego's path (headed
   // along it where it meets it: it turns into the ego's exit behind or beside the ego) whose
   // predicted sweep covers where a yield would halt the ego: stopping there leaves the ego in
@@ -309,12 +319,7 @@ struct Autopilot::Tick {
     if (std::abs(WrapAngle(heading - WaypointAt(conflict_route_s).yaw)) > 0.6) return false;
     const double halt_front = std::max(front_s + v * v / (2 * config.hard_decel),
                                        conflict_route_s - 3.0 - config.stop_margin);  // YieldBefore's margin
-    const RouteWaypoint& at = WaypointAt(halt_front - half);
-    const double m = config.vehicle_margin;
-    const OrientedBox halted{at.position, at.yaw, half + m, 0.5 * ego.width + m};
-    for (double dt = 0.0; dt <= horizon; dt += 0.25)
-      if (BoxesOverlap(halted, PredictBox(map, a, Travel(a, accel, dt)))) return true;
-    return false;
+    return SweepCovers(a, accel, horizon, halt_front);
   }
   // A conflict inside the junction ahead is waited out at its entry (the stop line), so the
   // ego never stands on a crossing or in the junction; otherwise just before the conflict,
@@ -559,11 +564,13 @@ void Autopilot::YieldToPredicted(Tick& t, const Actor& a, const Polyline& path, 
   const double accel = ped ? 0.0 : 1.5;
   const Vec2 dir(std::cos(a.yaw), std::sin(a.yaw));
   const double ego_v = std::max(t.v, 3.0);
-  // Inside a junction a moving ego looks less far ahead (it is committed). Standing or
-  // creeping there away from SUMO's waiting place it goes on only into a full horizon's gap,
-  // timed by when its rear clears the conflict (starting at 2 m/s^2), not creep on into the
-  // path of a car just beyond the short horizon (town03_test_03 seed 2, 156-159 s).
-  const bool slow_inside = !ped && t.in_junction && t.wait_point < 0 && t.v < 3.0;
+  // Inside a junction a moving ego looks less far ahead (it is committed). Standing there
+  // away from SUMO's waiting place it starts again only into a full horizon's gap, timed by
+  // when its rear clears the conflict (starting at 2 m/s^2), not creep on into the path of a
+  // car just beyond the short horizon (town03_test_03 seed 2, 156-159 s). Only standing: held
+  // so while creeping too (below 3 m/s), it waited in dense town02's junctions until they
+  // locked up (town02_test_05 seed 0 ended in a timeout).
+  const bool slow_inside = !ped && t.in_junction && t.wait_point < 0 && t.v < 0.5;
   const double horizon_t = t.in_junction && !ped && !slow_inside ? 0.6 * config_.yield_horizon : config_.yield_horizon;
   for (double dt = 0.5; dt <= horizon_t; dt += 0.5) {
     const double travel = Travel(a, accel, dt);

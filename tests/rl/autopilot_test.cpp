@@ -12,7 +12,7 @@
 
 #include "core/crossing_overlap.hpp"
 #include "core/route_builder.hpp"
-#include "sumo_bridge/sumo_sim.hpp"
+#include "tests/rl/scripted_car.hpp"
 #include "tests/rl/town01_env.hpp"
 
 namespace sd {
@@ -93,98 +93,27 @@ TEST(Autopilot, YieldsToAPedestrianWalkingAlongTheKerbIntoItsTurn) {
   EXPECT_EQ(d.end, EpisodeEnd::Completed);
 }
 
-// town02 (SUMO, no other traffic) with one scripted car, as SUMO's drove on town02_test_00
-// seed 1: once the ego's front is 4.8 m before the end of its left turn from B2C2 into C2C3,
-// a car 4.4 m before the end of D2C2 at 10.9 m/s turns right into the same exit lane, braking
-// at 4.5 m/s^2 to 4.5 m/s for the turn; blind to the ego inside the junction, it follows it
-// (2 m behind its rear) only once the ego is wholly on C2C3.
-class CarTurningInBehind final : public TrafficSim {
- public:
-  explicit CarTurningInBehind(const EnvConfig& c) : sumo_(MakeTrafficSim(c.net_file, c.traffic)) {
-    const RoadMap& m = sumo_->map();
-    for (const char* id : {"D2C2_1", ":C2_0_0", ":C2_12_0", "C2C3_1"}) {
-      const auto it = std::find_if(m.lanes.begin(), m.lanes.end(), [&](const Lane& l) { return l.id == id; });
-      lanes_.push_back(static_cast<int>(it - m.lanes.begin()));
-      starts_.push_back(PolylineLength(line_));
-      for (const Vec2& p : it->shape)
-        if (line_.empty() || (p - line_.back()).norm() > 1e-6) line_.push_back(p);
-    }
-    starts_.push_back(PolylineLength(line_));
-  }
-  const RoadMap& map() const override { return sumo_->map(); }
-  std::shared_ptr<const TownModel> town() const override { return sumo_->town(); }
-  const char* backend_name() const override { return "libsumo + a scripted car"; }
-  void Reset(std::uint64_t seed, const Route& route, const EgoState& ego) override {
-    sumo_->Reset(seed, route, ego);
-    exit_s_ = 0;
-    for (const RouteWaypoint& w : route.waypoints)
-      if (map().lanes[w.lane].id == "C2C3_1" && exit_s_ == 0) exit_s_ = w.s;
-    front_ = -1;
-  }
-  void SetEgo(const EgoState& ego, double route_s) override {
-    sumo_->SetEgo(ego, route_s);
-    ego_ = ego;
-    ego_front_s_ = route_s + 0.5 * ego.length;
-  }
-  void Step() override {
-    sumo_->Step();
-    if (front_ < 0 && ego_front_s_ >= exit_s_ - 4.8) front_ = starts_[1] - 4.4, speed_ = 10.9;
-    if (front_ < 0) return;
-    double to = front_ + 0.1 * std::max(4.5, speed_ - 0.45);
-    if (ego_front_s_ - ego_.length > exit_s_) {  // the ego wholly on C2C3: follow it
-      const Vec2 rear = ego_.pose.position() - ego_.pose.forward() * (0.5 * ego_.length);
-      to = std::min(to, ProjectOntoPolyline(line_, rear).s - 2.0);
-    }
-    speed_ = std::max(0.0, to - front_) / 0.1;
-    front_ = std::max(front_, to);
-  }
-  double SimSeconds() override { return sumo_->SimSeconds(); }
-  void Read(WorldState& world) override {
-    sumo_->Read(world);
-    if (front_ >= 0) world.actors.push_back(Car());
-  }
-  void SetPopulation(int vehicles, int pedestrians) override { sumo_->SetPopulation(vehicles, pedestrians); }
-  void Population(int* vehicles, int* pedestrians) override { sumo_->Population(vehicles, pedestrians); }
-  std::vector<std::string> FindRoute(const std::string& from, const std::string& to) override {
-    return sumo_->FindRoute(from, to);
-  }
-  bool on_the_road() const { return front_ >= 0; }
-  double exit_s() const { return exit_s_; }  // route s where the ego's turn ends
-
- private:
-  Actor Car() const {
-    Actor a;
-    a.uid = 100000;
-    a.id = "scripted";
-    const Vec2 front = PoseAtArcLength(line_, front_).position(),
-               rear = PoseAtArcLength(line_, front_ - 4.5).position();
-    a.center = 0.5 * (front + rear);
-    a.yaw = std::atan2(front.y() - rear.y(), front.x() - rear.x());
-    a.speed = speed_;
-    int k = 0;
-    while (k + 1 < static_cast<int>(lanes_.size()) && front_ >= starts_[k + 1]) ++k;
-    a.lane = lanes_[k];
-    a.lane_s = (front_ - starts_[k]) * map().lanes[a.lane].length / (starts_[k + 1] - starts_[k]);
-    return a;
-  }
-  std::unique_ptr<TrafficSim> sumo_;
-  std::vector<int> lanes_;      // D2C2_1, its right turn's two internal lanes, C2C3_1
-  std::vector<double> starts_;  // m along line_ where each begins (and the end)
-  Polyline line_;               // the car's path
-  double exit_s_ = 0, ego_front_s_ = 0;
-  EgoState ego_;
-  double front_ = -1, speed_ = 0;  // the car's front along line_ (m; -1 not yet there), m/s
-};
-
-// Before, the ego yielded to that car 2.7 m before its exit and stood there, its rear in the
-// car's way: SUMO's car drove into it (at 196.5 s of town02_test_00 seed 1).
+// town02_test_00 seed 1 at 196.5 s, scripted (SUMO's town02, no other traffic): once the
+// ego's front is 4.8 m before the end of its left turn from B2C2 into C2C3, a car 4.4 m
+// before the end of D2C2 at 10.9 m/s turns right into the same exit lane, braking at
+// 4.5 m/s^2 to 4.5 m/s for the turn, blind to the ego inside the junction; it follows the ego
+// once the ego is wholly on C2C3. Before, the ego yielded to it 2.7 m before its exit and stood
+// there, its rear in the car's way, and SUMO's car drove into it.
 TEST(Autopilot, GoesOnThroughItsExitWhenACarTurnsInBehindIt) {
   EnvConfig c = DenseTown01();
   c.net_file = std::string(SD_SOURCE_DIR) + "/networks/town02/town02.net.xml";
   c.traffic.backend = "libsumo";
   c.traffic.vehicles = c.traffic.pedestrians = 0;
-  auto owned = std::make_unique<CarTurningInBehind>(c);
-  const CarTurningInBehind& car = *owned;
+  auto owned =
+      std::make_unique<test::ScriptedCar>(c, test::ScriptedCarSpec{.lanes = {"D2C2_1", ":C2_0_0", ":C2_12_0", "C2C3_1"},
+                                                                   .before_end = 4.4,
+                                                                   .speed = 10.9,
+                                                                   .decel = 4.5,
+                                                                   .turn_speed = 4.5,
+                                                                   .ego_lane = "C2C3_1",
+                                                                   .trigger = 4.8,
+                                                                   .follows = true});
+  const test::ScriptedCar& car = *owned;
   DrivingEnv env(c, std::move(owned));
   const Route route = BuildRoute(env.map(), {"B2C2", "C2C3"}, "town02_test_00's end");
   Autopilot ap;
@@ -192,11 +121,11 @@ TEST(Autopilot, GoesOnThroughItsExitWhenACarTurnsInBehindIt) {
   env.Reset(1, route, 60.0);
   int collisions = 0;
   double slowest = std::numeric_limits<double>::infinity();  // m/s in the junction with the car there
-  for (int i = 0; i < 600 && env.monitor().progress().s < car.exit_s() + 20.0; ++i) {
+  for (int i = 0; i < 600 && env.monitor().progress().s < car.mark_s() + 20.0; ++i) {
     const StepResult r = env.Step(ap.Act(env));
     for (const Event& e : r.info.events) collisions += e.type == EventType::CollisionVehicle;
     const double front = env.monitor().progress().s + 0.5 * env.world().ego.length;
-    if (car.on_the_road() && front < car.exit_s()) slowest = std::min(slowest, env.world().ego.speed());
+    if (car.on_the_road() && front < car.mark_s()) slowest = std::min(slowest, env.world().ego.speed());
     if (r.terminated || r.truncated) break;
   }
   ASSERT_TRUE(car.on_the_road()) << "the ego never came near its exit";
