@@ -1,13 +1,18 @@
 // The autopilot on the real stack (SUMO, town01 and town02): in ROACH's traffic density it
-// hits no pedestrian, completes the route and hardly ever stands on a crossing; it waits at red
-// lights and runs none, halts at all-way stops, and its perturbation is seeded. Each test
-// builds its own env.
+// hits no pedestrian, completes the route and hardly ever stands on a crossing; it goes on
+// through a junction's exit when a car turns in behind it; it waits at red lights and runs
+// none, halts at all-way stops, and its perturbation is seeded. Each test builds its own env.
 #include "rl/autopilot.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <limits>
+#include <memory>
+
 #include "core/crossing_overlap.hpp"
 #include "core/route_builder.hpp"
+#include "tests/rl/scripted_car.hpp"
 #include "tests/rl/town01_env.hpp"
 
 namespace sd {
@@ -86,6 +91,46 @@ TEST(Autopilot, YieldsToAPedestrianWalkingAlongTheKerbIntoItsTurn) {
   const Drive d = DriveOnce(env, route, 1);
   EXPECT_EQ(d.pedestrian_collisions, 0);
   EXPECT_EQ(d.end, EpisodeEnd::Completed);
+}
+
+// town02_test_00 seed 1 at 196.5 s, scripted (SUMO's town02, no other traffic): once the
+// ego's front is 4.8 m before the end of its left turn from B2C2 into C2C3, a car 4.4 m
+// before the end of D2C2 at 10.9 m/s turns right into the same exit lane, braking at
+// 4.5 m/s^2 to 4.5 m/s for the turn, blind to the ego inside the junction; it follows the ego
+// once the ego is wholly on C2C3. Before, the ego yielded to it 2.7 m before its exit and stood
+// there, its rear in the car's way, and SUMO's car drove into it.
+TEST(Autopilot, GoesOnThroughItsExitWhenACarTurnsInBehindIt) {
+  EnvConfig c = DenseTown01();
+  c.net_file = std::string(SD_SOURCE_DIR) + "/networks/town02/town02.net.xml";
+  c.traffic.backend = "libsumo";
+  c.traffic.vehicles = c.traffic.pedestrians = 0;
+  auto owned =
+      std::make_unique<test::ScriptedCar>(c, test::ScriptedCarSpec{.lanes = {"D2C2_1", ":C2_0_0", ":C2_12_0", "C2C3_1"},
+                                                                   .before_end = 4.4,
+                                                                   .speed = 10.9,
+                                                                   .decel = 4.5,
+                                                                   .turn_speed = 4.5,
+                                                                   .ego_lane = "C2C3_1",
+                                                                   .trigger = 4.8,
+                                                                   .follows = true});
+  const test::ScriptedCar& car = *owned;
+  DrivingEnv env(c, std::move(owned));
+  const Route route = BuildRoute(env.map(), {"B2C2", "C2C3"}, "town02_test_00's end");
+  Autopilot ap;
+  ap.Reset(1);
+  env.Reset(1, route, 60.0);
+  int collisions = 0;
+  double slowest = std::numeric_limits<double>::infinity();  // m/s in the junction with the car there
+  for (int i = 0; i < 600 && env.monitor().progress().s < car.mark_s() + 20.0; ++i) {
+    const StepResult r = env.Step(ap.Act(env));
+    for (const Event& e : r.info.events) collisions += e.type == EventType::CollisionVehicle;
+    const double front = env.monitor().progress().s + 0.5 * env.world().ego.length;
+    if (car.on_the_road() && front < car.mark_s()) slowest = std::min(slowest, env.world().ego.speed());
+    if (r.terminated || r.truncated) break;
+  }
+  ASSERT_TRUE(car.on_the_road()) << "the ego never came near its exit";
+  EXPECT_EQ(collisions, 0);
+  EXPECT_GT(slowest, 1.0) << "the ego halted in its exit with the car turning in behind it";
 }
 
 TEST(Autopilot, StopsAtRedLightsAndRunsNone) {
