@@ -21,6 +21,10 @@ struct TrafficConfig {
   double sense_radius = 60.0;       // m, actors within this distance are sensed (observation, agents);
                                     // the monitors also see every actor near enough to touch the ego
   double vehicle_min_trip = 200.0;  // m, shortest background trip
+  // m: background trips start and end on edges this near the ego's route (0: anywhere on the
+  // net); 1,000 m reaches every edge of the bundled towns from each of their routes, so there it
+  // changes nothing (sumo_bridge/spawn_area.hpp).
+  double spawn_radius = 1000.0;
   // Signal programmes (sumo_bridge/signal_programmes.hpp says what each does).
   std::string signal_mode = "sumo";       // sumo | static (= scaled) | actuated | delay_based | off
   double cycle_scale = 1.0;               // green/red phase durations x this

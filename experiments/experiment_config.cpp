@@ -182,7 +182,8 @@ void ReadTraffic(YamlReader& y, TrafficConfig& t) {
   ReadInt(y, "traffic.vehicles", t.vehicles, 0, kMaxPopulation, "vehicles");
   ReadInt(y, "traffic.pedestrians", t.pedestrians, 0, kMaxPopulation, "pedestrians");
   y.Read("traffic.backend", t.backend);
-  ReadNumbers(y, "traffic", {{"sense_radius", &t.sense_radius, 0, 1000, "m", true}});
+  ReadNumbers(y, "traffic",
+              {{"sense_radius", &t.sense_radius, 0, 1000, "m", true}, {"spawn_radius", &t.spawn_radius, 0, 1e6, "m"}});
   ReadSignals(y, t);
   y.Read("traffic.sumo_warnings", t.sumo_warnings);
   if (t.backend != "libsumo" && t.backend != "libtraci")

@@ -5,9 +5,9 @@
 //
 // Tick phases (called by the env in this order): SetEgo (moveTo where SUMO has the ego, then
 // moveToXY + setSpeed: RefreshEgoLanes says why; near lanes shorter than a tick's travel only
-// the speed, and SUMO moves the ego: short_lane_zones.hpp), Step
-// (SUMO's simulationStep, background respawn), Read (context subscription around the ego,
-// signal states by subscription, and once a second every background vehicle's speed, time
+// the speed, and SUMO moves the ego: short_lane_zones.hpp), Step (SUMO's simulationStep,
+// background respawn near the route: spawn_area.hpp), Read (context subscription around the
+// ego, signal states by subscription, and once a second every background vehicle's speed, time
 // loss and lane: WorldState::background, by getters with libsumo, by the variable subscription
 // each vehicle gets when it is added with libtraci).
 #pragma once
@@ -26,6 +26,7 @@
 #include "sumo_bridge/population_limit.hpp"
 #include "sumo_bridge/short_lane_zones.hpp"
 #include "sumo_bridge/signal_programmes.hpp"
+#include "sumo_bridge/spawn_area.hpp"
 #include "sumo_bridge/sumo_args.hpp"
 #include "sumo_bridge/town_loader.hpp"
 
@@ -101,6 +102,8 @@ class SumoBackend final : public TrafficSim {
     zones_ = ShortLaneZones(map_, route, ego.length);
     in_zone_ = false;
     ego_lane_.clear();  // not on the road until the first step
+    car_pool_ = EdgesNearRoute(map_, car_edges_, route, config_.spawn_radius);
+    walk_pool_ = EdgesNearRoute(map_, walk_edges_, route, config_.spawn_radius);
     const std::vector<std::string> args = SumoArgs(net_file_, config_, seed, OurAdditionalFiles());
     if (!conn_.running) {
       Api::Start(args, conn_);
@@ -125,6 +128,7 @@ class SumoBackend final : public TrafficSim {
     Api::Vehicle::setLaneChangeMode(kEgo, 0);
 
     for (int i = 0; i < config_.vehicles; ++i) SpawnVehicle(true);
+    first_walker_.clear();
     for (int i = 0; i < config_.pedestrians; ++i) SpawnPedestrian();
     // The ego's arc length along its route (it may start some way in): the nearest waypoint.
     double s0 = 0, best = 1e18;
@@ -135,6 +139,7 @@ class SumoBackend final : public TrafficSim {
     DoSetEgo(ego, std::max(0.0, s0));
     last_front_s_ = s0 + ego.length;  // the nearest waypoint is the centre's
     Api::Simulation::step();
+    BuildPedestrianRouter();
 
     const std::vector<int> veh_vars = {libsumo::VAR_POSITION, libsumo::VAR_ANGLE,       libsumo::VAR_LENGTH,
                                        libsumo::VAR_WIDTH,    libsumo::VAR_SPEED,       libsumo::VAR_SIGNALS,
@@ -482,15 +487,30 @@ class SumoBackend final : public TrafficSim {
       if (map_.stop_lines[i].tls >= 0 && read[map_.stop_lines[i].tls]) read_stop_lines_.push_back(i);
   }
 
+  // SUMO builds its pedestrian router, a graph of the whole net (about 1 s on the 15 x 11 km
+  // grid of scripts/make_large_net), the first time a walker enters a walking area: inside some
+  // tick of the episode. Rerouting the episode's first walker once it walks (after Reset's step)
+  // builds it in Reset instead, where the net is loaded; the walk it returns is the shortest one
+  // the walker already has (GoldenEpisode.* and the backend's town01 hashes are unchanged).
+  void BuildPedestrianRouter() {
+    if (first_walker_.empty()) return;
+    try {
+      if (Api::Person::getStage(first_walker_, 0).type != libsumo::STAGE_WALKING) return;
+      Api::Person::rerouteTraveltime(first_walker_);
+    } catch (const libsumo::TraCIException&) {
+      // Not walking (yet): the router is then built when a walker first needs it.
+    }
+  }
+
   int PickEdge(const std::vector<int>& pool) {
     std::uniform_int_distribution<std::size_t> pick(0, pool.size() - 1);
     return pool[pick(rng_)];
   }
 
   void SpawnVehicle(bool initial) {
-    if (car_edges_.size() < 2) return;
+    if (car_pool_.size() < 2) return;
     for (int attempt = 0; attempt < 10; ++attempt) {
-      const int from = PickEdge(car_edges_), to = PickEdge(car_edges_);
+      const int from = PickEdge(car_pool_), to = PickEdge(car_pool_);
       if (from == to) continue;
       // Never insert a car on the ego's first edge: it could appear inside or just behind the ego.
       if (route_ && !route_->edge_indices.empty() && from == route_->edge_indices.front()) continue;
@@ -518,9 +538,9 @@ class SumoBackend final : public TrafficSim {
   }
 
   void SpawnPedestrian() {
-    if (walk_edges_.size() < 2) return;
+    if (walk_pool_.size() < 2) return;
     for (int attempt = 0; attempt < 10; ++attempt) {
-      const int from = PickEdge(walk_edges_), to = PickEdge(walk_edges_);
+      const int from = PickEdge(walk_pool_), to = PickEdge(walk_pool_);
       if (from == to) continue;
       std::vector<libsumo::TraCIStage> stages;
       try {
@@ -535,6 +555,7 @@ class SumoBackend final : public TrafficSim {
       try {
         Api::Person::add(id, map_.edges[from].id, u(rng_) * map_.edges[from].length * 0.9);
         for (const auto& st : stages) Api::Person::appendStage(id, st);
+        if (first_walker_.empty()) first_walker_ = id;
       } catch (const libsumo::TraCIException&) {
         try {
           Api::Person::remove(id);
@@ -548,15 +569,17 @@ class SumoBackend final : public TrafficSim {
 
   std::string net_file_;
   TrafficConfig config_;
-  std::shared_ptr<const TownModel> town_;  // shared with every env on this net
-  const RoadMap& map_;                     // town_->map
-  std::string additional_;                 // our signal programmes ("" none)
-  std::string ego_type_file_;              // the ego's vehicle type (ego_vehicle_type.hpp)
-  std::vector<int> car_edges_, walk_edges_;
+  std::shared_ptr<const TownModel> town_;    // shared with every env on this net
+  const RoadMap& map_;                       // town_->map
+  std::string additional_;                   // our signal programmes ("" none)
+  std::string ego_type_file_;                // the ego's vehicle type (ego_vehicle_type.hpp)
+  std::vector<int> car_edges_, walk_edges_;  // every edge a car (a pedestrian) may start or end on
+  std::vector<int> car_pool_, walk_pool_;    // those within spawn_radius of this episode's route
   // m around the route whose lights are read: beyond the BEV's light distance and the cameras'
   // draw distance at `high` (200 m), so nothing the ego senses shows a light as None.
   static constexpr double kSignalReadRadius = 250.0;
   std::vector<int> read_tls_, read_stop_lines_;  // this episode's (PickSignalsToRead)
+  std::string first_walker_;                     // this episode's first pedestrian ("" none yet)
   std::mt19937_64 rng_;
   std::unordered_map<std::string, int> uid_;
   std::unordered_map<std::string, int> background_uid_;  // WorldState::background uids
