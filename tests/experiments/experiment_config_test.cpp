@@ -64,8 +64,14 @@ TEST(ExperimentConfig, DefaultsAreTheDocumentedOnes) {
   EXPECT_EQ(c.routes.split, "test");
   EXPECT_EQ(c.env.traffic.backend, "libsumo");
   EXPECT_EQ(c.env.traffic.signal_mode, "sumo");
+  EXPECT_DOUBLE_EQ(c.env.traffic.spawn_radius, 1000);
   EXPECT_DOUBLE_EQ(c.env.dt, 0.1);
   EXPECT_EQ(c.seeds, std::vector<int>{0});
+}
+
+TEST(ExperimentConfig, SpawnRadiusLandsInTheTrafficConfig) {
+  const fs::path f = WriteConfig("spawn.yaml", "network: town01\ntraffic: {spawn_radius: 300}\n");
+  EXPECT_DOUBLE_EQ(LoadExperimentConfig(f.string()).env.traffic.spawn_radius, 300);
 }
 
 TEST(ExperimentConfig, RelativeNetworkPathsResolveAgainstTheConfigFolder) {
@@ -188,6 +194,7 @@ TEST(ExperimentConfig, EveryNumberIsBoundedWithItsUnit) {
       {"traffic: {vehicles: 2000000000}", "traffic.vehicles", "vehicles"},
       {"traffic: {pedestrians: -1}", "traffic.pedestrians", "pedestrians"},
       {"traffic: {sense_radius: 1e7}", "traffic.sense_radius", "m"},
+      {"traffic: {spawn_radius: -1}", "traffic.spawn_radius", "m"},
       {"sensors: {gyro_std: -1}", "sensors.gyro_std", "rad/s"},
       {"autopilot: {max_speed: 1000}", "autopilot.max_speed", "m/s"},
       {"autopilot: {perturbation: {probability: 2}}", "autopilot.perturbation.probability", "[0, 1]"},
