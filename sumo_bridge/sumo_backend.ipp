@@ -24,6 +24,7 @@
 #include "core/config_error.hpp"
 #include "sumo_bridge/ego_vehicle_type.hpp"
 #include "sumo_bridge/population_limit.hpp"
+#include "sumo_bridge/route_samples.hpp"
 #include "sumo_bridge/short_lane_zones.hpp"
 #include "sumo_bridge/signal_programmes.hpp"
 #include "sumo_bridge/spawn_area.hpp"
@@ -466,15 +467,11 @@ class SumoBackend final : public TrafficSim {
   void PickSignalsToRead(const Route& route) {
     read_tls_.clear();
     read_stop_lines_.clear();
-    std::vector<Vec2> samples;  // every ~10 m along the route
-    for (std::size_t k = 0; k < route.waypoints.size(); k += 10) samples.push_back(route.waypoints[k].position);
-    if (!route.waypoints.empty()) samples.push_back(route.waypoints.back().position);
+    const std::vector<Vec2> samples = RouteSamples(route);
     std::vector<bool> read(map_.traffic_lights.size(), samples.empty());
     if (!samples.empty()) {
-      Bounds b = Bounds::Of(samples);
       const double r = kSignalReadRadius;
-      b.min -= Vec2(r, r);
-      b.max += Vec2(r, r);
+      const Bounds b = Grown(Bounds::Of(samples), r);
       for (const StopLine& sl : map_.stop_lines) {
         if (sl.tls < 0 || read[sl.tls] || !b.Contains(sl.center())) continue;
         read[sl.tls] = std::any_of(samples.begin(), samples.end(),
