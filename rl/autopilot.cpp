@@ -55,12 +55,16 @@ OrientedBox PredictBox(const RoadMap& map, const Actor& a, double d) {
   return {c, yaw, 0.5 * a.length, 0.5 * a.width};
 }
 
+// Index of the first of `wps` (non-empty, ordered by s) at or after route s `s`; the last one
+// when `s` lies beyond them all.
+int WaypointIndexAt(const std::vector<RouteWaypoint>& wps, double s) {
+  const auto it = std::lower_bound(wps.begin(), wps.end(), s, [](const RouteWaypoint& w, double x) { return w.s < x; });
+  return std::clamp(static_cast<int>(it - wps.begin()), 0, static_cast<int>(wps.size()) - 1);
+}
+
 // Where (m from its first point) a crossing's centreline meets the route at route s `s`.
 double PathAt(const Route& route, const Polyline& crossing, double s) {
-  const auto& wps = route.waypoints;
-  const auto it = std::lower_bound(wps.begin(), wps.end(), s, [](const RouteWaypoint& w, double x) { return w.s < x; });
-  const Vec2 p = (it == wps.end() ? wps.back() : *it).position;
-  return ProjectOntoPolyline(crossing, p).s;
+  return ProjectOntoPolyline(crossing, route.waypoints[WaypointIndexAt(route.waypoints, s)].position).s;
 }
 
 // Whether a pedestrian at (along, across) in a crossing's frame, walking straight on at
@@ -224,16 +228,10 @@ struct Autopilot::Tick {
     return before;
   }
   // The path's waypoint at (or just after) route s `s`.
-  const RouteWaypoint& WaypointAt(double s) const {
-    const auto it =
-        std::lower_bound(wps.begin(), wps.end(), s, [](const RouteWaypoint& w, double x) { return w.s < x; });
-    return wps[std::clamp(static_cast<int>(it - wps.begin()), 0, n - 1)];
-  }
+  const RouteWaypoint& WaypointAt(double s) const { return wps[WaypointIndexAt(wps, s)]; }
   // m the driven path lies left of the route's centreline at route s `s` (rounded corners).
   double PathOffset(double s) const {
-    const auto it =
-        std::lower_bound(wps.begin(), wps.end(), s, [](const RouteWaypoint& w, double x) { return w.s < x; });
-    const int k = std::clamp(static_cast<int>(it - wps.begin()), 0, n - 1);
+    const int k = WaypointIndexAt(wps, s);
     const RouteWaypoint& c = route.waypoints[std::min<std::size_t>(k, route.waypoints.size() - 1)];
     return (wps[k].position - c.position).dot(Vec2(-std::sin(c.yaw), std::cos(c.yaw)));
   }
