@@ -289,6 +289,18 @@ void ReadExpertEnvs(YamlReader& y, PpoConfig& p) {
                       "set ppo.imitation_coef > 0, or ppo.expert_envs: 0");
 }
 
+// ppo.pretrain_updates / pretrain_steps: behaviour cloning of the autopilot first (both or neither).
+void ReadPretrain(YamlReader& y, PpoConfig& p) {
+  ReadInt(y, "ppo.pretrain_updates", p.pretrain_updates, 0, kMaxCount, "updates (0 = no behaviour cloning first)");
+  ReadInt(y, "ppo.pretrain_steps", p.pretrain_steps, 0, kMaxCount, "minibatches");
+  if ((p.pretrain_updates > 0) != (p.pretrain_steps > 0))
+    throw ConfigError(y.file(), p.pretrain_updates > 0 ? "ppo.pretrain_steps" : "ppo.pretrain_updates",
+                      "behaviour cloning needs both pretrain_updates (rollouts of the autopilot) and pretrain_steps "
+                      "(minibatches on them); got " +
+                          std::to_string(p.pretrain_updates) + " and " + std::to_string(p.pretrain_steps),
+                      "set both > 0, or both 0 (no pretraining)");
+}
+
 void ReadPpo(YamlReader& y, ExperimentConfig& c) {
   PpoConfig& p = c.ppo;
   ReadNumbers(y, "ppo",
@@ -324,6 +336,7 @@ void ReadPpo(YamlReader& y, ExperimentConfig& c) {
   y.Read("ppo.normalize_advantage", p.normalize_advantage);
   ReadInt(y, "ppo.n_envs", p.n_envs, 1, 256, "worker processes");
   ReadExpertEnvs(y, p);
+  ReadPretrain(y, p);
   ReadInt(y, "ppo.checkpoint_every", p.checkpoint_every, 1, kMaxCount, "updates");
   ReadInt(y, "ppo.eval_every", p.eval_every, 0, kMaxCount, "updates (0 = never)");
   ReadInt(y, "ppo.threads", p.threads, 1, 1024, "threads");
@@ -352,12 +365,15 @@ void ReadPpo(YamlReader& y, ExperimentConfig& c) {
 // observation.<key>: <source>, both checked against core/channel_key.hpp's table.
 void ReadObservationSources(YamlReader& y, std::map<ChannelKey, SourceKind>& sources) {
   for (const std::string& name : y.Keys("observation")) {
-    if (name == "models" || name == "heatmap_sigma_m" || name == "localization" || name == "device") continue;
+    if (name == "models" || name == "heatmap_sigma_m" || name == "localization" || name == "device" ||
+        name == "previous_action")
+      continue;
     const std::string path = "observation." + name;
     const std::optional<ChannelKey> key = ParseChannelKey(name);
     if (!key)
-      throw ConfigError(y.file(), path, "unknown channel key",
-                        "use one of: " + ChannelKeyNames() + " (or models, heatmap_sigma_m, localization, device)");
+      throw ConfigError(
+          y.file(), path, "unknown channel key",
+          "use one of: " + ChannelKeyNames() + " (or models, heatmap_sigma_m, localization, device, previous_action)");
     std::string source_name;
     y.Read(path, source_name);
     const std::optional<SourceKind> source = ParseSourceKind(source_name);
@@ -460,6 +476,7 @@ ExperimentConfig ReadExperimentConfig(YamlReader& y) {
   ReadObservationSources(y, c.observation_given);
   for (const auto& [key, source] : c.observation_given) c.env.observation.sources[key] = source;
   ReadPerception(y, c.env.observation.perception);
+  y.Read("observation.previous_action", c.env.observation.previous_action);
   ReadNumbers(y, "monitors",
               {{"stop_zone_length", &c.env.monitors.stop_zone_length, 0, 100, "m", true},
                {"light_distance", &c.env.monitors.light_distance, 0, 500, "m", true}});

@@ -230,9 +230,10 @@ void DrivingEnv::BuildObservation() {
     out += static_cast<std::ptrdiff_t>(s->num_planes()) * plane;
   }
   float* m = obs_.measurements.data();
-  m[0] = static_cast<float>(ego.control.throttle);
-  m[1] = static_cast<float>(ego.control.steer);
-  m[2] = static_cast<float>(ego.control.brake);
+  const bool prev = config_.observation.previous_action;
+  m[0] = prev ? static_cast<float>(ego.control.throttle) : 0.f;
+  m[1] = prev ? static_cast<float>(ego.control.steer) : 0.f;
+  m[2] = prev ? static_cast<float>(ego.control.brake) : 0.f;
   m[3] = static_cast<float>(ego.gear / 5.0);
   m[4] = static_cast<float>(ego.vx);
   m[5] = static_cast<float>(ego.vy);

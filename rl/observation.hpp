@@ -26,6 +26,10 @@ struct ObservationConfig {
     return it == sources.end() ? SourceKind::Gt : it->second;
   }
   int height = 192, width = 192;  // px
+  // ROACH's measurements start with the last applied throttle, steer and brake. false: those
+  // three are 0, so a policy cloned from the autopilot cannot copy the autopilot's previous
+  // action instead of reading the BEV (the "copycat" shortcut of behaviour cloning).
+  bool previous_action = true;
   // The predicted sources' models, heatmap, localiser and device (observation.models.*,
   // observation.heatmap_sigma_m, observation.localization, observation.device); unused when
   // every source is gt or off.
@@ -35,7 +39,8 @@ struct ObservationConfig {
 struct Observation {
   std::vector<std::uint8_t> bev;  // (channels, height, width), uint8, channel-first
   int channels = 0, height = 192, width = 192;
-  // ROACH's 6 values: throttle, steer, brake, gear/5, vx, vy (ego frame, m/s), then with
+  // ROACH's 6 values: throttle, steer, brake (0 without previous_action), gear/5, vx, vy (ego
+  // frame, m/s), then with
   // stop_zone: measurement_binary a 7th, 1 when the ego is affected by a red light, else 0.
   std::vector<float> measurements = std::vector<float>(6, 0.f);
   GnssReading gnss;

@@ -64,6 +64,7 @@ std::map<ChannelKey, SourceKind> SourcesFromJson(const nlohmann::json& j) {
 
 nlohmann::json ObservationMeta(const EnvConfig& env) {
   return {{"sources", SourcesToJson(env.observation)},
+          {"previous_action", env.observation.previous_action},
           {"bev",
            {{"width", env.bev.width},
             {"height", env.bev.height},
@@ -79,6 +80,7 @@ void ApplyCheckpointObservation(const nlohmann::json& meta, EnvConfig& env) {
   if (!meta.contains("observation")) return;
   const nlohmann::json& o = meta.at("observation");
   env.observation.sources = SourcesFromJson(o.at("sources"));
+  env.observation.previous_action = o.value("previous_action", true);  // older checkpoints: ROACH's
   const nlohmann::json& b = o.at("bev");
   env.bev.width = b.at("width").get<int>();
   env.bev.height = b.at("height").get<int>();

@@ -41,6 +41,15 @@ struct PpoConfig {
   // the advantage normalisation. Needs imitation_coef > 0; 0 = off.
   int expert_envs = 0;
   double expert_env_policy_prob = 0.0;
+  // Behaviour cloning first (not in ROACH): during the first `pretrain_updates` updates every
+  // env executes the autopilot's label (expert_env_policy_prob applies) and no PPO update runs;
+  // their labelled transitions are kept in memory, and after the last of them `pretrain_steps`
+  // minibatches of behaviour cloning (rl/behaviour_cloning.hpp) fit the policy to them. Then
+  // PPO (with the imitation term if imitation_coef > 0) starts from the cloned policy, its
+  // episodes restarted. The phase is saved only as a whole: a run stopped inside it saves
+  // nothing, and --resume starts it again (the same draws, the same result). 0 = off.
+  int pretrain_updates = 0;
+  int pretrain_steps = 0;  // behaviour-cloning minibatches of batch_size
 
   // The run.
   int n_envs = 6;

@@ -17,6 +17,7 @@
 #include <string>
 
 #include "core/config_error.hpp"
+#include "rl/behaviour_cloning.hpp"
 #include "rl/policy_checkpoint.hpp"
 #include "rl/ppo_update.hpp"
 #include "rl/rollout_buffer.hpp"
@@ -229,7 +230,12 @@ class PpoRun {
   void EndStep(int t, const std::vector<int>& ids, const std::vector<bool>& died);
   std::vector<std::array<float, 2>> SampleActions(int t, const std::vector<int>& ids);
   void DriveExpertEnvs(const std::vector<int>& ids, std::vector<std::array<float, 2>>* actions);
-  const char* Driver(int env) const { return env < c_.expert_envs ? "autopilot" : "policy"; }
+  const char* Driver(int env) const { return env < ExpertEnvs() ? "autopilot" : "policy"; }
+  // The behaviour-cloning phase (PpoConfig::pretrain_updates): the update being collected or
+  // run is one of its rollouts; in it every env is expert-driven.
+  bool Pretraining() const { return n_.update < c_.pretrain_updates; }
+  int ExpertEnvs() const { return Pretraining() ? n_envs_ : c_.expert_envs; }
+  PpoUpdateStats Pretrain();
   void DropEpisode(int t, int i);
   bool BookStep(int t, int i, torch::Tensor rewards, std::vector<int>* truncated);
   void BootstrapTruncated(const std::vector<int>& truncated, torch::Tensor rewards);
@@ -243,6 +249,7 @@ class PpoRun {
   const PolicyShape shape_;
   const int n_envs_, n_steps_;  // N, T
   const bool imitate_;
+  const bool labels_;  // the workers send the autopilot's labels (imitation or pretraining)
   const long target_updates_;
   RoachPolicy policy_;
   torch::optim::Adam optimizer_;
@@ -251,13 +258,14 @@ class PpoRun {
   Counters n_;
   std::optional<VecEnv> venv_;
   std::optional<RolloutBuffer> buf_;
-  std::vector<EpisodeStat> running_;   // per env: return, length, RC of the episode in progress
-  std::vector<int> ep_start_;          // per env: rollout step its episode started at
-  std::deque<EpisodeStat> window_;     // the last (up to 100) finished episodes
-  std::vector<EpisodeSpec> spec_now_;  // per env: route, seed, traffic of the episode in progress
-  std::vector<int> all_;               // 0 .. N-1
-  std::vector<int> halves_[2];         // 0 .. N/2-1 and N/2 .. N-1 (ppo.async_halves)
-  const bool async_;                   // ppo.async_halves with at least two envs
+  std::optional<ImitationBuffer> cloning_;  // the pretraining rollouts' labelled transitions
+  std::vector<EpisodeStat> running_;        // per env: return, length, RC of the episode in progress
+  std::vector<int> ep_start_;               // per env: rollout step its episode started at
+  std::deque<EpisodeStat> window_;          // the last (up to 100) finished episodes
+  std::vector<EpisodeSpec> spec_now_;       // per env: route, seed, traffic of the episode in progress
+  std::vector<int> all_;                    // 0 .. N-1
+  std::vector<int> halves_[2];              // 0 .. N/2-1 and N/2 .. N-1 (ppo.async_halves)
+  const bool async_;                        // ppo.async_halves with at least two envs
   Clock::time_point started_;
   double seconds_before_ = 0;  // train_seconds of the runs before a resume
   bool first_ = true;
@@ -278,6 +286,7 @@ PpoRun::PpoRun(const TrainerSetup& setup)
       n_envs_(c_.n_envs),
       n_steps_(c_.n_steps),
       imitate_(c_.imitation_coef > 0),
+      labels_(imitate_ || c_.pretrain_updates > 0),
       target_updates_(TargetUpdates(setup)),
       policy_(SeededPolicy()),
       optimizer_(policy_->parameters(), torch::optim::AdamOptions(c_.learning_rate).eps(c_.adam_eps)),
@@ -368,7 +377,7 @@ void PpoRun::StartWorkers() {
   std::signal(SIGTERM, RequestStop);
   const ObservationShape oshape{shape_.channels, shape_.height, shape_.width, shape_.measurements};
   venv_.emplace(s_.worker_argv, n_envs_, oshape, c_.worker_timeout, s_.predictors);
-  venv_->RequestExpertActions(imitate_);
+  venv_->RequestExpertActions(labels_);
   buf_.emplace(n_steps_, n_envs_, shape_.channels, shape_.height, shape_.width, shape_.measurements, s_.device);
 }
 
@@ -405,7 +414,7 @@ bool PpoRun::StopRequested() {
 // Every env starts a new episode at a (re)start and on checkpoint boundaries, so that a
 // resumed run continues exactly like an uninterrupted one.
 void PpoRun::RestartEpisodesIfDue() {
-  if (first_ || n_.update % c_.checkpoint_every == 0) {
+  if (first_ || n_.update % c_.checkpoint_every == 0 || (c_.pretrain_updates > 0 && n_.update == c_.pretrain_updates)) {
     ResetEnvs(all_);
     std::fill(ep_start_.begin(), ep_start_.end(), 0);
     first_ = false;
@@ -444,7 +453,7 @@ PpoRun::UpdateOutcome PpoRun::Update() {
   const auto t_learn = Clock::now();
   const double cpu = LearnerCpuSeconds();
   u.imitation_coef = ImitationCoef(c_, n_.env_steps);
-  u.stats = PpoUpdate(policy_, optimizer_, *buf_, c_, gen_, u.imitation_coef, s_.sync);
+  u.stats = Pretraining() ? Pretrain() : PpoUpdate(policy_, optimizer_, *buf_, c_, gen_, u.imitation_coef, s_.sync);
   u.learn_s = Seconds(t_learn, Clock::now());
   u.learn_cpu_s = LearnerCpuSeconds() - cpu;
   if (u.stats.kl_stop) {
@@ -459,6 +468,40 @@ PpoRun::UpdateOutcome PpoRun::Update() {
   n_.worker_restarts = venv_->restarts();
   n_.train_seconds = seconds_before_ + Seconds(started_, Clock::now());
   return u;
+}
+
+// A pretraining rollout: its labelled transitions join the phase's buffer; after the last one,
+// behaviour cloning on all of them (progress on stderr, a row per 100 steps in cloning_log.csv),
+// and the buffer is freed. The stats carry the last 50 steps' mean loss and the samples seen.
+PpoUpdateStats PpoRun::Pretrain() {
+  if (!cloning_)
+    cloning_.emplace(static_cast<long>(c_.pretrain_updates) * n_steps_ * n_envs_, shape_.channels, shape_.height,
+                     shape_.width, shape_.measurements);
+  cloning_->Append(*buf_);
+  PpoUpdateStats st;
+  if (n_.update + 1 < c_.pretrain_updates) return st;
+  const std::string log = OutPath("cloning_log.csv");
+  fs::remove(log);
+  const auto t0 = Clock::now();
+  double window = 0;
+  auto progress = [&](int step, double loss) {
+    window += loss;
+    if (step % 100 != 0 && step != c_.pretrain_steps) return;
+    const double s = Seconds(t0, Clock::now()), n = step % 100 == 0 ? 100 : step % 100;
+    AppendCsv(log, "step,loss,seconds",
+              std::to_string(step) + "," + std::to_string(window / n) + "," + std::to_string(s));
+    window = 0;
+    if (!s_.quiet)
+      std::fprintf(stderr, "behaviour cloning %d/%d on %ld transitions  loss %.3f  %.0f samples/s  ETA %s\n", step,
+                   c_.pretrain_steps, cloning_->size(), loss, step * c_.batch_size / std::max(s, 1e-9),
+                   Hms(s / step * (c_.pretrain_steps - step)).c_str());
+  };
+  const CloningStats cs = CloneBehaviour(policy_, optimizer_, *cloning_, c_.pretrain_steps, c_.batch_size,
+                                         c_.max_grad_norm, gen_, progress);
+  cloning_.reset();
+  st.imitation_loss = cs.last_loss;
+  st.samples = cs.samples;
+  return st;
 }
 
 PpoRun::WindowMeans PpoRun::MeanOfWindow() const {
@@ -516,8 +559,13 @@ std::string PpoRun::EvaluateIfDue() {
   return note;
 }
 
+// Not inside the pretraining phase (its rollouts live in memory only); at its end, always, and
+// the cloned policy once more as cloned.pt (to score behaviour cloning alone).
 void PpoRun::SaveIfDue() {
-  if (n_.update % c_.checkpoint_every == 0 || n_.update >= target_updates_) Save(last_path_);
+  if (Pretraining()) return;
+  if (c_.pretrain_updates > 0 && n_.update == c_.pretrain_updates) Save(OutPath("cloned.pt"));
+  if (n_.update % c_.checkpoint_every == 0 || n_.update >= target_updates_ || n_.update == c_.pretrain_updates)
+    Save(last_path_);
 }
 
 void PpoRun::PrintProgress(const UpdateOutcome& u, double collect_s, const WindowMeans& w,
@@ -537,9 +585,17 @@ void PpoRun::PrintProgress(const UpdateOutcome& u, double collect_s, const Windo
 // Saves last.pt (and best.pt when no evaluation wrote one), restores the signal handlers.
 int PpoRun::Finish() {
   n_.train_seconds = seconds_before_ + Seconds(started_, Clock::now());
-  Save(last_path_);
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
+  if (Pretraining()) {  // nothing of the phase survives in a checkpoint: it runs again whole
+    if (!s_.quiet)
+      std::fprintf(stderr,
+                   "sumodrive train: stopped in the behaviour-cloning phase (update %ld of %d); nothing saved, "
+                   "run again (with or without --resume) to start over\n",
+                   n_.update, c_.pretrain_updates);
+    return status_;
+  }
+  Save(last_path_);
   if (!s_.quiet && stopped_early_)
     std::fprintf(stderr, "sumodrive train: stopped at update %ld (time budget or signal); run again with --resume\n",
                  n_.update);
@@ -591,7 +647,7 @@ void PpoRun::ClearRolloutMarks() {
   buf_->explore_beta.fill_(1);
   buf_->expert_mask.fill_(0);
   buf_->policy_mask.fill_(1);
-  if (c_.expert_envs > 0) buf_->policy_mask.slice(1, 0, c_.expert_envs).fill_(0);  // imitation only
+  if (ExpertEnvs() > 0) buf_->policy_mask.slice(1, 0, ExpertEnvs()).fill_(0);  // imitation only
 }
 
 // Rollout step t: act in every env, book the results, bootstrap time limits, reset the envs
@@ -659,7 +715,7 @@ void PpoRun::EndStep(int t, const std::vector<int>& ids, const std::vector<bool>
 void PpoRun::DriveExpertEnvs(const std::vector<int>& ids, std::vector<std::array<float, 2>>* actions) {
   for (std::size_t k = 0; k < ids.size(); ++k) {
     const int i = ids[k];
-    if (i >= c_.expert_envs) continue;
+    if (i >= ExpertEnvs()) continue;
     if (c_.expert_env_policy_prob > 0 &&
         std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < c_.expert_env_policy_prob)
       continue;
@@ -709,7 +765,7 @@ bool PpoRun::BookStep(int t, int i, torch::Tensor rewards, std::vector<int>* tru
   if (sl.terminated) buf_->MarkExploration(i, t, ep_start_[i], end, c_.exploration_horizon);
   if (sl.truncated) truncated->push_back(i);
   LogEpisode(i, running_[i], EpisodeEndName(end));
-  if (i >= c_.expert_envs) window_.push_back(running_[i]);  // the policy's episodes only
+  if (i >= ExpertEnvs()) window_.push_back(running_[i]);  // the policy's episodes only
   if (window_.size() > 100) window_.pop_front();
   ++n_.episodes;
   return true;
@@ -742,7 +798,7 @@ void PpoRun::StoreObservations(int t, const std::vector<int>& ids) {
                                            {shape_.channels, shape_.height, shape_.width}, torch::kUInt8));
     buf_->measurements[t][i].copy_(
         torch::from_blob(const_cast<float*>(venv_->slot(i).obs_measurements), {shape_.measurements}, torch::kFloat32));
-    if (imitate_) {
+    if (labels_) {
       // The autopilot's action as a point of the Beta's support, kept off its edges (full
       // brake would otherwise pull the policy towards a U-shaped Beta).
       const float* e = venv_->slot(i).expert_action;
@@ -773,6 +829,9 @@ int TrainPpo(const TrainerSetup& s) {
     throw ConfigError("", "ppo.expert_envs",
                       "expected 0 <= expert_envs < n_envs, got " + std::to_string(s.ppo.expert_envs),
                       "leave at least one env to the policy");
+  if (s.ppo.pretrain_updates > 0 && s.sync && s.sync->ranks() > 1)
+    throw ConfigError("", "ppo.pretrain_updates", "behaviour cloning first runs in one process only",
+                      "set ppo.pretrain_updates: 0 with several ranks, or train on one");
   if (s.ppo.expert_envs > 0 && s.ppo.imitation_coef <= 0)
     throw ConfigError("", "ppo.expert_envs", "expert-driven envs feed the imitation term only",
                       "set ppo.imitation_coef > 0 or ppo.expert_envs: 0");

@@ -214,6 +214,10 @@ TEST(ExperimentConfig, EveryNumberIsBoundedWithItsUnit) {
       {"ppo: {n_envs: 2, expert_envs: 1}", "ppo.expert_envs", "ppo.imitation_coef > 0"},
       {"ppo: {expert_env_policy_prob: 1.5}", "ppo.expert_env_policy_prob", "[0, 1]"},
       {"ppo: {expert_env_policy_prob: -0.1}", "ppo.expert_env_policy_prob", "[0, 1]"},
+      {"ppo: {pretrain_updates: 4}", "ppo.pretrain_steps", "set both > 0"},
+      {"ppo: {pretrain_steps: 100}", "ppo.pretrain_updates", "got 0 and 100"},
+      {"ppo: {pretrain_updates: -1, pretrain_steps: 5}", "ppo.pretrain_updates", "updates"},
+      {"observation: {previous_action: 3}", "observation.previous_action", "true or false"},
   };
   for (const auto& [yaml, key, unit] : cases) {
     const auto [got_key, message] = Refusal("network: town01\n" + yaml + "\n");

@@ -178,6 +178,55 @@ TEST(Train, ExpertEnvsDriveByTheAutopilotAndResumeExactly) {
   EXPECT_GT(std::abs(window - all_return / (autopilot + policy)), 1e-2);
 }
 
+// ppo.pretrain_updates: 2, pretrain_steps: 200: both envs drive the autopilot for 2 updates
+// (driver=autopilot), behaviour cloning runs after the second (cloning_log.csv), then PPO. A run
+// stopped inside the phase saves nothing, and starting it again, stopping right after the phase
+// and resuming gives the parameters and episodes of one uninterrupted run.
+TEST(Train, PretrainClonesTheAutopilotThenResumesExactly) {
+  const fs::path d = TempDir("train_pretrain");
+  std::ifstream in(kTiny);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  const fs::path cfg = Write(d / "bc.yaml", text +
+                                                "  pretrain_updates: 2\n  pretrain_steps: 200\n"
+                                                "observation: {previous_action: false}\n");
+  const std::string train = "train --quiet --config " + cfg.string() + " --out ";
+  auto r = Sumodrive(train + (d / "a").string() + " --updates 3");
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = Sumodrive(train + (d / "b").string() + " --updates 1");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_FALSE(fs::exists(d / "b" / "last.pt"));  // stopped inside the phase
+  r = Sumodrive(train + (d / "b").string() + " --updates 2 --resume");
+  ASSERT_EQ(r.status, 0) << r.output;
+  ASSERT_TRUE(fs::exists(d / "b" / "last.pt"));
+  EXPECT_TRUE(fs::exists(d / "b" / "cloned.pt"));
+  r = Sumodrive(train + (d / "b").string() + " --updates 3 --resume");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto ta = ReadCsv(d / "a" / "train_log.csv"), tb = ReadCsv(d / "b" / "train_log.csv");
+  ASSERT_EQ(ta.size(), 4u);
+  ASSERT_EQ(tb.size(), 4u);
+  for (std::size_t u = 1; u <= 3; ++u) EXPECT_EQ(Column(ta, u, "params_hash"), Column(tb, u, "params_hash")) << u;
+  EXPECT_NE(Column(ta, 1, "params_hash"), Column(ta, 2, "params_hash"));  // cloned after update 2
+  EXPECT_NE(Column(ta, 2, "params_hash"), Column(ta, 3, "params_hash"));  // then PPO
+  EXPECT_GT(std::stod(Column(ta, 2, "learn_samples_per_s")), 0.0);
+  const auto ep = ReadCsv(d / "a" / "episodes.csv");
+  EXPECT_EQ(ep, ReadCsv(d / "b" / "episodes.csv"));
+  int in_phase = 0, after = 0;
+  for (std::size_t k = 1; k < ep.size(); ++k) {
+    const bool phase = std::stoi(Column(ep, k, "update")) <= 2;
+    EXPECT_EQ(Column(ep, k, "driver"), phase ? "autopilot" : "policy") << k;
+    ++(phase ? in_phase : after);
+  }
+  EXPECT_GT(in_phase, 0);
+  EXPECT_GT(after, 0);
+  const auto cl = ReadCsv(d / "a" / "cloning_log.csv");
+  ASSERT_EQ(cl.size(), 3u);  // header, steps 100 and 200
+  EXPECT_EQ(cl[2][0], "200");
+  EXPECT_LT(std::stod(cl[2][1]), std::stod(cl[1][1]));  // the loss fell
+  std::ifstream ck(d / "a" / "last.pt", std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(ck)), {});
+  EXPECT_NE(bytes.find("\"previous_action\":false"), std::string::npos);  // batch drives it the same way
+}
+
 TEST(Train, BatchEvaluatesAPpoCheckpointWithItsObservation) {
   const fs::path d = TempDir("train_batch");
   auto r = Sumodrive("train --quiet --config " + kTiny + " --out " + (d / "run").string() + " --updates 1");

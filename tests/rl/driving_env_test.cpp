@@ -108,6 +108,22 @@ TEST(DrivingEnv, MeasurementsReportAppliedControlAndVelocity) {
   EXPECT_NEAR(m[4], env.world().ego.vx, 1e-5);
 }
 
+// observation.previous_action: false leaves the last control out (zeros), nothing else.
+TEST(DrivingEnv, WithoutPreviousActionTheControlMeasurementsAreZero) {
+  EnvConfig c = Config();
+  c.observation.previous_action = false;
+  DrivingEnv env(c);
+  const Route route = BuildRoute(env.map(), kTown01Loop, "r");
+  env.Reset(3, route);
+  for (int i = 0; i < 30; ++i) env.Step({0.6, 0.3});
+  const auto& m = env.observation().measurements;
+  EXPECT_EQ(m[0], 0.f);
+  EXPECT_EQ(m[1], 0.f);
+  EXPECT_EQ(m[2], 0.f);
+  EXPECT_DOUBLE_EQ(env.world().ego.control.throttle, 0.6);  // the control still applies
+  EXPECT_GT(m[4], 1.0f);
+}
+
 TEST(DrivingEnv, ChannelSourcesComeFromConfig) {
   // `refused` is built while `env` lives, and libsumo allows one simulation per process: libtraci.
   EnvConfig c = Config();
