@@ -25,6 +25,10 @@ struct TrafficConfig {
   // net); 1,000 m reaches every edge of the bundled towns from each of their routes, so there it
   // changes nothing (sumo_bridge/spawn_area.hpp).
   double spawn_radius = 1000.0;
+  // SUMO's copy of the net cut each episode to the route's corridor (sumo_bridge/net_crop.hpp):
+  // auto (nets more than 4 km across), on, off. Our map stays whole either way.
+  std::string net_crop = "auto";
+  std::string net_crop_cache;  // folder of the cut nets ("": $XDG_CACHE_HOME/sumodrive/net_crops)
   // Signal programmes (sumo_bridge/signal_programmes.hpp says what each does).
   std::string signal_mode = "sumo";       // sumo | static (= scaled) | actuated | delay_based | off
   double cycle_scale = 1.0;               // green/red phase durations x this

@@ -19,6 +19,7 @@
 #include "experiments/yaml_json.hpp"
 #include "experiments/yaml_reader.hpp"
 #include "perception/json_config.hpp"
+#include "sumo_bridge/net_crop.hpp"
 #include "sumo_bridge/signal_programmes.hpp"
 
 namespace sd {
@@ -186,6 +187,12 @@ void ReadTraffic(YamlReader& y, TrafficConfig& t) {
               {{"sense_radius", &t.sense_radius, 0, 1000, "m", true}, {"spawn_radius", &t.spawn_radius, 0, 1e6, "m"}});
   ReadSignals(y, t);
   y.Read("traffic.sumo_warnings", t.sumo_warnings);
+  y.Read("traffic.net_crop", t.net_crop);
+  if (!IsNetCropMode(t.net_crop))
+    throw ConfigError(y.file(), "traffic.net_crop", "unknown value '" + t.net_crop + "'",
+                      "use auto (cut nets more than 4 km across to each route's corridor), on or off");
+  if (y.Read("traffic.net_crop_cache", t.net_crop_cache) && fs::path(t.net_crop_cache).is_relative())
+    t.net_crop_cache = (fs::path(y.dir()) / t.net_crop_cache).string();
   if (t.backend != "libsumo" && t.backend != "libtraci")
     throw ConfigError(y.file(), "traffic.backend", "unknown backend '" + t.backend + "'", "use libsumo or libtraci");
 }

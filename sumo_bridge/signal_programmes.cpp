@@ -123,7 +123,8 @@ std::vector<SignalPhase> RewritePhases(const RoadMap& map, int tls, const Traffi
   return phases;
 }
 
-std::string WriteSignalProgrammes(const RoadMap& map, const TrafficConfig& config, const std::string& tag) {
+std::string WriteSignalProgrammes(const RoadMap& map, const TrafficConfig& config, const std::string& tag,
+                                  const std::vector<bool>* only) {
   if (!RewritesSignals(config)) return "";
   const std::string& mode = config.signal_mode;
   namespace fs = std::filesystem;
@@ -135,6 +136,7 @@ std::string WriteSignalProgrammes(const RoadMap& map, const TrafficConfig& confi
   if (config.red_light_runners > 0)
     out << "  <vType id=\"" << kRedRunnerType << "\" jmDriveAfterRedTime=\"" << config.red_runner_time << "\"/>\n";
   for (std::size_t i = 0; i < map.traffic_lights.size(); ++i) {
+    if (only && !(*only)[i]) continue;
     const TrafficLight& tl = map.traffic_lights[i];
     out << "  <tlLogic id=\"" << tl.id << "\" programID=\"sd_" << mode << "\" type=\"" << ProgrammeType(tl, config)
         << "\" offset=\"" << tl.offset << "\">\n";

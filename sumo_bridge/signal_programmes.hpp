@@ -42,8 +42,10 @@ std::string ProgrammeType(const TrafficLight& tl, const TrafficConfig& config);
 
 // Writes a SUMO additional file with the rewritten programmes (programID "sd_<mode>") and the
 // runners' vType; returns its path, or "" when nothing is rewritten. `tag` makes the file
-// name unique per simulation within one process. Throws ConfigError for an unknown mode or
-// convention, RuntimeFailure when the file cannot be written.
-std::string WriteSignalProgrammes(const RoadMap& map, const TrafficConfig& config, const std::string& tag = "0");
+// name unique per simulation within one process; `only` (per map.traffic_lights, when given)
+// the lights to write (those a cut net holds as the whole net has them: net_crop.hpp). Throws
+// ConfigError for an unknown mode or convention, RuntimeFailure when the file cannot be written.
+std::string WriteSignalProgrammes(const RoadMap& map, const TrafficConfig& config, const std::string& tag = "0",
+                                  const std::vector<bool>* only = nullptr);
 
 }  // namespace sd

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <random>
 #include <string>
 #include <unordered_map>
@@ -23,6 +24,8 @@
 
 #include "core/config_error.hpp"
 #include "sumo_bridge/ego_vehicle_type.hpp"
+#include "sumo_bridge/map_router.hpp"
+#include "sumo_bridge/net_crop.hpp"
 #include "sumo_bridge/population_limit.hpp"
 #include "sumo_bridge/route_samples.hpp"
 #include "sumo_bridge/short_lane_zones.hpp"
@@ -37,7 +40,11 @@ template <class Api>
 class SumoBackend final : public TrafficSim {
  public:
   SumoBackend(const std::string& net_file, const TrafficConfig& config)
-      : net_file_(net_file), config_(config), town_(LoadTown(net_file)), map_(town_->map) {
+      : net_file_(net_file),
+        config_(config),
+        town_(LoadTown(net_file)),
+        map_(town_->map),
+        cropper_(map_, net_file, config) {
     CheckPopulation(map_, net_file_, config_.vehicles, config_.pedestrians);
     for (std::size_t e = 0; e < map_.edges.size(); ++e) {
       const Edge& edge = map_.edges[e];
@@ -51,13 +58,15 @@ class SumoBackend final : public TrafficSim {
       if (walk && edge.length > 10) walk_edges_.push_back(static_cast<int>(e));
     }
     const std::string tag = std::to_string(reinterpret_cast<std::uintptr_t>(this));
+    tag_ = tag;
     additional_ = WriteSignalProgrammes(map_, config_, tag);
     ego_type_file_ = WriteEgoVehicleType(tag);
+    crop_.file = net_file_;
   }
 
   ~SumoBackend() override {
     Api::Stop(conn_);
-    for (const std::string& ours : {additional_, ego_type_file_}) {  // our temporary files
+    for (const std::string& ours : {additional_, crop_additional_, ego_type_file_}) {  // our temporary files
       if (ours.empty()) continue;
       std::error_code ec;
       const std::filesystem::path file(ours);
@@ -105,15 +114,20 @@ class SumoBackend final : public TrafficSim {
     ego_lane_.clear();  // not on the road until the first step
     car_pool_ = EdgesNearRoute(map_, car_edges_, route, config_.spawn_radius);
     walk_pool_ = EdgesNearRoute(map_, walk_edges_, route, config_.spawn_radius);
-    const std::vector<std::string> args = SumoArgs(net_file_, config_, seed, OurAdditionalFiles());
+    UseEpisodeNet(route);
+    const std::vector<std::string> args = SumoArgs(crop_.file, config_, seed, OurAdditionalFiles());
     if (!conn_.running) {
       Api::Start(args, conn_);
     } else {
       Api::Activate(conn_);
       Api::Simulation::load(std::vector<std::string>(args.begin() + 1, args.end()));
     }
-    if (config_.signal_mode == "off")
-      for (const TrafficLight& tl : map_.traffic_lights) Api::TrafficLight::setProgram(tl.id, "off");
+    if (config_.signal_mode == "off") {
+      if (crop_.whole)
+        for (const TrafficLight& tl : map_.traffic_lights) Api::TrafficLight::setProgram(tl.id, "off");
+      else  // the cut net's lights, those its border changed included
+        for (const std::string& id : Api::TrafficLight::getIDList()) Api::TrafficLight::setProgram(id, "off");
+    }
 
     // The ego: a real vehicle with the planned route, moved by us every tick, never teleported
     // (its type's base: ego_vehicle_type.hpp).
@@ -287,6 +301,10 @@ class SumoBackend final : public TrafficSim {
   }
 
   std::vector<std::string> FindRoute(const std::string& from, const std::string& to) override {
+    if (cropper_.crops()) {  // SUMO holds at most a cut net: never load the whole one to route
+      if (!router_) router_ = std::make_unique<MapRouter>(map_);
+      return router_->Route(from, to);
+    }
     return Guarded([&]() -> std::vector<std::string> {
       EnsureRunning();
       try {
@@ -309,9 +327,22 @@ class SumoBackend final : public TrafficSim {
   }
   static constexpr int kBrakeLightBit = 1 << 3;  // SUMO VEH_SIGNAL_BRAKELIGHT
 
-  // Our additional files, comma-separated: the ego's type, then the signal programmes (if any).
+  // Our additional files, comma-separated: the ego's type, then the signal programmes (if any;
+  // on a cut net only the lights it holds as the whole net has them).
   std::string OurAdditionalFiles() const {
-    return additional_.empty() ? ego_type_file_ : ego_type_file_ + "," + additional_;
+    const std::string& programmes = crop_.whole ? additional_ : crop_additional_;
+    return programmes.empty() ? ego_type_file_ : ego_type_file_ + "," + programmes;
+  }
+
+  // This episode's net (net_crop.hpp): on a cut one the spawn pools keep only its edges, and
+  // the signal programmes only its lights that are as in the whole net.
+  void UseEpisodeNet(const Route& route) {
+    crop_ = cropper_.For(route);
+    if (crop_.whole) return;
+    for (std::vector<int>* pool : {&car_pool_, &walk_pool_})
+      pool->erase(std::remove_if(pool->begin(), pool->end(), [&](int e) { return !crop_.has_edge[e]; }), pool->end());
+    if (!additional_.empty())
+      crop_additional_ = WriteSignalProgrammes(map_, config_, tag_ + "_crop", &crop_.same_light);
   }
 
   void EnsureRunning() {
@@ -478,6 +509,8 @@ class SumoBackend final : public TrafficSim {
                                    [&](const Vec2& p) { return (p - sl.center()).squaredNorm() <= r * r; });
       }
     }
+    if (!crop_.whole)  // a light the cut changed has other links: its stop lines stay None
+      for (std::size_t t = 0; t < read.size(); ++t) read[t] = read[t] && crop_.same_light[t];
     for (int t = 0; t < static_cast<int>(read.size()); ++t)
       if (read[t]) read_tls_.push_back(t);
     for (int i = 0; i < static_cast<int>(map_.stop_lines.size()); ++i)
@@ -570,6 +603,11 @@ class SumoBackend final : public TrafficSim {
   const RoadMap& map_;                       // town_->map
   std::string additional_;                   // our signal programmes ("" none)
   std::string ego_type_file_;                // the ego's vehicle type (ego_vehicle_type.hpp)
+  std::string tag_;                          // this backend's temp file tag
+  NetCropper cropper_;                       // traffic.net_crop (net_crop.hpp)
+  NetCrop crop_;                             // the net SUMO has this episode
+  std::string crop_additional_;              // our signal programmes for a cut net ("" none)
+  std::unique_ptr<MapRouter> router_;        // FindRoute while nets are cut (made on first use)
   std::vector<int> car_edges_, walk_edges_;  // every edge a car (a pedestrian) may start or end on
   std::vector<int> car_pool_, walk_pool_;    // those within spawn_radius of this episode's route
   // m around the route whose lights are read: beyond the BEV's light distance and the cameras'
