@@ -9,7 +9,9 @@
 // background respawn near the route: spawn_area.hpp), Read (context subscription around the
 // ego, signal states by subscription, and once a second every background vehicle's speed, time
 // loss and lane: WorldState::background, by getters with libsumo, by the variable subscription
-// each vehicle gets when it is added with libtraci).
+// each vehicle gets when it is added with libtraci). Reset loads the episode's net: the whole
+// one, or on a city-sized net the route's corridor cut by netconvert (net_crop.hpp), where
+// FindRoute routes on our map (map_router.hpp).
 #pragma once
 
 #include <algorithm>

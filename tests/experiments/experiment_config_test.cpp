@@ -224,6 +224,17 @@ TEST(ExperimentConfig, EveryNumberIsBoundedWithItsUnit) {
   EXPECT_EQ(Refusal("network: town01\nbev: {size: 96, pixels_per_meter: 2.5}\nego: {mass: 1500}\n").first, "accepted");
 }
 
+TEST(ExperimentConfig, NetCropLandsInTheTrafficConfig) {
+  EXPECT_EQ(LoadExperimentConfig(WriteConfig("crop0.yaml", "network: town01\n").string()).env.traffic.net_crop, "auto");
+  const fs::path f = WriteConfig("crop.yaml", "network: town01\ntraffic: {net_crop: off, net_crop_cache: crops}\n");
+  const TrafficConfig t = LoadExperimentConfig(f.string()).env.traffic;
+  EXPECT_EQ(t.net_crop, "off");
+  EXPECT_EQ(fs::path(t.net_crop_cache), f.parent_path() / "crops") << "relative to the config's folder";
+  const auto [key, message] = Refusal("network: town01\ntraffic: {net_crop: maybe}\n");
+  EXPECT_EQ(key, "traffic.net_crop");
+  EXPECT_NE(message.find("auto"), std::string::npos) << message;
+}
+
 // A list or ~ where a value or a section goes says what was expected, not "unknown key".
 TEST(ExperimentConfig, WrongShapesSayWhatWasExpected) {
   const std::vector<std::array<std::string, 3>> cases = {
