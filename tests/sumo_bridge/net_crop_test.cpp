@@ -123,6 +123,24 @@ TEST(NetCrop, AutoCutsALongGridToTheCorridorAndCachesTheCut) {
   EXPECT_FALSE(other.has_edge[map.FindEdge("AA0AB0")]);
 }
 
+// A corridor of more than half the net: `auto` keeps the whole net (little to gain), `on` cuts.
+TEST(NetCrop, AutoKeepsTheWholeNetWhenTheCorridorIsMostOfIt) {
+  const std::string net = LongGrid();
+  const auto model = LoadTown(net);
+  const RoadMap& map = model->map;
+  TrafficConfig config = CropConfig(sd_test::TestTempDir("net_crop_most").string());
+  config.spawn_radius = 2500;
+  const Route route = BuildRoute(map, kRoute, "r");
+  const double fraction =
+      static_cast<double>(CorridorEdges(map, JunctionEdges(map), route, config.spawn_radius + kCorridorMargin).size()) /
+      NormalEdges(map);
+  ASSERT_GT(fraction, kCropAutoMaxFraction);
+  ASSERT_LT(fraction, 1.0);
+  EXPECT_TRUE(NetCropper(map, net, config).For(route).whole);
+  config.net_crop = "on";
+  EXPECT_FALSE(NetCropper(map, net, config).For(route).whole);
+}
+
 // An episode on the cut net: SUMO holds only the corridor, the ego drives its route, the
 // background lives, the lights near the route are read, and with lights off every light SUMO
 // has is off.
