@@ -6,6 +6,9 @@
 # imitation term for the rest of the hour. The measurements leave out the last applied action
 # (observation.previous_action: false): cloned from the autopilot's own driving, the policy
 # would otherwise copy its previous brake or throttle instead of reading the BEV.
+# Tried 2026-12-18 (one uninterrupted hour, experiments/results/behaviour_cloning/): DS 0.19 /
+# 0.38 / 0.49 on the three towns against 0.24 / 0.43 / 0.78 for ppo_cpu.yaml, and the cloned
+# policy alone 0.18 / 0.30 / 0.26; both still pass every red light. No gain: ppo_cpu.yaml is unchanged.
 #   build/sumodrive train --config experiments/configs/ppo_cpu_bc.yaml --out runs/expert_bc [--resume]
 scenario:
   network: town01  # the learner's own env (observation shape); the workers drive ppo.towns

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -43,6 +44,22 @@ std::string Column(const std::vector<std::vector<std::string>>& rows, std::size_
   for (std::size_t k = 0; k < rows[0].size(); ++k)
     if (rows[0][k] == name) return rows.at(row).at(k);
   return "?";
+}
+
+// Runs a and b (three updates each, b stopped and resumed): the same parameters after every
+// update and the same episodes. Returns a's train log and episodes.
+struct RunLogs {
+  std::vector<std::vector<std::string>> train, episodes;
+};
+RunLogs ExpectSameThreeUpdates(const fs::path& a, const fs::path& b) {
+  RunLogs l{ReadCsv(a / "train_log.csv"), ReadCsv(a / "episodes.csv")};
+  const auto tb = ReadCsv(b / "train_log.csv");
+  EXPECT_EQ(l.train.size(), 4u);  // header + 3 updates
+  EXPECT_EQ(tb.size(), 4u);
+  for (std::size_t u = 1; u < std::min(l.train.size(), tb.size()); ++u)
+    EXPECT_EQ(Column(l.train, u, "params_hash"), Column(tb, u, "params_hash")) << "update " << u;
+  EXPECT_EQ(l.episodes, ReadCsv(b / "episodes.csv"));
+  return l;
 }
 
 TEST(Train, StopAndResumeGivesTheSameParametersAsOneRun) {
@@ -151,12 +168,9 @@ TEST(Train, ExpertEnvsDriveByTheAutopilotAndResumeExactly) {
   ASSERT_EQ(r.status, 0) << r.output;
   r = Sumodrive(train + (d / "b").string() + " --updates 3 --resume");
   ASSERT_EQ(r.status, 0) << r.output;
-  const auto ta = ReadCsv(d / "a" / "train_log.csv"), tb = ReadCsv(d / "b" / "train_log.csv");
+  const RunLogs logs = ExpectSameThreeUpdates(d / "a", d / "b");
+  const auto &ta = logs.train, &ep = logs.episodes;
   ASSERT_EQ(ta.size(), 4u);
-  ASSERT_EQ(tb.size(), 4u);
-  for (std::size_t u = 1; u <= 3; ++u) EXPECT_EQ(Column(ta, u, "params_hash"), Column(tb, u, "params_hash")) << u;
-  const auto ep = ReadCsv(d / "a" / "episodes.csv");
-  EXPECT_EQ(ep, ReadCsv(d / "b" / "episodes.csv"));
   ASSERT_GT(ep.size(), 1u);
   ASSERT_EQ(ep[0].back(), "driver");
   int autopilot = 0, policy = 0;
@@ -201,15 +215,12 @@ TEST(Train, PretrainClonesTheAutopilotThenResumesExactly) {
   EXPECT_TRUE(fs::exists(d / "b" / "cloned.pt"));
   r = Sumodrive(train + (d / "b").string() + " --updates 3 --resume");
   ASSERT_EQ(r.status, 0) << r.output;
-  const auto ta = ReadCsv(d / "a" / "train_log.csv"), tb = ReadCsv(d / "b" / "train_log.csv");
+  const RunLogs logs = ExpectSameThreeUpdates(d / "a", d / "b");
+  const auto &ta = logs.train, &ep = logs.episodes;
   ASSERT_EQ(ta.size(), 4u);
-  ASSERT_EQ(tb.size(), 4u);
-  for (std::size_t u = 1; u <= 3; ++u) EXPECT_EQ(Column(ta, u, "params_hash"), Column(tb, u, "params_hash")) << u;
   EXPECT_NE(Column(ta, 1, "params_hash"), Column(ta, 2, "params_hash"));  // cloned after update 2
   EXPECT_NE(Column(ta, 2, "params_hash"), Column(ta, 3, "params_hash"));  // then PPO
   EXPECT_GT(std::stod(Column(ta, 2, "learn_samples_per_s")), 0.0);
-  const auto ep = ReadCsv(d / "a" / "episodes.csv");
-  EXPECT_EQ(ep, ReadCsv(d / "b" / "episodes.csv"));
   int in_phase = 0, after = 0;
   for (std::size_t k = 1; k < ep.size(); ++k) {
     const bool phase = std::stoi(Column(ep, k, "update")) <= 2;

@@ -29,6 +29,21 @@ RolloutBuffer TaggedRollout(int T, int N) {
   return b;
 }
 
+// A seeded small policy (32 x 32 BEV), its Adam (lr 1e-3) and a minibatch generator.
+struct Learner {
+  Learner() : policy(Shape()), opt(policy->parameters(), torch::optim::AdamOptions(1e-3)) {}
+  static PolicyShape Shape() {
+    torch::manual_seed(0);
+    PolicyShape s;
+    s.height = kH;
+    s.width = kW;
+    return s;
+  }
+  RoachPolicy policy;
+  torch::optim::Adam opt;
+  at::Generator gen = at::make_generator<at::CPUGeneratorImpl>(7);
+};
+
 TEST(ImitationBuffer, KeepsTheValidLabelledTransitionsInTimeOrder) {
   ImitationBuffer buf(20, kC, kH, kW, kM);
   EXPECT_EQ(buf.Append(TaggedRollout(4, 2)), 5);  // 8 - 2 unlabelled - 1 invalid
@@ -61,22 +76,16 @@ TEST(CloneBehaviour, LearnsALabelThatABevPlaneDecides) {
     }
   ImitationBuffer buf(T * N, kC, kH, kW, kM);
   buf.Append(b);
-  torch::manual_seed(0);
-  PolicyShape shape;
-  shape.height = kH;
-  shape.width = kW;
-  RoachPolicy policy(shape);
-  torch::optim::Adam opt(policy->parameters(), torch::optim::AdamOptions(1e-3));
-  at::Generator gen = at::make_generator<at::CPUGeneratorImpl>(7);
+  Learner l;
   int calls = 0;
-  const CloningStats st = CloneBehaviour(policy, opt, buf, 150, 32, 0.5, gen, [&](int, double) { ++calls; });
+  const CloningStats st = CloneBehaviour(l.policy, l.opt, buf, 150, 32, 0.5, l.gen, [&](int, double) { ++calls; });
   EXPECT_EQ(st.steps, 150);
   EXPECT_EQ(st.samples, 150 * 32);
   EXPECT_EQ(calls, 150);
   EXPECT_LT(st.last_loss, st.first_loss - 1.0);
   torch::NoGradGuard no_grad;
   const torch::Tensor all = torch::arange(T * N, torch::kLong);
-  const PolicyOutput out = policy->Forward(buf.bev(all), buf.measurements(all));
+  const PolicyOutput out = l.policy->Forward(buf.bev(all), buf.measurements(all));
   const torch::Tensor mean = out.dist.alpha.select(1, 0) / (out.dist.alpha.select(1, 0) + out.dist.beta.select(1, 0));
   const torch::Tensor lit = buf.actions(all).select(1, 0) < 0.5;
   EXPECT_LT(mean.masked_select(lit).max().item<double>(), 0.4);
@@ -85,15 +94,10 @@ TEST(CloneBehaviour, LearnsALabelThatABevPlaneDecides) {
 
 TEST(CloneBehaviour, AnEmptyBufferChangesNothing) {
   ImitationBuffer buf(4, kC, kH, kW, kM);
-  PolicyShape shape;
-  shape.height = kH;
-  shape.width = kW;
-  RoachPolicy policy(shape);
-  torch::optim::Adam opt(policy->parameters(), torch::optim::AdamOptions(1e-3));
-  at::Generator gen = at::make_generator<at::CPUGeneratorImpl>(7);
-  const std::string before = ParameterHash(*policy);
-  EXPECT_EQ(CloneBehaviour(policy, opt, buf, 10, 8, 0.5, gen, {}).steps, 0);
-  EXPECT_EQ(ParameterHash(*policy), before);
+  Learner l;
+  const std::string before = ParameterHash(*l.policy);
+  EXPECT_EQ(CloneBehaviour(l.policy, l.opt, buf, 10, 8, 0.5, l.gen, {}).steps, 0);
+  EXPECT_EQ(ParameterHash(*l.policy), before);
 }
 
 }  // namespace
