@@ -8,6 +8,7 @@
 #include <iterator>
 
 #include "core/config_error.hpp"
+#include "core/fnv_hash.hpp"
 #include "experiments/yaml_json.hpp"
 
 #ifndef SD_VERSION
@@ -36,8 +37,7 @@ std::string ConfigHash(const ExperimentConfig& config) {
 }  // namespace
 
 std::string StableHash(const std::string& bytes) {
-  std::uint64_t h = 14695981039346656037ULL;
-  for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ULL;
+  const std::uint64_t h = Fnv1a(kFnv1aBasis, bytes.data(), bytes.size());
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;

@@ -12,12 +12,7 @@ ImitationBuffer::ImitationBuffer(long capacity, int channels, int height, int wi
       actions_(torch::empty({capacity, 2}, torch::kFloat32)) {}
 
 long ImitationBuffer::Append(const RolloutBuffer& r) {
-  auto flat = [](const torch::Tensor& x) {
-    auto sizes = x.sizes().vec();
-    std::vector<int64_t> shape = {sizes[0] * sizes[1]};
-    shape.insert(shape.end(), sizes.begin() + 2, sizes.end());
-    return x.to(torch::kCPU).reshape(shape);
-  };
+  auto flat = [](const torch::Tensor& x) { return FlattenSteps(x.to(torch::kCPU)); };
   const torch::Tensor keep = ((flat(r.valid) * flat(r.expert_mask)) > 0).nonzero().squeeze(1);
   const long n = keep.size(0);
   if (size_ + n > capacity())

@@ -2,6 +2,8 @@
 
 #include <vector>
 
+#include "core/fnv_hash.hpp"
+
 namespace sd {
 
 void AverageGradients(GradientSync& sync, RoachPolicy& policy) {
@@ -27,11 +29,10 @@ void AverageGradients(GradientSync& sync, RoachPolicy& policy) {
 }
 
 std::uint64_t ParameterHash(RoachPolicy& policy) {
-  std::uint64_t h = 1469598103934665603ULL;
+  std::uint64_t h = kParameterHashBasis;
   for (const torch::Tensor& p : policy->parameters()) {
     const torch::Tensor c = p.detach().to(torch::kCPU).contiguous();
-    const auto* b = static_cast<const unsigned char*>(c.data_ptr());
-    for (std::size_t k = 0; k < static_cast<std::size_t>(c.nbytes()); ++k) h = (h ^ b[k]) * 1099511628211ULL;
+    h = Fnv1a(h, c.data_ptr(), static_cast<std::size_t>(c.nbytes()));
   }
   return h;
 }

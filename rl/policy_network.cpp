@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/fnv_hash.hpp"
 #include "rl/observation.hpp"
 
 namespace sd {
@@ -130,12 +131,10 @@ std::array<double, 2> PolicyModeAction(RoachPolicy& policy, const Observation& o
 }
 
 std::string ParameterHash(torch::nn::Module& module) {
-  std::uint64_t h = 1469598103934665603ULL;
+  std::uint64_t h = kParameterHashBasis;
   for (const auto& p : module.named_parameters(/*recurse=*/true)) {
     const torch::Tensor t = p.value().detach().to(torch::kCPU).contiguous();
-    const auto* bytes = static_cast<const unsigned char*>(t.data_ptr());
-    const std::size_t n = t.numel() * t.element_size();
-    for (std::size_t i = 0; i < n; ++i) h = (h ^ bytes[i]) * 1099511628211ULL;
+    h = Fnv1a(h, t.data_ptr(), t.numel() * t.element_size());
   }
   char buf[17];
   std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(h));

@@ -12,6 +12,7 @@
 #include <torch/torch.h>
 
 #include <array>
+#include <cstdint>
 #include <string>
 
 #include "rl/beta_distribution.hpp"
@@ -56,6 +57,10 @@ struct Observation;
 std::array<double, 2> PolicyModeAction(RoachPolicy& policy, const Observation& obs);
 
 // A stable hash of every parameter's bytes (FNV-1a): equal hashes = identical networks.
+// The parameter hashes' FNV-1a start value (ParameterHash here and in gradient_sync.hpp): one
+// digit short of kFnv1aBasis since they were first written, kept so that logged params_hash
+// values stay comparable across versions.
+inline constexpr std::uint64_t kParameterHashBasis = 1469598103934665603ull;
 std::string ParameterHash(torch::nn::Module& module);
 
 }  // namespace sd

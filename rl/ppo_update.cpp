@@ -69,12 +69,7 @@ void AverageStatsAndCheckParameters(GradientSync& sync, RoachPolicy& policy, Ppo
 }  // namespace
 
 PpoMinibatch Gather(const RolloutBuffer& r, const torch::Tensor& idx) {
-  auto flat = [&](const torch::Tensor& x) {
-    auto sizes = x.sizes().vec();
-    std::vector<int64_t> shape = {sizes[0] * sizes[1]};
-    shape.insert(shape.end(), sizes.begin() + 2, sizes.end());
-    return x.reshape(shape).index_select(0, idx);
-  };
+  auto flat = [&](const torch::Tensor& x) { return FlattenSteps(x).index_select(0, idx); };
   PpoMinibatch mb;
   mb.bev = flat(r.bev);
   mb.measurements = flat(r.measurements);

@@ -83,4 +83,10 @@ void RolloutBuffer::MarkExploration(int env, int t, int episode_start, EpisodeEn
   }
 }
 
+torch::Tensor FlattenSteps(const torch::Tensor& x) {
+  std::vector<int64_t> shape = {x.size(0) * x.size(1)};
+  for (int64_t d = 2; d < x.dim(); ++d) shape.push_back(x.size(d));
+  return x.reshape(shape);
+}
+
 }  // namespace sd

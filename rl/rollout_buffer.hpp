@@ -41,6 +41,9 @@ struct RolloutBuffer {
   void MarkExploration(int env, int t, int episode_start, EpisodeEnd end, int horizon);
 };
 
+// A (T, N, ...) rollout tensor as (T N, ...), time-major (a view where the layout allows).
+torch::Tensor FlattenSteps(const torch::Tensor& x);
+
 // ROACH's suggested Beta (alpha, beta) per dimension (acc, steer) for an ending; mask 0 = none.
 struct ExplorationSuggestion {
   double alpha[2] = {1, 1}, beta[2] = {1, 1};

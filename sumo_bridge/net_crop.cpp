@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "core/config_error.hpp"
+#include "core/fnv_hash.hpp"
 #include "core/runtime_failure.hpp"
 #include "sumo_bridge/spawn_area.hpp"
 
@@ -23,12 +24,6 @@ extern char** environ;
 namespace sd {
 namespace fs = std::filesystem;
 namespace {
-
-constexpr std::uint64_t kFnvBasis = 14695981039346656037ull, kFnvPrime = 1099511628211ull;
-
-void Fnv(std::uint64_t& h, const char* data, std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) h = (h ^ static_cast<unsigned char>(data[i])) * kFnvPrime;
-}
 
 std::string Hex(std::uint64_t v) {
   char buf[17];
@@ -196,8 +191,8 @@ std::vector<int> CorridorEdges(const RoadMap& map, const std::vector<std::vector
 
 NetCrop CropNet(const RoadMap& map, const std::string& net_file, std::uint64_t net_hash, const std::vector<int>& edges,
                 const std::string& cache_dir) {
-  std::uint64_t h = kFnvBasis;
-  for (int e : edges) Fnv(h, map.edges[e].id.c_str(), map.edges[e].id.size() + 1);  // with the '\0' separator
+  std::uint64_t h = kFnv1aBasis;
+  for (int e : edges) h = Fnv1a(h, map.edges[e].id.c_str(), map.edges[e].id.size() + 1);  // with the '\0' separator
   std::error_code ec;
   fs::create_directories(cache_dir, ec);
   if (ec)
@@ -229,11 +224,11 @@ NetCrop NetCropper::For(const Route& route) {
 std::uint64_t FileHash(const std::string& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw RuntimeFailure(file + ": cannot read the net to hash it (traffic.net_crop)");
-  std::uint64_t h = kFnvBasis;
+  std::uint64_t h = kFnv1aBasis;
   std::vector<char> buf(1 << 20);
   while (in) {
     in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
-    Fnv(h, buf.data(), static_cast<std::size_t>(in.gcount()));
+    h = Fnv1a(h, buf.data(), static_cast<std::size_t>(in.gcount()));
   }
   return h;
 }
